@@ -1,0 +1,7 @@
+//! jamb: a behaviour-tree task executive for home service robots.
+//!
+//! `bt` is the engine and knows nothing about robots; the other modules are the
+//! robot side (see DESIGN.md for the layering).
+
+pub mod bt;
+pub mod cli;
