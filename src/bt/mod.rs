@@ -1,1 +1,33 @@
+//! The behaviour-tree engine. It knows nothing about robots: nodes, the
+//! blackboard, async leaves, YAML tree files, traces and tree tests.
+//!
+//! Semantics follow BehaviorTree.CPP v4 (names, parameters, halting).
 
+pub mod blackboard;
+mod builtins;
+pub mod clock;
+pub mod control;
+pub mod decorator;
+pub mod leaf;
+pub mod loader;
+pub mod manifest;
+pub mod node;
+pub mod param;
+pub mod ports;
+pub mod registry;
+pub mod status;
+pub mod testing;
+pub mod trace;
+pub mod tree;
+pub mod yaml;
+
+pub use blackboard::Blackboard;
+pub use clock::{Clock, SystemClock, VirtualClock};
+pub use leaf::{FnSkill, LeafContext, LeafFuture, LeafResult, Skill};
+pub use loader::{BuildOptions, LoadErrors, TreeSet};
+pub use node::{Behavior, NodeInfo, TickContext, TreeNode};
+pub use ports::{PortDirection, PortSpec, PortType, PortValue, Value};
+pub use registry::{Category, NodeSpec, Registry};
+pub use status::{Failure, Status};
+pub use trace::{Observer, TraceEvent};
+pub use tree::Tree;

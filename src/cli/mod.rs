@@ -1,6 +1,14 @@
 //! The `jamb` subcommands. Each lives in its own file with its own `Args`
 //! and a `run(args) -> anyhow::Result<ExitCode>` function; this file only wires them.
 
+mod bench;
+mod nodes;
+pub mod palette;
+mod run;
+mod test;
+mod tree;
+mod validate;
+
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -15,10 +23,28 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Check tree files and report every error with file:line:column.
+    Validate(validate::ValidateArgs),
+    /// Run a tree until it finishes.
+    Run(run::RunArgs),
+    /// Run scenario files (tree tests with mocked leaves).
+    Test(test::TestArgs),
+    /// Print a tree as an indented outline.
+    Tree(tree::TreeArgs),
+    /// List the node kinds with their parameters and ports.
+    Nodes(nodes::NodesArgs),
+    /// Benchmarks.
+    Bench(bench::BenchArgs),
 }
 
 /// Runs one parsed command line.
 pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
+        Command::Validate(args) => validate::run(args),
+        Command::Run(args) => run::run(args),
+        Command::Test(args) => test::run(args),
+        Command::Tree(args) => tree::run(args),
+        Command::Nodes(args) => nodes::run(args),
+        Command::Bench(args) => bench::run(args),
     }
 }

@@ -1,0 +1,205 @@
+//! Registration of the built-in node kinds (BehaviorTree.CPP v4's names and
+//! parameters).
+
+use std::sync::Arc;
+
+use super::control::{
+    Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback, ReactiveSequence, Sequence,
+    SequenceWithMemory, WhileDoElse,
+};
+use super::decorator::{
+    Delay, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Repeat,
+    RetryUntilSuccessful, RunOnce, Timeout,
+};
+use super::leaf::{AlwaysFailure, AlwaysSuccess, PortBindings, SetBlackboard, Sleep};
+use super::node::{Behavior, TreeNode};
+use super::param::Param;
+use super::ports::{entry_reference, PortSpec, PortType, PortValue, Value};
+use super::registry::{BuildArgs, Builder, Category, NodeSpec, Registry};
+
+fn param<T: serde::de::DeserializeOwned + Clone>(
+    ports: &PortBindings,
+    name: &str,
+) -> Result<Param<T>, String> {
+    let value = ports
+        .values
+        .get(name)
+        .ok_or_else(|| format!("parameter '{name}' is missing"))?;
+    Param::from_port(name, value)
+}
+
+fn only_child(mut args: BuildArgs) -> Result<(TreeNode, BuildArgs), String> {
+    if args.children.len() != 1 {
+        return Err(format!("needs exactly one child, has {}", args.children.len()));
+    }
+    let child = args.children.remove(0);
+    Ok((child, args))
+}
+
+fn boxed<B: Behavior + 'static>(b: B) -> Result<Box<dyn Behavior>, String> {
+    Ok(Box::new(b))
+}
+
+fn control(
+    registry: &mut Registry,
+    kind: &str,
+    max: Option<usize>,
+    description: &str,
+    ports: Vec<PortSpec>,
+    build: fn(BuildArgs) -> Result<Box<dyn Behavior>, String>,
+) {
+    let min = if max.is_some() { 2 } else { 1 };
+    let mut spec = NodeSpec::new(kind, Category::Control { min, max }, description);
+    spec.ports = ports;
+    registry.register(spec, Arc::new(build) as Builder);
+}
+
+fn decorator(
+    registry: &mut Registry,
+    kind: &str,
+    description: &str,
+    ports: Vec<PortSpec>,
+    build: fn(BuildArgs) -> Result<Box<dyn Behavior>, String>,
+) {
+    let mut spec = NodeSpec::new(kind, Category::Decorator, description);
+    spec.ports = ports;
+    registry.register(spec, Arc::new(build) as Builder);
+}
+
+fn leaf(
+    registry: &mut Registry,
+    kind: &str,
+    description: &str,
+    ports: Vec<PortSpec>,
+    build: fn(BuildArgs) -> Result<Box<dyn Behavior>, String>,
+) {
+    let mut spec = NodeSpec::new(kind, Category::Leaf, description);
+    spec.ports = ports;
+    registry.register(spec, Arc::new(build) as Builder);
+}
+
+fn int(name: &str, description: &str) -> PortSpec {
+    PortSpec::input(name, PortType::Int).describe(description)
+}
+
+/// Registers every built-in kind.
+pub fn register(r: &mut Registry) {
+    control(r, "Sequence", None, "Ticks children in order; fails at the first failure, resumes at the running child.", vec![],
+        |a| boxed(Sequence::new(a.children)));
+    control(r, "SequenceWithMemory", None, "A Sequence that resumes at the failed child instead of starting over.", vec![],
+        |a| boxed(SequenceWithMemory::new(a.children)));
+    control(r, "ReactiveSequence", None, "Re-ticks all children from the first on every tick; earlier children guard later ones.", vec![],
+        |a| boxed(ReactiveSequence::new(a.children)));
+    control(r, "Fallback", None, "Tries children in order until one succeeds, resuming at the running child.", vec![],
+        |a| boxed(Fallback::new(a.children)));
+    control(r, "ReactiveFallback", None, "Re-ticks all children from the first on every tick until one does not fail.", vec![],
+        |a| boxed(ReactiveFallback::new(a.children)));
+    control(r, "Parallel", None, "Ticks all children; succeeds at success_count successes, fails at failure_count failures.",
+        vec![
+            int("success_count", "successes needed; negative: all but n-1").with_default(-1),
+            int("failure_count", "failures that fail the node; negative: all but n-1").with_default(1),
+        ],
+        |a| {
+            let s = param(&a.ports, "success_count")?;
+            let f = param(&a.ports, "failure_count")?;
+            boxed(Parallel::new(a.children, s, f, a.blackboard))
+        });
+    control(r, "ParallelAll", None, "Ticks all children until all finish; fails if at least max_failures failed.",
+        vec![int("max_failures", "failures that fail the node; negative: all but n-1").with_default(1)],
+        |a| {
+            let m = param(&a.ports, "max_failures")?;
+            boxed(ParallelAll::new(a.children, m, a.blackboard))
+        });
+    control(r, "IfThenElse", Some(3), "[condition, then, else?]: runs then or else by the condition's result.", vec![],
+        |a| boxed(IfThenElse::new(a.children)));
+    control(r, "WhileDoElse", Some(3), "[condition, do, else?]: re-checks the condition every tick and switches branch.", vec![],
+        |a| boxed(WhileDoElse::new(a.children)));
+
+    decorator(r, "Inverter", "Swaps Success and Failure.", vec![], |a| {
+        let (c, _) = only_child(a)?;
+        boxed(Inverter::new(c))
+    });
+    decorator(r, "ForceSuccess", "Succeeds whenever the child finishes.", vec![], |a| {
+        let (c, _) = only_child(a)?;
+        boxed(ForceSuccess::new(c))
+    });
+    decorator(r, "ForceFailure", "Fails whenever the child finishes.", vec![], |a| {
+        let (c, _) = only_child(a)?;
+        boxed(ForceFailure::new(c))
+    });
+    decorator(r, "RetryUntilSuccessful", "Retries a failing child up to num_attempts times (-1: forever).",
+        vec![int("num_attempts", "attempts in all; -1 for no limit")],
+        |a| {
+            let n = param(&a.ports, "num_attempts")?;
+            let (c, a) = only_child(a)?;
+            boxed(RetryUntilSuccessful::new(c, n, a.blackboard))
+        });
+    decorator(r, "Repeat", "Repeats a succeeding child num_cycles times (-1: forever).",
+        vec![int("num_cycles", "successful cycles; -1 for no limit")],
+        |a| {
+            let n = param(&a.ports, "num_cycles")?;
+            let (c, a) = only_child(a)?;
+            boxed(Repeat::new(c, n, a.blackboard))
+        });
+    decorator(r, "Timeout", "Halts the child and fails with Timeout after msec milliseconds.",
+        vec![int("msec", "time limit in milliseconds")],
+        |a| {
+            let n = param(&a.ports, "msec")?;
+            let (c, a) = only_child(a)?;
+            boxed(Timeout::new(c, n, a.blackboard))
+        });
+    decorator(r, "Delay", "Waits delay_msec milliseconds before ticking the child.",
+        vec![int("delay_msec", "delay in milliseconds")],
+        |a| {
+            let n = param(&a.ports, "delay_msec")?;
+            let (c, a) = only_child(a)?;
+            boxed(Delay::new(c, n, a.blackboard))
+        });
+    decorator(r, "RunOnce", "Runs the child to completion once; then skips (or repeats its result).",
+        vec![PortSpec::input("then_skip", PortType::Bool).with_default(true).describe("skip after the first run instead of returning its result")],
+        |a| {
+            let then_skip = match a.ports.values.get("then_skip") {
+                Some(PortValue::Literal(Value::Bool(b))) => *b,
+                _ => return Err("then_skip must be a literal true or false".into()),
+            };
+            let (c, _) = only_child(a)?;
+            boxed(RunOnce::new(c, then_skip))
+        });
+    decorator(r, "KeepRunningUntilFailure", "Keeps restarting a succeeding child; fails when it fails.", vec![], |a| {
+        let (c, _) = only_child(a)?;
+        boxed(KeepRunningUntilFailure::new(c))
+    });
+
+    leaf(r, "AlwaysSuccess", "Succeeds.", vec![], |_| boxed(AlwaysSuccess));
+    leaf(r, "AlwaysFailure", "Fails with reason AlwaysFailure.", vec![], |_| boxed(AlwaysFailure));
+    leaf(r, "Sleep", "Runs for msec milliseconds, then succeeds.",
+        vec![int("msec", "duration in milliseconds")],
+        |a| {
+            let n = param(&a.ports, "msec")?;
+            boxed(Sleep::new(n, a.blackboard))
+        });
+    leaf(r, "SetBlackboard", "Writes value to the entry output_key.",
+        vec![
+            PortSpec::input("output_key", PortType::String).describe("the entry to write: {key} or key"),
+            PortSpec::input("value", PortType::Any).describe("a literal, or {key} to copy another entry"),
+        ],
+        |a| {
+            let key = match a.ports.values.get("output_key") {
+                Some(PortValue::Entry(k)) => k.clone(),
+                Some(PortValue::Literal(Value::String(s))) => entry_reference(s, "output_key")
+                    .unwrap_or(s.as_str())
+                    .to_string(),
+                _ => return Err("output_key must name a blackboard entry".into()),
+            };
+            let value = a.ports.values.get("value").cloned().ok_or("value is missing")?;
+            boxed(SetBlackboard::new(key, value, a.blackboard))
+        });
+
+    let mut subtree = NodeSpec::new("SubTree", Category::SubTree,
+        "An instance of another tree with its own blackboard scope; its ports remap to this tree's entries.");
+    subtree.ports = vec![
+        PortSpec::input("id", PortType::String).describe("the tree to instantiate"),
+        PortSpec::input("_autoremap", PortType::Bool).with_default(false).describe("share every entry of the same name with the parent"),
+    ];
+    r.register(subtree, Arc::new(|_| Err("SubTree nodes are built by the loader".to_string())) as Builder);
+}

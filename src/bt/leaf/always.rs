@@ -1,0 +1,20 @@
+use crate::bt::node::{Behavior, TickContext};
+use crate::bt::status::{Failure, Status};
+
+/// Returns `Success` at once.
+pub struct AlwaysSuccess;
+
+impl Behavior for AlwaysSuccess {
+    fn tick(&mut self, _cx: &mut TickContext<'_>) -> Status {
+        Status::Success
+    }
+}
+
+/// Returns `Failure` at once, with reason `AlwaysFailure`.
+pub struct AlwaysFailure;
+
+impl Behavior for AlwaysFailure {
+    fn tick(&mut self, cx: &mut TickContext<'_>) -> Status {
+        cx.fail(Failure::code("AlwaysFailure"))
+    }
+}

@@ -1,0 +1,13 @@
+//! Leaves: built-in actions and the adapter that runs async skills.
+
+mod always;
+mod context;
+mod set_blackboard;
+mod skill;
+mod sleep;
+
+pub use always::{AlwaysFailure, AlwaysSuccess};
+pub use context::{LeafContext, PortBindings};
+pub use set_blackboard::SetBlackboard;
+pub use skill::{FnSkill, LeafFuture, LeafResult, Skill, SkillLeaf};
+pub use sleep::Sleep;

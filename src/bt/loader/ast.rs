@@ -1,0 +1,54 @@
+//! The parsed, not yet validated form of tree files.
+
+use crate::bt::ports::{PortType, Value};
+use crate::bt::yaml::{Mark, YamlNode};
+
+/// One `key: value` written in a node's body (a port or a parameter).
+#[derive(Debug, Clone)]
+pub struct Arg {
+    pub name: String,
+    pub mark: Mark,
+    pub value: YamlNode,
+}
+
+/// One node as written.
+#[derive(Debug, Clone)]
+pub struct NodeDef {
+    pub kind: String,
+    pub name: Option<String>,
+    pub file: usize,
+    pub mark: Mark,
+    pub args: Vec<Arg>,
+    pub children: Vec<NodeDef>,
+}
+
+impl NodeDef {
+    pub fn arg(&self, name: &str) -> Option<&Arg> {
+        self.args.iter().find(|a| a.name == name)
+    }
+}
+
+/// A declared port of a tree (its inputs and outputs as a subtree).
+#[derive(Debug, Clone)]
+pub struct TreePort {
+    pub name: String,
+    pub ty: PortType,
+    pub default: Option<Value>,
+    pub description: String,
+    pub mark: Mark,
+}
+
+/// One named tree.
+#[derive(Debug, Clone)]
+pub struct TreeDef {
+    pub name: String,
+    pub file: usize,
+    pub ports: Vec<TreePort>,
+    pub root: NodeDef,
+}
+
+impl TreeDef {
+    pub fn port(&self, name: &str) -> Option<&TreePort> {
+        self.ports.iter().find(|p| p.name == name)
+    }
+}

@@ -1,0 +1,127 @@
+//! Instantiating validated trees into runnable [`TreeNode`]s.
+
+use std::collections::{BTreeMap, HashMap};
+use std::sync::Arc;
+
+use crate::bt::blackboard::Blackboard;
+use crate::bt::clock::Clock;
+use crate::bt::decorator::SubTree;
+use crate::bt::leaf::PortBindings;
+use crate::bt::node::{Behavior, NodeInfo, TreeNode};
+use crate::bt::ports::PortValue;
+use crate::bt::registry::{BuildArgs, Category, Registry};
+
+use super::resolved::{ResolvedNode, ResolvedTree};
+
+/// What a leaf override sees of the node it may replace.
+pub struct OverrideArgs<'a> {
+    pub info: &'a NodeInfo,
+    pub ports: &'a PortBindings,
+    pub blackboard: &'a Arc<Blackboard>,
+}
+
+/// Replaces leaves (and subtree nodes) by other behaviours, e.g. mocks.
+pub type LeafOverride = dyn Fn(OverrideArgs<'_>) -> Option<Box<dyn Behavior>> + Send + Sync;
+
+/// A failure to build a node (a builder refused its ports).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{location}: {message}")]
+pub struct BuildError {
+    pub location: String,
+    pub message: String,
+}
+
+pub struct Builder<'a> {
+    pub registry: &'a Registry,
+    pub trees: &'a BTreeMap<String, ResolvedTree>,
+    pub clock: Arc<dyn Clock>,
+    pub leaf_override: Option<&'a LeafOverride>,
+    pub next_id: usize,
+}
+
+impl Builder<'_> {
+    /// Builds a tree's root in the scope `blackboard`, setting the tree's
+    /// port defaults there for entries not set yet.
+    pub fn tree(&mut self, name: &str, blackboard: &Arc<Blackboard>, path: &str) -> Result<TreeNode, BuildError> {
+        let tree = self.trees.get(name).ok_or_else(|| BuildError {
+            location: String::new(),
+            message: format!("unknown tree '{name}'"),
+        })?;
+        for port in &tree.ports {
+            if let Some(default) = &port.default {
+                if !blackboard.contains(&port.name) {
+                    blackboard.set(&port.name, default.clone());
+                }
+            }
+        }
+        self.node(&tree.root, blackboard, path, 1)
+    }
+
+    /// Builds one node; `nth` > 1 marks the nth sibling of the same name,
+    /// whose path gets a `#nth` suffix so every path is unique.
+    fn node(&mut self, def: &ResolvedNode, blackboard: &Arc<Blackboard>, parent: &str, nth: usize) -> Result<TreeNode, BuildError> {
+        let name = def.instance_name().to_string();
+        let segment = if nth > 1 { format!("{name}#{nth}") } else { name.clone() };
+        let path = if parent.is_empty() { segment } else { format!("{parent}/{segment}") };
+        let info = NodeInfo {
+            id: self.next_id,
+            path: path.clone(),
+            kind: def.kind.clone(),
+            name,
+            named: def.name.is_some(),
+            is_leaf: matches!(def.category, Category::Leaf),
+            location: Some(def.location.clone()),
+        };
+        self.next_id += 1;
+        let overridden = match (def.category, self.leaf_override) {
+            (Category::Leaf | Category::SubTree, Some(f)) => f(OverrideArgs { info: &info, ports: &def.ports, blackboard }),
+            _ => None,
+        };
+        if let Some(behavior) = overridden {
+            let info = NodeInfo { is_leaf: true, ..info };
+            return Ok(TreeNode::new(info, behavior));
+        }
+        if let Some((tree, auto_remap)) = &def.subtree {
+            let mut remap = HashMap::new();
+            let mut literals = Vec::new();
+            for (port, value) in &def.ports.values {
+                match value {
+                    PortValue::Entry(key) => {
+                        remap.insert(port.clone(), key.clone());
+                    }
+                    PortValue::Literal(v) => literals.push((port.clone(), v.clone())),
+                }
+            }
+            let scope = Blackboard::child(blackboard, remap, *auto_remap);
+            for (port, value) in literals {
+                scope.set_local(&port, value);
+            }
+            let root = self.tree(tree, &scope, &path)?;
+            return Ok(TreeNode::new(info, Box::new(SubTree::new(root))));
+        }
+        let mut children = Vec::with_capacity(def.children.len());
+        let mut seen: HashMap<&str, usize> = HashMap::new();
+        for child in &def.children {
+            let n = seen.entry(child.instance_name()).or_insert(0);
+            *n += 1;
+            let nth = *n;
+            children.push(self.node(child, blackboard, &path, nth)?);
+        }
+        let builder = self.registry.builder(&def.kind).ok_or_else(|| BuildError {
+            location: def.location.clone(),
+            message: format!("unknown node kind '{}'", def.kind),
+        })?;
+        let behavior = builder(BuildArgs {
+            info: Arc::new(info.clone()),
+            ports: def.ports.clone(),
+            children,
+            blackboard: blackboard.clone(),
+            clock: self.clock.clone(),
+        })
+        .map_err(|message| BuildError {
+            location: def.location.clone(),
+            message: format!("{}: {message}", def.kind),
+        })?;
+        Ok(TreeNode::new(info, behavior))
+    }
+}

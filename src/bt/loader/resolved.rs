@@ -1,0 +1,45 @@
+//! The validated form of trees: every node's kind known, every port bound.
+
+use crate::bt::leaf::PortBindings;
+use crate::bt::registry::Category;
+
+use super::ast::TreePort;
+
+/// A node ready to build.
+#[derive(Debug, Clone)]
+pub struct ResolvedNode {
+    pub kind: String,
+    pub name: Option<String>,
+    pub category: Category,
+    /// `file:line:column` of the node.
+    pub location: String,
+    pub ports: PortBindings,
+    /// For a subtree node: the tree it instantiates and whether it auto-remaps.
+    pub subtree: Option<(String, bool)>,
+    pub children: Vec<ResolvedNode>,
+}
+
+impl ResolvedNode {
+    /// The instance name: the written `name:`, the subtree's tree, or the kind.
+    pub fn instance_name(&self) -> &str {
+        match (&self.name, &self.subtree) {
+            (Some(n), _) => n,
+            (None, Some((tree, _))) => tree,
+            (None, None) => &self.kind,
+        }
+    }
+
+    /// Counts this node and its descendants (subtrees not expanded).
+    pub fn count(&self) -> usize {
+        1 + self.children.iter().map(ResolvedNode::count).sum::<usize>()
+    }
+}
+
+/// A validated tree.
+#[derive(Debug, Clone)]
+pub struct ResolvedTree {
+    pub name: String,
+    pub file: String,
+    pub ports: Vec<TreePort>,
+    pub root: ResolvedNode,
+}

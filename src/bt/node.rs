@@ -1,0 +1,240 @@
+//! Tree nodes: the [`Behavior`] each kind implements, the [`TreeNode`] that
+//! wraps it with its status and trace, and the [`TickContext`] a tick gets.
+
+use std::sync::Arc;
+use std::task::Waker;
+use std::time::Duration;
+
+use super::status::{Failure, Status};
+use super::trace::{Observer, TraceEvent};
+
+/// What every node knows about itself, shared with trace events.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NodeInfo {
+    /// Index in depth-first order, unique within one tree instance.
+    pub id: usize,
+    /// Slash-separated instance names from the root, e.g. `OpenDoor/Sequence/ReachIK`.
+    pub path: String,
+    /// The node kind, e.g. `Sequence` or `ReachIK`.
+    pub kind: String,
+    /// The instance name: the `name:` written in the tree file, or the kind.
+    pub name: String,
+    /// True when the tree file named the node explicitly.
+    pub named: bool,
+    /// True for leaves (skills, conditions, actions, mocks).
+    pub is_leaf: bool,
+    /// `file:line:column` of the node in its tree file, when loaded from one.
+    pub location: Option<String>,
+}
+
+/// The behaviour of one node kind.
+///
+/// `tick` runs the node once and returns its new status (never `Idle`).
+/// `halt` is called only while the node is `Running`: it must stop the work
+/// in progress, reset the node's own state and halt its running children.
+pub trait Behavior: Send {
+    fn tick(&mut self, cx: &mut TickContext<'_>) -> Status;
+
+    fn halt(&mut self, cx: &mut TickContext<'_>) {
+        for child in self.children_mut() {
+            child.halt(cx);
+        }
+    }
+
+    fn children(&self) -> &[TreeNode] {
+        &[]
+    }
+
+    fn children_mut(&mut self) -> &mut [TreeNode] {
+        &mut []
+    }
+}
+
+/// A node in a tree: its behaviour, its current status and its identity.
+pub struct TreeNode {
+    info: Arc<NodeInfo>,
+    status: Status,
+    last_failure: Option<Failure>,
+    behavior: Box<dyn Behavior>,
+}
+
+impl TreeNode {
+    pub fn new(info: NodeInfo, behavior: Box<dyn Behavior>) -> Self {
+        TreeNode {
+            info: Arc::new(info),
+            status: Status::Idle,
+            last_failure: None,
+            behavior,
+        }
+    }
+
+    pub fn info(&self) -> &Arc<NodeInfo> {
+        &self.info
+    }
+
+    pub fn status(&self) -> Status {
+        self.status
+    }
+
+    /// The reason of this node's latest failure.
+    pub fn last_failure(&self) -> Option<&Failure> {
+        self.last_failure.as_ref()
+    }
+
+    pub fn children(&self) -> &[TreeNode] {
+        self.behavior.children()
+    }
+
+    /// Ticks the node, records the status change and the failure reason.
+    ///
+    /// The reason of a failure is the one the deepest failing leaf gave during
+    /// this tick (controls and decorators pass it up); a node that does not
+    /// fail leaves the context's reason as it found it.
+    pub fn tick(&mut self, cx: &mut TickContext<'_>) -> Status {
+        let before = self.status;
+        if cx.observing() {
+            for o in cx.observers.iter_mut() {
+                o.on_node_tick(&self.info, before);
+            }
+        }
+        let outer_reason = cx.failure.take();
+        let mut status = self.behavior.tick(cx);
+        if status == Status::Idle {
+            cx.failure = Some(Failure::new(
+                "InvalidStatus",
+                format!("node '{}' returned idle from a tick", self.info.path),
+            ));
+            status = Status::Failure;
+        }
+        let reason = if status == Status::Failure {
+            let reason = cx
+                .failure
+                .get_or_insert_with(|| Failure::new("Failed", format!("{} failed", self.info.kind)))
+                .clone();
+            self.last_failure = Some(reason.clone());
+            Some(reason)
+        } else {
+            cx.failure = outer_reason;
+            None
+        };
+        if status != before {
+            cx.emit(&self.info, before, status, reason, false);
+        }
+        self.status = status;
+        status
+    }
+
+    /// Halts the node if it is running (its running descendants first), then
+    /// resets it to `Idle`.
+    pub fn halt(&mut self, cx: &mut TickContext<'_>) {
+        let before = self.status;
+        if before == Status::Running {
+            self.behavior.halt(cx);
+        }
+        if before != Status::Idle {
+            self.status = Status::Idle;
+            cx.emit(&self.info, before, Status::Idle, None, before == Status::Running);
+        }
+    }
+
+    /// Visits this node and its descendants depth first, with their depth.
+    pub fn visit(&self, depth: usize, f: &mut dyn FnMut(&TreeNode, usize)) {
+        f(self, depth);
+        for child in self.children() {
+            child.visit(depth + 1, f);
+        }
+    }
+}
+
+/// Everything a tick needs from the tree: time, the waker for async leaves,
+/// the failure reason being passed up, wake-up requests and the observers.
+pub struct TickContext<'a> {
+    /// The tree clock's time at the start of this root tick.
+    pub now: Duration,
+    /// The root tick number (1 for the first).
+    pub tick: u64,
+    /// The reason of the latest failure in this tick, passed to the parents.
+    pub failure: Option<Failure>,
+    waker: &'a Waker,
+    wake_now: bool,
+    wake_at: Option<Duration>,
+    observers: &'a mut [Box<dyn Observer>],
+}
+
+impl<'a> TickContext<'a> {
+    pub fn new(
+        now: Duration,
+        tick: u64,
+        waker: &'a Waker,
+        observers: &'a mut [Box<dyn Observer>],
+    ) -> Self {
+        TickContext {
+            now,
+            tick,
+            failure: None,
+            waker,
+            wake_now: false,
+            wake_at: None,
+            observers,
+        }
+    }
+
+    /// The waker async leaves poll their futures with.
+    pub fn waker(&self) -> &Waker {
+        self.waker
+    }
+
+    /// Asks for the next root tick to follow at once (BehaviorTree.CPP's
+    /// `emitWakeUpSignal`), e.g. after a retry whose child failed immediately.
+    pub fn request_wake_now(&mut self) {
+        self.wake_now = true;
+    }
+
+    /// Asks for a root tick no later than `at` (a time on the tree clock).
+    pub fn request_wake_at(&mut self, at: Duration) {
+        self.wake_at = Some(self.wake_at.map_or(at, |w| w.min(at)));
+    }
+
+    pub fn wake_now_requested(&self) -> bool {
+        self.wake_now
+    }
+
+    pub fn wake_at(&self) -> Option<Duration> {
+        self.wake_at
+    }
+
+    /// Sets the failure reason a failing node reports.
+    pub fn fail(&mut self, failure: Failure) -> Status {
+        self.failure = Some(failure);
+        Status::Failure
+    }
+
+    fn observing(&self) -> bool {
+        !self.observers.is_empty()
+    }
+
+    fn emit(
+        &mut self,
+        node: &Arc<NodeInfo>,
+        from: Status,
+        to: Status,
+        reason: Option<Failure>,
+        halted: bool,
+    ) {
+        if !self.observing() {
+            return;
+        }
+        let event = TraceEvent {
+            tick: self.tick,
+            time: self.now,
+            node: node.clone(),
+            from,
+            to,
+            reason,
+            halted,
+        };
+        for o in self.observers.iter_mut() {
+            o.on_event(&event);
+        }
+    }
+}

@@ -1,0 +1,210 @@
+//! The Rust API for tree tests: load a tree, mock leaves by instance name or
+//! kind, tick on virtual time, and inspect statuses, counts and the trace.
+//!
+//! ```
+//! use jamb::bt::testing::{MockOutcome, TreeTest};
+//! use jamb::bt::{Registry, Status};
+//!
+//! let yaml = "trees: { Main: { root: { RetryUntilSuccessful: { num_attempts: 3, child: Grasp } } } }";
+//! let mut test = TreeTest::builder(Registry::with_builtins())
+//!     .mock("Grasp", vec![MockOutcome::failure("GraspMissed"), MockOutcome::success()])
+//!     .load_str(yaml)
+//!     .unwrap();
+//! assert_eq!(test.run(100), Status::Success);
+//! assert_eq!(test.calls("Grasp"), 2);
+//! ```
+
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::Duration;
+
+use crate::bt::blackboard::Blackboard;
+use crate::bt::clock::VirtualClock;
+use crate::bt::loader::{BuildOptions, LeafOverride, OverrideArgs, TreeSet};
+use crate::bt::node::Behavior;
+use crate::bt::ports::Value;
+use crate::bt::registry::{Category, NodeSpec, Registry};
+use crate::bt::status::Status;
+use crate::bt::tree::Tree;
+use crate::bt::yaml::YamlNode;
+
+use super::mock::{MockLeaf, MockOutcome, MockScript};
+use super::stats::RunStats;
+
+/// Sets up a [`TreeTest`].
+pub struct TreeTestBuilder {
+    registry: Registry,
+    mocks: Vec<(String, Vec<MockOutcome>)>,
+    entries: Vec<(String, Value)>,
+    main: Option<String>,
+    tick: Duration,
+}
+
+impl TreeTestBuilder {
+    /// Replaces every leaf whose instance name (preferred) or kind is `key`.
+    /// The kind need not be registered.
+    pub fn mock(mut self, key: &str, outcomes: Vec<MockOutcome>) -> Self {
+        self.mocks.push((key.to_string(), outcomes));
+        self
+    }
+
+    /// An initial blackboard entry.
+    pub fn entry(mut self, key: &str, value: impl Into<Value>) -> Self {
+        self.entries.push((key.to_string(), value.into()));
+        self
+    }
+
+    /// Runs this tree instead of the file's `main`.
+    pub fn main(mut self, tree: &str) -> Self {
+        self.main = Some(tree.to_string());
+        self
+    }
+
+    /// Virtual time per root tick (default 10 ms).
+    pub fn tick_duration(mut self, tick: Duration) -> Self {
+        self.tick = tick;
+        self
+    }
+
+    /// The registry with every mocked key declared as an open-ported leaf,
+    /// unless it is already a registered kind.
+    fn registry_with_mocks(&self) -> Registry {
+        let mut registry = self.registry.clone();
+        for (key, _) in &self.mocks {
+            if !registry.contains(key) {
+                let mut spec = NodeSpec::new(key, Category::Leaf, "mocked leaf");
+                spec.open_ports = true;
+                registry.register(spec, Arc::new(|_| Err("a mock is built by its test".to_string())));
+            }
+        }
+        registry
+    }
+
+    pub fn load_file(self, path: &Path) -> Result<TreeTest, String> {
+        let registry = self.registry_with_mocks();
+        let set = TreeSet::load_file(path, &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
+        self.build(&set)
+    }
+
+    pub fn load_str(self, yaml: &str) -> Result<TreeTest, String> {
+        let registry = self.registry_with_mocks();
+        let set = TreeSet::load_str(yaml, "<inline>", &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
+        self.build(&set)
+    }
+
+    pub fn load_document(self, doc: &YamlNode, label: &str, dir: &Path) -> Result<TreeTest, String> {
+        let registry = self.registry_with_mocks();
+        let set = TreeSet::load_document(doc, label, dir, &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
+        self.build(&set)
+    }
+
+    /// Builds the tree from a loaded set, with the mocks in place.
+    pub fn build(self, set: &TreeSet) -> Result<TreeTest, String> {
+        let scripts: HashMap<String, Arc<Mutex<MockScript>>> = self
+            .mocks
+            .into_iter()
+            .map(|(k, outcomes)| (k, MockScript::new(outcomes)))
+            .collect();
+        let override_fn = move |args: OverrideArgs<'_>| -> Option<Box<dyn Behavior>> {
+            let script = scripts.get(&args.info.name).or_else(|| scripts.get(&args.info.kind))?;
+            Some(Box::new(MockLeaf::new(script.clone(), args.ports.clone(), args.blackboard.clone())))
+        };
+        let clock = Arc::new(VirtualClock::new());
+        let blackboard = Blackboard::new();
+        for (k, v) in self.entries {
+            blackboard.set(&k, v);
+        }
+        let stats = Arc::new(Mutex::new(RunStats::default()));
+        let mut tree = set
+            .instantiate(
+                &set.main,
+                BuildOptions {
+                    blackboard: Some(blackboard),
+                    clock: Some(clock.clone()),
+                    leaf_override: Some(&override_fn as &LeafOverride),
+                },
+            )
+            .map_err(|e| e.to_string())?;
+        tree.add_observer(Box::new(stats.clone()));
+        Ok(TreeTest { tree, clock, stats, tick: self.tick })
+    }
+}
+
+/// A tree under test on virtual time.
+pub struct TreeTest {
+    tree: Tree,
+    clock: Arc<VirtualClock>,
+    stats: Arc<Mutex<RunStats>>,
+    tick: Duration,
+}
+
+impl TreeTest {
+    pub fn builder(registry: Registry) -> TreeTestBuilder {
+        TreeTestBuilder {
+            registry,
+            mocks: Vec::new(),
+            entries: Vec::new(),
+            main: None,
+            tick: Duration::from_millis(10),
+        }
+    }
+
+    /// One root tick, then virtual time moves on by the tick duration.
+    pub fn tick(&mut self) -> Status {
+        let status = self.tree.tick_once();
+        self.clock.advance(self.tick);
+        status
+    }
+
+    /// Ticks until the root is not `Running` or `max_ticks` ticks were made.
+    pub fn run(&mut self, max_ticks: u64) -> Status {
+        let mut status = self.tree.status();
+        for _ in 0..max_ticks {
+            status = self.tick();
+            if status != Status::Running {
+                break;
+            }
+        }
+        status
+    }
+
+    pub fn halt(&mut self) {
+        self.tree.halt();
+    }
+
+    pub fn tree(&self) -> &Tree {
+        &self.tree
+    }
+
+    pub fn blackboard(&self) -> &Arc<Blackboard> {
+        self.tree.blackboard()
+    }
+
+    pub fn stats(&self) -> MutexGuard<'_, RunStats> {
+        self.stats.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Starts of the leaves matching `key` (instance name or kind).
+    pub fn calls(&self, key: &str) -> usize {
+        self.stats().calls(key)
+    }
+
+    pub fn ticked(&self, key: &str) -> usize {
+        self.stats().ticked(key)
+    }
+
+    pub fn halted(&self, key: &str) -> usize {
+        self.stats().halted(key)
+    }
+
+    /// Root ticks so far.
+    pub fn ticks(&self) -> u64 {
+        self.tree.ticks()
+    }
+
+    /// The trace so far, one readable line per event.
+    pub fn trace_lines(&self) -> Vec<String> {
+        self.stats().events.iter().map(|e| e.to_line()).collect()
+    }
+}

@@ -1,0 +1,217 @@
+//! Mock leaves that follow a script of outcomes, one per start.
+
+use std::sync::{Arc, Mutex};
+
+use crate::bt::blackboard::Blackboard;
+use crate::bt::leaf::PortBindings;
+use crate::bt::node::{Behavior, TickContext};
+use crate::bt::ports::{PortValue, Value};
+use crate::bt::status::{Failure, Status};
+use crate::bt::yaml::YamlNode;
+
+/// What a mocked leaf does when started.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MockOutcome {
+    /// Succeed, writing these outputs (port name → value) first.
+    Success(Vec<(String, Value)>),
+    Failure(Failure),
+    Skipped,
+    /// `Running` for `ticks` ticks (forever when `None`), then `then`.
+    Running { ticks: Option<u32>, then: Box<MockOutcome> },
+}
+
+impl MockOutcome {
+    pub fn success() -> Self {
+        MockOutcome::Success(Vec::new())
+    }
+
+    pub fn failure(code: &str) -> Self {
+        MockOutcome::Failure(Failure::new(code, "mocked failure"))
+    }
+
+    pub fn running_then(ticks: u32, then: MockOutcome) -> Self {
+        MockOutcome::Running { ticks: Some(ticks), then: Box::new(then) }
+    }
+
+    /// Reads the scenario forms: `success`, `failure`, `skipped`, `running`,
+    /// `{failure: Code}`, `{success: {outputs: {port: value}}}`,
+    /// `{running: N, then: OUTCOME}`.
+    pub fn from_yaml(node: &YamlNode) -> Result<MockOutcome, String> {
+        if let Some(word) = node.as_str() {
+            return match word {
+                "success" => Ok(MockOutcome::success()),
+                "failure" => Ok(MockOutcome::Failure(Failure::new("MockFailure", "mocked failure"))),
+                "skipped" => Ok(MockOutcome::Skipped),
+                "running" => Ok(MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }),
+                other => Err(format!("unknown mock outcome '{other}' (success, failure, skipped, running, or a mapping)")),
+            };
+        }
+        let Some(entries) = node.as_map() else {
+            return Err(format!("a mock outcome is a word or a mapping, found {}", node.shape()));
+        };
+        let key = |k: &str| node.get(k);
+        if let Some(ticks) = key("running") {
+            let ticks = ticks
+                .as_str()
+                .and_then(|t| t.parse::<u32>().ok())
+                .ok_or("`running:` takes a number of ticks")?;
+            let then = match key("then") {
+                Some(t) => MockOutcome::from_yaml(t)?,
+                None => MockOutcome::success(),
+            };
+            return Ok(MockOutcome::running_then(ticks, then));
+        }
+        if let Some(f) = key("failure") {
+            let failure = match (f.as_str(), f.get("code")) {
+                (Some(code), _) => Failure::new(code, "mocked failure"),
+                (None, Some(code)) => Failure::new(
+                    code.as_str().unwrap_or("MockFailure"),
+                    f.get("message").and_then(|m| m.as_str()).unwrap_or("mocked failure"),
+                ),
+                _ => return Err("`failure:` takes a reason code or {code:, message:}".into()),
+            };
+            return Ok(MockOutcome::Failure(failure));
+        }
+        if let Some(s) = key("success") {
+            let mut outputs = Vec::new();
+            if let Some(map) = s.get("outputs").and_then(|o| o.as_map()) {
+                for (k, v) in map {
+                    let name = k.as_str().ok_or("output names are text")?;
+                    outputs.push((name.to_string(), v.to_value()));
+                }
+            } else if !s.is_null() && s.get("outputs").is_none() {
+                return Err("`success:` takes `{outputs: {port: value}}`".into());
+            }
+            return Ok(MockOutcome::Success(outputs));
+        }
+        let keys: Vec<&str> = entries.iter().filter_map(|(k, _)| k.as_str()).collect();
+        Err(format!("unknown mock outcome with keys {} (expected success, failure or running)", keys.join(", ")))
+    }
+}
+
+/// The outcomes of one mock key, shared by every instance it replaces:
+/// each start takes the next outcome; the last one repeats.
+#[derive(Debug)]
+pub struct MockScript {
+    outcomes: Vec<MockOutcome>,
+    next: usize,
+}
+
+impl MockScript {
+    pub fn new(outcomes: Vec<MockOutcome>) -> Arc<Mutex<MockScript>> {
+        Arc::new(Mutex::new(MockScript { outcomes, next: 0 }))
+    }
+
+    fn take(&mut self) -> MockOutcome {
+        let i = self.next.min(self.outcomes.len().saturating_sub(1));
+        self.next += 1;
+        self.outcomes.get(i).cloned().unwrap_or_else(MockOutcome::success)
+    }
+}
+
+/// A leaf that plays a [`MockScript`].
+pub struct MockLeaf {
+    script: Arc<Mutex<MockScript>>,
+    ports: PortBindings,
+    blackboard: Arc<Blackboard>,
+    /// While running: ticks left (None = forever) and the final outcome.
+    running: Option<(Option<u32>, MockOutcome)>,
+}
+
+impl MockLeaf {
+    pub fn new(script: Arc<Mutex<MockScript>>, ports: PortBindings, blackboard: Arc<Blackboard>) -> Self {
+        MockLeaf { script, ports, blackboard, running: None }
+    }
+
+    fn finish(&mut self, outcome: MockOutcome, cx: &mut TickContext<'_>) -> Status {
+        match outcome {
+            MockOutcome::Success(outputs) => {
+                for (port, value) in outputs {
+                    let key = match self.ports.values.get(&port) {
+                        Some(PortValue::Entry(key)) => key.clone(),
+                        _ => port,
+                    };
+                    self.blackboard.set(&key, value);
+                }
+                Status::Success
+            }
+            MockOutcome::Failure(f) => cx.fail(f),
+            MockOutcome::Skipped => Status::Skipped,
+            MockOutcome::Running { ticks, then } => {
+                if ticks == Some(0) {
+                    return self.finish(*then, cx);
+                }
+                self.running = Some((ticks.map(|t| t - 1), *then));
+                Status::Running
+            }
+        }
+    }
+}
+
+impl Behavior for MockLeaf {
+    fn tick(&mut self, cx: &mut TickContext<'_>) -> Status {
+        match self.running.take() {
+            None => {
+                let outcome = self.script.lock().unwrap_or_else(|p| p.into_inner()).take();
+                self.finish(outcome, cx)
+            }
+            Some((None, then)) => {
+                self.running = Some((None, then));
+                Status::Running
+            }
+            Some((Some(0), then)) => self.finish(then, cx),
+            Some((Some(left), then)) => {
+                self.running = Some((Some(left - 1), then));
+                Status::Running
+            }
+        }
+    }
+
+    fn halt(&mut self, _cx: &mut TickContext<'_>) {
+        self.running = None;
+    }
+}
+
+/// Reads the command-line form: outcomes separated by commas, each
+/// `success`, `failure[:Code]`, `skipped` or `running[:N[:OUTCOME]]`,
+/// e.g. `failure:GripperSlipped,running:3:success`.
+pub fn parse_outcome_list(text: &str) -> Result<Vec<MockOutcome>, String> {
+    fn one(item: &str) -> Result<MockOutcome, String> {
+        let mut parts = item.trim().splitn(3, ':');
+        match (parts.next(), parts.next(), parts.next()) {
+            (Some("success"), None, _) => Ok(MockOutcome::success()),
+            (Some("skipped"), None, _) => Ok(MockOutcome::Skipped),
+            (Some("failure"), None, _) => Ok(MockOutcome::Failure(Failure::new("MockFailure", "mocked failure"))),
+            (Some("failure"), Some(code), None) if !code.is_empty() => Ok(MockOutcome::failure(code)),
+            (Some("running"), None, _) => Ok(MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }),
+            (Some("running"), Some(n), rest) => {
+                let ticks = n.parse::<u32>().map_err(|_| format!("'{item}': running:N needs a number of ticks"))?;
+                let then = match rest {
+                    Some(r) => one(r)?,
+                    None => MockOutcome::success(),
+                };
+                Ok(MockOutcome::running_then(ticks, then))
+            }
+            _ => Err(format!("'{item}' is not an outcome (success, failure[:Code], skipped, running[:N[:then]])")),
+        }
+    }
+    let items: Vec<&str> = text.split(',').filter(|s| !s.trim().is_empty()).collect();
+    if items.is_empty() {
+        return Err("no outcomes given".into());
+    }
+    items.into_iter().map(one).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn command_line_outcomes() {
+        let list = parse_outcome_list("failure:GripperSlipped,running:2:success,success").unwrap();
+        assert_eq!(list[0], MockOutcome::failure("GripperSlipped"));
+        assert_eq!(list[1], MockOutcome::running_then(2, MockOutcome::success()));
+        assert!(parse_outcome_list("sucess").is_err());
+        assert!(parse_outcome_list("running:x").is_err());
+    }
+}

@@ -1,0 +1,12 @@
+//! Tree tests: scripted mock leaves, counters over a run, a Rust test
+//! harness on virtual time, and YAML scenario files.
+
+mod harness;
+mod mock;
+mod scenario;
+mod stats;
+
+pub use harness::{TreeTest, TreeTestBuilder};
+pub use mock::{parse_outcome_list, MockLeaf, MockOutcome, MockScript};
+pub use scenario::{run_scenario_file, run_scenarios, scenario_files, ScenarioReport};
+pub use stats::RunStats;

@@ -1,0 +1,177 @@
+//! A runnable tree instance: the root node, its blackboard, clock and observers.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::task::{Wake, Waker};
+use std::time::Duration;
+
+use tokio::sync::Notify;
+
+use super::blackboard::Blackboard;
+use super::clock::Clock;
+use super::node::{TickContext, TreeNode};
+use super::status::{Failure, Status};
+use super::trace::Observer;
+
+/// Wakes the run loop when a running leaf's future makes progress.
+struct TreeWaker {
+    woken: AtomicBool,
+    notify: Notify,
+}
+
+impl Wake for TreeWaker {
+    fn wake(self: Arc<Self>) {
+        self.wake_by_ref();
+    }
+
+    fn wake_by_ref(self: &Arc<Self>) {
+        self.woken.store(true, Ordering::SeqCst);
+        self.notify.notify_one();
+    }
+}
+
+/// A tree ready to tick.
+pub struct Tree {
+    root: TreeNode,
+    blackboard: Arc<Blackboard>,
+    clock: Arc<dyn Clock>,
+    observers: Vec<Box<dyn Observer>>,
+    tick_count: u64,
+    waker_state: Arc<TreeWaker>,
+    waker: Waker,
+    wake_now: bool,
+    wake_at: Option<Duration>,
+    period: Duration,
+}
+
+impl Tree {
+    pub fn new(root: TreeNode, blackboard: Arc<Blackboard>, clock: Arc<dyn Clock>) -> Self {
+        let waker_state = Arc::new(TreeWaker {
+            woken: AtomicBool::new(false),
+            notify: Notify::new(),
+        });
+        let waker = Waker::from(waker_state.clone());
+        Tree {
+            root,
+            blackboard,
+            clock,
+            observers: Vec::new(),
+            tick_count: 0,
+            waker_state,
+            waker,
+            wake_now: false,
+            wake_at: None,
+            period: Duration::from_millis(20),
+        }
+    }
+
+    pub fn root(&self) -> &TreeNode {
+        &self.root
+    }
+
+    pub fn status(&self) -> Status {
+        self.root.status()
+    }
+
+    pub fn blackboard(&self) -> &Arc<Blackboard> {
+        &self.blackboard
+    }
+
+    pub fn clock(&self) -> &Arc<dyn Clock> {
+        &self.clock
+    }
+
+    /// Root ticks so far.
+    pub fn ticks(&self) -> u64 {
+        self.tick_count
+    }
+
+    /// The reason the root failed, if it did.
+    pub fn failure(&self) -> Option<&Failure> {
+        (self.root.status() == Status::Failure)
+            .then(|| self.root.last_failure())
+            .flatten()
+    }
+
+    /// The longest `run` waits between ticks while nothing wakes it, so that
+    /// reactive conditions are re-checked (default 20 ms).
+    pub fn set_period(&mut self, period: Duration) {
+        self.period = period.max(Duration::from_micros(100));
+    }
+
+    pub fn add_observer(&mut self, observer: Box<dyn Observer>) {
+        self.observers.push(observer);
+    }
+
+    /// Ticks the root once and returns its status.
+    pub fn tick_once(&mut self) -> Status {
+        self.tick_count += 1;
+        self.waker_state.woken.store(false, Ordering::SeqCst);
+        let mut cx = TickContext::new(
+            self.clock.now(),
+            self.tick_count,
+            &self.waker,
+            &mut self.observers,
+        );
+        let status = self.root.tick(&mut cx);
+        self.wake_now = cx.wake_now_requested();
+        self.wake_at = cx.wake_at();
+        for o in self.observers.iter_mut() {
+            o.on_root_tick(self.tick_count, status);
+        }
+        status
+    }
+
+    /// Halts the whole tree (every running node, deepest first).
+    pub fn halt(&mut self) {
+        let mut cx = TickContext::new(
+            self.clock.now(),
+            self.tick_count,
+            &self.waker,
+            &mut self.observers,
+        );
+        self.root.halt(&mut cx);
+    }
+
+    /// Ticks until the root is no longer `Running`. Between ticks it sleeps
+    /// until a leaf's future wakes it, a node's deadline comes, or the period
+    /// passes; there is no busy loop. Needs a tokio runtime; a tree on a
+    /// virtual clock is ticked by its test instead.
+    pub async fn run(&mut self) -> Status {
+        loop {
+            let status = self.tick_once();
+            if status != Status::Running {
+                return status;
+            }
+            self.wait_for_next_tick().await;
+        }
+    }
+
+    /// Waits until the next tick is due (see [`Tree::run`]).
+    pub async fn wait_for_next_tick(&mut self) {
+        if self.wake_now || self.waker_state.woken.load(Ordering::SeqCst) {
+            tokio::task::yield_now().await;
+            return;
+        }
+        let now = self.clock.now();
+        let mut wait = self.period;
+        if let Some(at) = self.wake_at {
+            wait = wait.min(at.saturating_sub(now));
+        }
+        let _ = tokio::time::timeout(wait, self.waker_state.notify.notified()).await;
+    }
+
+    /// Visits every node depth first with its depth.
+    pub fn visit(&self, f: &mut dyn FnMut(&TreeNode, usize)) {
+        self.root.visit(0, f);
+    }
+}
+
+impl Drop for Tree {
+    /// A tree dropped while running halts first, so skills stop the robot.
+    fn drop(&mut self) {
+        if self.root.status() == Status::Running {
+            self.halt();
+        }
+    }
+}

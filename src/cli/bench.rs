@@ -1,0 +1,176 @@
+//! `jamb bench`: engine benchmarks (tick rates, load time) and the tick rate
+//! of any tree file, for comparison with other engines.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use anyhow::anyhow;
+
+use crate::bt::{BuildOptions, Registry, Tree, TreeSet};
+
+use super::palette;
+
+/// Measure the engine.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    #[command(subcommand)]
+    pub what: BenchWhat,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum BenchWhat {
+    /// Root ticks per second of reference trees, and the load time of a 1,000-node file.
+    Engine {
+        /// Seconds to tick each tree.
+        #[arg(long, default_value_t = 2.0)]
+        seconds: f64,
+    },
+    /// Tick a tree file's main tree over and over from Idle, no observers;
+    /// prints `ticks_per_second: N` last.
+    Tree {
+        tree: PathBuf,
+        #[arg(long)]
+        main: Option<String>,
+        #[arg(long, default_value_t = 2.0)]
+        seconds: f64,
+        #[arg(long)]
+        skills: Option<PathBuf>,
+    },
+}
+
+/// Ticks from Idle for about `seconds`; returns root ticks per second.
+fn tick_rate(tree: &mut Tree, seconds: f64) -> f64 {
+    let budget = Duration::from_secs_f64(seconds.max(0.05));
+    // Warm up caches and branch predictors.
+    for _ in 0..100 {
+        tree.tick_once();
+        tree.halt();
+    }
+    let start = Instant::now();
+    let mut ticks = 0u64;
+    let mut batch = 16u64;
+    while start.elapsed() < budget {
+        for _ in 0..batch {
+            tree.tick_once();
+            tree.halt();
+        }
+        ticks += batch;
+        batch = (batch * 2).min(4096);
+    }
+    ticks as f64 / start.elapsed().as_secs_f64()
+}
+
+fn sequence_yaml(leaves: usize) -> String {
+    let mut s = String::from("main: Flat\ntrees:\n  Flat:\n    root:\n      Sequence:\n");
+    for _ in 0..leaves {
+        s.push_str("        - AlwaysSuccess\n");
+    }
+    s
+}
+
+/// A balanced tree: Sequences at even depths, Fallbacks at odd depths,
+/// `AlwaysSuccess` leaves at `depth`.
+fn balanced_yaml(depth: usize, fan_out: usize) -> String {
+    fn node(level: usize, depth: usize, fan_out: usize, indent: usize, out: &mut String) {
+        let pad = " ".repeat(indent);
+        if level == depth {
+            let _ = writeln!(out, "{pad}- AlwaysSuccess");
+            return;
+        }
+        let kind = if level % 2 == 0 { "Sequence" } else { "Fallback" };
+        let _ = writeln!(out, "{pad}- {kind}:");
+        for _ in 0..fan_out {
+            node(level + 1, depth, fan_out, indent + 4, out);
+        }
+    }
+    let mut s = String::from("main: Balanced\ntrees:\n  Balanced:\n    root:\n      Sequence:\n");
+    for _ in 0..fan_out {
+        node(1, depth, fan_out, 8, &mut s);
+    }
+    s
+}
+
+/// A realistic 1,000-node file: retry/fallback blocks of leaves with ports.
+fn thousand_node_yaml() -> (String, usize) {
+    let mut s = String::from("main: Big\ntrees:\n  Big:\n    ports: { attempts: 3 }\n    root:\n      Sequence:\n");
+    let mut nodes = 1;
+    let mut i = 0;
+    while nodes + 6 <= 1000 {
+        let _ = writeln!(s, "        - RetryUntilSuccessful:\n            name: block{i}\n            num_attempts: 3\n            child:\n              Fallback:\n                - Sequence:\n                    - SetBlackboard: {{ output_key: \"{{k{i}}}\", value: \"{i}\" }}\n                    - Sleep: {{ msec: 0 }}\n                - AlwaysSuccess");
+        nodes += 6;
+        i += 1;
+    }
+    while nodes < 1000 {
+        s.push_str("        - AlwaysSuccess\n");
+        nodes += 1;
+    }
+    (s, nodes)
+}
+
+fn load(yaml: &str, registry: &Registry) -> anyhow::Result<TreeSet> {
+    TreeSet::load_str(yaml, "<bench>", registry, None).map_err(|e| anyhow!("{e}"))
+}
+
+pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
+    match args.what {
+        BenchWhat::Engine { seconds } => engine(seconds),
+        BenchWhat::Tree { tree, main, seconds, skills } => {
+            let registry = palette::registry(skills.as_deref(), Some(&tree))?;
+            let set = match TreeSet::load_file(&tree, &registry, main.as_deref()) {
+                Ok(s) => s,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return Ok(ExitCode::FAILURE);
+                }
+            };
+            let mut t = set.instantiate(&set.main, BuildOptions::default())?;
+            let rate = tick_rate(&mut t, seconds);
+            println!("tree: {} (main {})", tree.display(), set.main);
+            println!("ticks_per_second: {rate:.0}");
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn engine(seconds: f64) -> anyhow::Result<ExitCode> {
+    let registry = Registry::with_builtins();
+    let flat = load(&sequence_yaml(1000), &registry)?;
+    let mut tree = flat.instantiate(&flat.main, BuildOptions::default())?;
+    let rate = tick_rate(&mut tree, seconds);
+    println!("sequence_1000_always_success: {rate:.0} ticks/s, {:.1} us/tick, {:.1} ns/node", 1e6 / rate, 1e9 / rate / 1001.0);
+
+    let balanced = load(&balanced_yaml(6, 4), &registry)?;
+    let nodes = balanced.main_tree().root.count();
+    let ticked = {
+        let stats = std::sync::Arc::new(std::sync::Mutex::new(crate::bt::testing::RunStats::default()));
+        let mut probe = balanced.instantiate(&balanced.main, BuildOptions::default())?;
+        probe.add_observer(Box::new(stats.clone()));
+        probe.tick_once();
+        let n: usize = stats.lock().map(|s| s.ticks.iter().sum()).unwrap_or(0);
+        n
+    };
+    let mut tree = balanced.instantiate(&balanced.main, BuildOptions::default())?;
+    let rate = tick_rate(&mut tree, seconds);
+    println!("balanced_depth6_fanout4: {rate:.0} ticks/s, {:.1} us/tick ({nodes} nodes, {ticked} ticked per root tick, {:.1} ns/ticked node)", 1e6 / rate, 1e9 / rate / ticked.max(1) as f64);
+
+    let (yaml, n) = thousand_node_yaml();
+    let dir = std::env::temp_dir().join(format!("jamb-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let path = dir.join("thousand.yaml");
+    std::fs::write(&path, &yaml)?;
+    let mut samples = Vec::new();
+    let budget = Instant::now();
+    while samples.len() < 20 || (budget.elapsed().as_secs_f64() < seconds && samples.len() < 1000) {
+        let t = Instant::now();
+        let set = TreeSet::load_file(&path, &registry, None).map_err(|e| anyhow!("{e}"))?;
+        samples.push(t.elapsed().as_secs_f64());
+        std::hint::black_box(set);
+    }
+    samples.sort_by(f64::total_cmp);
+    let median = samples[samples.len() / 2];
+    println!("load_validate_{n}_nodes: median {:.3} ms over {} loads", median * 1e3, samples.len());
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok(ExitCode::SUCCESS)
+}
