@@ -92,11 +92,13 @@ impl TreeSet {
         let tree_names: Vec<&str> = raw.trees.iter().map(|t| t.name.as_str()).collect();
         let mut all_names: Vec<&str> = registry.specs().map(|s| s.kind.as_str()).collect();
         all_names.extend(tree_names.iter().copied());
+        // A tree's name is a subtree node, unless a real kind has that name
+        // (a mock's open declaration does not count).
         let category = |kind: &str| -> Option<Category> {
             match registry.spec(kind) {
-                Some(spec) => Some(spec.category),
-                None if tree_names.contains(&kind) => Some(Category::SubTree),
-                None => None,
+                Some(spec) if !(spec.open_ports && tree_names.contains(&kind)) => Some(spec.category),
+                _ if tree_names.contains(&kind) => Some(Category::SubTree),
+                _ => None,
             }
         };
         let has_port = |kind: &str, port: &str| registry.spec(kind).is_some_and(|s| s.find_port(port).is_some());

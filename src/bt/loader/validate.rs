@@ -69,7 +69,9 @@ impl Validator<'_> {
                     return None;
                 }
             }
-        } else if !self.registry.contains(&def.kind) && self.trees.contains_key(&def.kind) {
+        } else if self.trees.contains_key(&def.kind)
+            && self.registry.spec(&def.kind).is_none_or(|s| s.open_ports)
+        {
             Some(def.kind.clone())
         } else {
             None

@@ -1,0 +1,14 @@
+description: A ReactiveFallback re-ticks its first child and pre-empts the running fallback when it succeeds.
+inline:
+  trees:
+    Main:
+      root:
+        ReactiveFallback: [IsDoorOpen, Push]
+mocks:
+  IsDoorOpen: [failure, failure, success]
+  Push: [running]
+expect:
+  status: success
+  ticks: 3
+  ticked: { IsDoorOpen: 3, Push: 2 }
+  halted: { Push: 1 }
