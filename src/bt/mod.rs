@@ -31,3 +31,6 @@ pub use registry::{Category, NodeSpec, Registry};
 pub use status::{Failure, Status};
 pub use trace::{Observer, TraceEvent};
 pub use tree::Tree;
+
+#[cfg(test)]
+mod tests;

@@ -20,6 +20,8 @@ pub struct NodeDef {
     pub mark: Mark,
     pub args: Vec<Arg>,
     pub children: Vec<NodeDef>,
+    /// Children as written, including any that failed to parse.
+    pub written_children: usize,
 }
 
 impl NodeDef {

@@ -67,20 +67,21 @@ impl Diagnostics {
     }
 }
 
-/// "did you mean" for a misspelt name: the most similar candidate (by
-/// Jaro-Winkler similarity, which rewards a shared prefix), if similar enough.
+/// "did you mean" for a misspelt name: among candidates that are a few edits
+/// away, share a prefix of four letters, or are similar by Jaro-Winkler (which
+/// rewards a shared prefix), the most similar one.
 pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let lower = name.to_lowercase();
     candidates
         .into_iter()
-        .map(|c| {
+        .filter_map(|c| {
             let other = c.to_lowercase();
-            let edits = strsim::damerau_levenshtein(&lower, &other);
-            let close = edits <= (other.chars().count() / 3).max(2);
-            let score = strsim::jaro_winkler(&lower, &other) + if close { 1.0 } else { 0.0 };
-            (score, c)
+            let similarity = strsim::jaro_winkler(&lower, &other);
+            let few_edits = strsim::damerau_levenshtein(&lower, &other) <= (other.chars().count() / 3).max(2);
+            let prefix = lower.chars().zip(other.chars()).take_while(|(a, b)| a == b).count();
+            let eligible = few_edits || prefix >= 4 || similarity >= 0.8;
+            eligible.then_some((similarity + if few_edits { 1.0 } else { 0.0 }, c))
         })
-        .filter(|(score, _)| *score >= 0.7)
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, c)| c)
 }

@@ -108,6 +108,7 @@ impl TreeSet {
                 kinds: Kinds { category: &category, has_port: &has_port, names: &all_names },
                 label: &raw.files[t.file],
                 file: t.file,
+                tree: &t.name,
             };
             if let Some(root) = parser.parse(&t.root, &mut diag) {
                 defs.insert(

@@ -23,6 +23,8 @@ pub struct NodeParser<'a> {
     pub kinds: Kinds<'a>,
     pub label: &'a str,
     pub file: usize,
+    /// The tree being parsed: never suggested for its own nodes (a cycle).
+    pub tree: &'a str,
 }
 
 impl NodeParser<'_> {
@@ -67,12 +69,13 @@ impl NodeParser<'_> {
             mark: kind_mark,
             args: Vec::new(),
             children: Vec::new(),
+            written_children: 0,
         };
         let Some(category) = (self.kinds.category)(kind) else {
             diag.error(
                 self.label,
                 kind_mark,
-                format!("unknown node kind '{kind}'{}", did_you_mean(kind, self.kinds.names.iter().copied())),
+                format!("unknown node kind '{kind}'{}", did_you_mean(kind, self.kinds.names.iter().copied().filter(|n| *n != self.tree))),
             );
             return None;
         };
@@ -86,7 +89,7 @@ impl NodeParser<'_> {
 
     fn control_body(&self, node: &mut NodeDef, body: Option<&YamlNode>, diag: &mut Diagnostics) {
         match body.map(|b| &b.kind) {
-            Some(YamlKind::Seq(items)) => node.children = self.parse_children(items, diag),
+            Some(YamlKind::Seq(items)) => self.parse_children(node, items, diag),
             Some(YamlKind::Map(entries)) => {
                 let mut saw_children = false;
                 for (k, v) in entries {
@@ -94,7 +97,7 @@ impl NodeParser<'_> {
                         Some("children") => {
                             saw_children = true;
                             match v.as_seq() {
-                                Some(items) => node.children = self.parse_children(items, diag),
+                                Some(items) => self.parse_children(node, items, diag),
                                 None => diag.error(self.label, v.mark, "`children` is a list of nodes"),
                             }
                         }
@@ -162,8 +165,9 @@ impl NodeParser<'_> {
         }
     }
 
-    fn parse_children(&self, items: &[YamlNode], diag: &mut Diagnostics) -> Vec<NodeDef> {
-        items.iter().filter_map(|item| self.parse(item, diag)).collect()
+    fn parse_children(&self, node: &mut NodeDef, items: &[YamlNode], diag: &mut Diagnostics) {
+        node.written_children += items.len();
+        node.children = items.iter().filter_map(|item| self.parse(item, diag)).collect();
     }
 
     fn arg(&self, node: &mut NodeDef, key: &YamlNode, value: &YamlNode, diag: &mut Diagnostics) {

@@ -81,7 +81,7 @@ impl Validator<'_> {
         }
         let spec = self.registry.spec(&def.kind)?;
         if let Category::Control { min, max } = spec.category {
-            let n = def.children.len();
+            let n = def.written_children;
             if n < min || max.is_some_and(|m| n > m) {
                 let expected = match max {
                     Some(m) if m == min => format!("{min}"),

@@ -1,0 +1,22 @@
+//! Engine tests that need more than one module.
+
+mod async_leaves;
+mod halting;
+mod loader_errors;
+mod loader_fuzz;
+mod reasons;
+
+use crate::bt::{Registry, TreeSet};
+
+/// Loads an inline tree document, panicking with the errors if it fails.
+pub fn load(yaml: &str, registry: &Registry) -> TreeSet {
+    TreeSet::load_str(yaml, "test.yaml", registry, None).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The load errors of a document, as text.
+pub fn errors(yaml: &str, registry: &Registry) -> String {
+    match TreeSet::load_str(yaml, "test.yaml", registry, None) {
+        Ok(_) => String::from("<loaded without errors>"),
+        Err(e) => e.to_string(),
+    }
+}
