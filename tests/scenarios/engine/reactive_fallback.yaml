@@ -3,12 +3,12 @@ inline:
   trees:
     Main:
       root:
-        ReactiveFallback: [IsDoorOpen, Push]
+        ReactiveFallback: [Opened, Push]
 mocks:
-  IsDoorOpen: [failure, failure, success]
+  Opened: [failure, failure, success]
   Push: [running]
 expect:
   status: success
   ticks: 3
-  ticked: { IsDoorOpen: 3, Push: 2 }
+  ticked: { Opened: 3, Push: 2 }
   halted: { Push: 1 }

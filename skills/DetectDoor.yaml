@@ -1,0 +1,11 @@
+name: DetectDoor
+description: Runs the door/handle detector on the head camera's RGB image and keeps the boxes of the wanted door class and of handles (thesis 4.1).
+ports:
+  door_class: { type: string, default: door, description: "door, cabinet door, refrigerator door or drawer" }
+  detections: { direction: output, type: Detections, description: "boxes with classes and scores, and the frame they came from" }
+parameters:
+  score_threshold: { type: float, default: 0.25, description: minimum detection confidence }
+  nms_iou: { type: float, default: 0.45, description: IoU above which boxes of one class are merged }
+failures:
+  NoDoorFound: no box of the wanted door class in view
+  NoHandleFound: a door was found but no handle box

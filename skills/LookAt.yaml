@@ -1,0 +1,9 @@
+name: LookAt
+description: Points the head RGB-D camera at a point (in odom), or at the default door-search pose when no target is given.
+ports:
+  target: { type: Point, default: null, description: "point to look at, [x, y, z] in odom; null looks straight ahead and slightly down" }
+parameters:
+  tilt_default_rad: { type: float, default: -0.35, description: head tilt used when no target is given }
+  settle_s: { type: float, default: 0.3, description: wait after the head stops so the cloud is sharp }
+failures:
+  HeadUnreachable: the pan/tilt needed is outside the head's joint limits

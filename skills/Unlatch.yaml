@@ -1,0 +1,13 @@
+name: Unlatch
+description: "Unlatches the grasped handle without knowing its mechanism (thesis 5.2.2, 'if it moves, it works'): turns the wrist one way while watching the torque about the hand z axis, turns back and tries the other way if it passes the threshold, then pulls a little to confirm the door is free."
+ports:
+  turn: { direction: output, type: float, description: "the wrist turn that released the latch (rad, 0 for a fixed handle)" }
+parameters:
+  turn_angle_rad: { type: float, default: 0.6, description: target wrist turn }
+  torque_threshold_nm: { type: float, default: 1.5, description: torque about the hand z axis that stops a turn }
+  pull_distance_m: { type: float, default: 0.02, description: test pull after unlatching }
+  pull_force_limit_n: { type: float, default: 25.0, description: force along the pull above which the door is taken as not opening by pulling }
+failures:
+  Latched: neither turn direction released the handle
+  PushDoor: the door resists pulling (it opens by pushing)
+  GripperSlipped: the handle slipped out of the gripper

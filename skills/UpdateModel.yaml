@@ -1,0 +1,12 @@
+name: UpdateModel
+description: Refits the door's kinematic model (rigid, prismatic, revolute) to the handle trajectory by MLESAC and BIC (thesis ch. 6), with priors of the door class, and outputs the most probable hypothesis not yet ruled out.
+ports:
+  trajectory: { type: Trajectory }
+  door_class: { type: string, default: door }
+  prior: { type: KinematicModel, default: null }
+  mismatch: { type: bool, default: false, description: the last step reported a mismatch; rule the hypothesis out }
+  model: { direction: output, type: KinematicModel }
+parameters:
+  sigma_m: { type: float, default: 0.005, description: observation noise }
+failures:
+  NoModel: every hypothesis has been ruled out
