@@ -5,3 +5,5 @@
 
 pub mod bt;
 pub mod cli;
+pub mod geometry;
+pub mod robot;

@@ -1,0 +1,16 @@
+//! SE(3) helpers on nalgebra: RPY angles, 4x4 matrices, pose errors, planes and the one
+//! place where nalgebra values are converted to the glam types parry3d works in.
+
+pub mod error;
+pub mod glam_convert;
+pub mod plane;
+pub mod pose;
+pub mod rpy;
+
+pub use error::GeometryError;
+pub use plane::Plane;
+pub use pose::{
+    isometry_from_row_major, isometry_to_row_major, pose_error, rotation_distance,
+    translation_distance,
+};
+pub use rpy::{isometry_from_xyz_rpy, rotation_from_rpy, rpy_from_rotation};
