@@ -2,10 +2,10 @@
 //! collision checking. All of it is pure functions over a loaded [`RobotModel`].
 
 pub mod chain;
-
 pub mod error;
 pub mod hsr;
-
+pub mod ik;
+pub mod jacobian;
 pub mod kinematics;
 pub mod model;
 pub mod urdf_loader;
