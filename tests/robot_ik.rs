@@ -179,3 +179,39 @@ fn solves_are_deterministic_and_inputs_checked() {
         Err(IkError::NonFiniteObjective)
     ));
 }
+
+#[test]
+fn collision_filter_rejects_solutions_in_collision() {
+    use jamb::robot::collision::WorldObject;
+    let (model, mut solver) = hsr_solver();
+    let chain = solver.chain().clone();
+    let mut collision = hsr::collision_model(&model).unwrap();
+    // A table top at 0.70 m in front; reach just above it with the palm facing down.
+    let table = [WorldObject::cuboid(
+        "table",
+        Isometry3::translation(0.9, 0.0, 0.675),
+        Vector3::new(0.6, 1.0, 0.05),
+    )
+    .unwrap()];
+    let target = Isometry3::from_parts(
+        Translation3::new(0.75, 0.05, 0.82),
+        UnitQuaternion::from_euler_angles(0.0, std::f64::consts::PI, 0.0),
+    );
+    let mut q_full = model.neutral_configuration();
+    let mut calls = 0;
+    let sol = solver
+        .solve_filtered(&PoseTarget { target }, None, |q| {
+            calls += 1;
+            chain.insert(q, &mut q_full);
+            collision.is_free(&model, &q_full, &table, 0.005).unwrap()
+        })
+        .unwrap();
+    assert!(calls >= 1);
+    chain.insert(&sol.q, &mut q_full);
+    assert!(collision.is_free(&model, &q_full, &table, 0.005).unwrap());
+    let refused = solver.solve_filtered(&PoseTarget { target }, None, |_| false);
+    assert!(
+        matches!(refused, Err(IkError::AllRejected { .. })),
+        "{refused:?}"
+    );
+}

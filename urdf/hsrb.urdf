@@ -49,8 +49,8 @@
     </collision>
     <!-- rear column carrying the arm lift rail, up to the torso -->
     <collision>
-      <origin xyz="-0.085 0 0.52" rpy="0 0 0"/>
-      <geometry><box size="0.13 0.20 0.44"/></geometry>
+      <origin xyz="-0.085 0 0.50" rpy="0 0 0"/>
+      <geometry><box size="0.13 0.20 0.40"/></geometry>
     </collision>
   </link>
 
@@ -324,7 +324,7 @@
   <link name="arm_roll_link">
     <!-- forearm below the wrist -->
     <collision>
-      <origin xyz="0 0 -0.05" rpy="0 0 0"/>
+      <origin xyz="0 0 -0.07" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.06"/></geometry>
     </collision>
   </link>
@@ -369,8 +369,8 @@
   <link name="wrist_roll_link">
     <!-- wrist roll body with the F/T sensor -->
     <collision>
-      <origin xyz="0 0 0.075" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.05"/></geometry>
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.05"/></geometry>
     </collision>
   </link>
 

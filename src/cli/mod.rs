@@ -5,6 +5,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod fk;
+pub mod ik;
+
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]
 #[command(name = "jamb", version, about, long_about = None)]
@@ -14,9 +17,17 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
+    Ik(ik::IkArgs),
+    /// Print the forward-kinematics pose of a link for given joint values.
+    Fk(fk::FkArgs),
+}
 
 /// Runs one parsed command line.
 pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
-    match cli.command {}
+    match cli.command {
+        Command::Ik(args) => ik::run(args),
+        Command::Fk(args) => fk::run(args),
+    }
 }

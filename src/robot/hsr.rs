@@ -36,3 +36,42 @@ pub const WHOLE_BODY_JOINTS: [&str; 8] = [
 pub const HAND_MOTOR_JOINT: &str = "hand_motor_joint";
 /// Head joints that point the camera.
 pub const HEAD_JOINTS: [&str; 2] = ["head_pan_joint", "head_tilt_joint"];
+
+/// Link pairs whose primitive shapes overlap although the real shells are shaped to clear
+/// (the head tilting over the torso top) or are meant to touch (the fingers closing).
+pub const ALLOWED_SELF_COLLISIONS: [(&str, &str); 5] = [
+    ("torso_lift_link", "head_tilt_link"),
+    ("hand_l_distal_link", "hand_r_distal_link"),
+    ("hand_l_spring_proximal_link", "hand_r_spring_proximal_link"),
+    ("hand_l_spring_proximal_link", "hand_r_distal_link"),
+    ("hand_r_spring_proximal_link", "hand_l_distal_link"),
+];
+
+/// The HSR's transport pose: lift down, arm up, wrist folded (joint name, value).
+pub const FOLDED_ARM: [(&str, f64); 5] = [
+    ("arm_lift_joint", 0.0),
+    ("arm_flex_joint", 0.0),
+    ("arm_roll_joint", -std::f64::consts::FRAC_PI_2),
+    ("wrist_flex_joint", -std::f64::consts::FRAC_PI_2),
+    ("wrist_roll_joint", 0.0),
+];
+
+/// The collision model of an HSR with [`ALLOWED_SELF_COLLISIONS`] excluded.
+pub fn collision_model(
+    model: &super::RobotModel,
+) -> Result<super::collision::CollisionModel, super::ModelError> {
+    let mut collision = super::collision::CollisionModel::new(model);
+    for (a, b) in ALLOWED_SELF_COLLISIONS {
+        collision.allow_pair(model, a, b)?;
+    }
+    Ok(collision)
+}
+
+/// A full configuration of `model` in the [`FOLDED_ARM`] pose, everything else neutral.
+pub fn folded_configuration(model: &super::RobotModel) -> Result<Vec<f64>, super::ModelError> {
+    let mut q = model.neutral_configuration();
+    for (name, value) in FOLDED_ARM {
+        q[model.variable_id(name)?] = value;
+    }
+    Ok(q)
+}

@@ -2,6 +2,7 @@
 //! collision checking. All of it is pure functions over a loaded [`RobotModel`].
 
 pub mod chain;
+pub mod collision;
 pub mod error;
 pub mod hsr;
 pub mod ik;

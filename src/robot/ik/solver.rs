@@ -119,6 +119,9 @@ pub enum IkError {
         rotation_error: f64,
         iterations: usize,
     },
+    /// Solutions were found but the caller's filter (e.g. collision check) refused them all.
+    #[error("IkUnreachable: all {rejected} solutions found were rejected (e.g. in collision) after {iterations} iterations")]
+    AllRejected { rejected: usize, iterations: usize },
     /// The seed has the wrong length or non-finite values.
     #[error("bad IK seed: {0}")]
     BadSeed(String),
@@ -236,6 +239,18 @@ impl IkSolver {
         objective: &O,
         seed: Option<&[f64]>,
     ) -> Result<IkSolution, IkError> {
+        self.solve_filtered(objective, seed, |_| true)
+    }
+
+    /// Like [`Self::solve`], but a converged configuration is kept only if `accept` returns
+    /// true for it (e.g. a collision check); otherwise the solver restarts and looks for
+    /// another. Fails with [`IkError::AllRejected`] when solutions were found but refused.
+    pub fn solve_filtered<O: IkObjective + ?Sized>(
+        &mut self,
+        objective: &O,
+        seed: Option<&[f64]>,
+        mut accept: impl FnMut(&[f64]) -> bool,
+    ) -> Result<IkSolution, IkError> {
         let n = self.chain.dof();
         let mut seed_q = vec![0.0; n];
         match seed {
@@ -265,6 +280,7 @@ impl IkSolver {
         let mut best_cost = f64::INFINITY;
         let mut best_errors = (f64::INFINITY, f64::INFINITY);
         let mut iterations = 0;
+        let mut rejected = 0;
         for attempt in 0..self.options.max_attempts {
             let lock_secondary = attempt < primary_attempts;
             for i in 0..n {
@@ -286,6 +302,10 @@ impl IkSolver {
             }
             let (converged, used) = self.attempt(objective)?;
             iterations += used;
+            if converged && !accept(&self.q) {
+                rejected += 1;
+                continue;
+            }
             if converged {
                 let (position_error, rotation_error) = split_norms(&self.current.error);
                 return Ok(IkSolution {
@@ -302,6 +322,12 @@ impl IkSolver {
                 best_errors = split_norms(&self.current.error);
                 self.q_best.copy_from_slice(&self.q);
             }
+        }
+        if rejected > 0 {
+            return Err(IkError::AllRejected {
+                rejected,
+                iterations,
+            });
         }
         Err(IkError::Unreachable {
             best_q: self.q_best.clone(),
