@@ -13,9 +13,8 @@ const ARM7: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/arm7.urdf");
 
 fn hsr_solver() -> (RobotModel, IkSolver) {
     let model = RobotModel::from_urdf_file(HSR).unwrap();
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
-    let options = IkOptions::whole_body(&chain, &hsr::BASE_JOINTS, 0.25, 2);
-    (model, IkSolver::new(chain, options).unwrap())
+    let solver = hsr::whole_body_ik(&model).unwrap();
+    (model, solver)
 }
 
 fn random_targets(

@@ -32,10 +32,10 @@ pub struct IkArgs {
     #[arg(long, value_delimiter = ',', default_values_t = hsr::BASE_JOINTS.map(String::from))]
     pub base_joints: Vec<String>,
     /// Mobility weight of the base joints once unlocked.
-    #[arg(long, default_value_t = 0.25)]
+    #[arg(long, default_value_t = hsr::BASE_WEIGHT)]
     pub base_weight: f64,
     /// Attempts with the base joints locked before they are unlocked.
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = hsr::ARM_ONLY_ATTEMPTS)]
     pub arm_only_attempts: usize,
     /// Attempts (seed + random restarts) per case.
     #[arg(long, default_value_t = IkOptions::default().max_attempts)]

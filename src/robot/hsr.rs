@@ -75,3 +75,26 @@ pub fn folded_configuration(model: &super::RobotModel) -> Result<Vec<f64>, super
     }
     Ok(q)
 }
+
+/// Mobility weight of the base joints once the solver unlocks them.
+pub const BASE_WEIGHT: f64 = 0.25;
+/// IK attempts made with the base locked before the base may move.
+pub const ARM_ONLY_ATTEMPTS: usize = 4;
+
+/// The whole-body IK solver `odom → hand_palm_link`: the base moves only when the arm alone
+/// cannot reach, and then with [`BASE_WEIGHT`].
+pub fn whole_body_ik(model: &super::RobotModel) -> Result<super::ik::IkSolver, WholeBodyError> {
+    let chain = super::KinematicChain::new(model, ODOM_FRAME, HAND_PALM)?;
+    let options =
+        super::ik::IkOptions::whole_body(&chain, &BASE_JOINTS, BASE_WEIGHT, ARM_ONLY_ATTEMPTS);
+    Ok(super::ik::IkSolver::new(chain, options)?)
+}
+
+/// Why the whole-body solver could not be built.
+#[derive(Debug, thiserror::Error)]
+pub enum WholeBodyError {
+    #[error(transparent)]
+    Model(#[from] super::ModelError),
+    #[error(transparent)]
+    Ik(#[from] super::ik::IkError),
+}

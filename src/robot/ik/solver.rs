@@ -307,6 +307,9 @@ impl IkSolver {
                 continue;
             }
             if converged {
+                if !lock_secondary && has_secondary && primary_attempts > 0 {
+                    iterations += self.pull_back_secondary(objective, &seed_q, &mut accept)?;
+                }
                 let (position_error, rotation_error) = split_norms(&self.current.error);
                 return Ok(IkSolution {
                     q: self.q.clone(),
@@ -337,13 +340,46 @@ impl IkSolver {
         })
     }
 
+    /// After a solution that moved the secondary joints, tries once more with them back at
+    /// their seed values and the primary joints starting from the solution: if the primary
+    /// joints alone now converge (and the filter accepts), that solution replaces it.
+    /// Returns the iterations used; `self.q` / `self.current` hold the kept solution.
+    fn pull_back_secondary<O: IkObjective + ?Sized>(
+        &mut self,
+        objective: &O,
+        seed_q: &[f64],
+        accept: &mut impl FnMut(&[f64]) -> bool,
+    ) -> Result<usize, IkError> {
+        let n = self.q.len();
+        if (0..n).all(|i| !self.secondary[i] || self.q[i] == seed_q[i]) {
+            return Ok(0);
+        }
+        self.q_best.copy_from_slice(&self.q);
+        let (pose, error, cost) = (self.current.pose, self.current.error, self.current.cost);
+        for (i, &seed_value) in seed_q.iter().enumerate() {
+            if self.secondary[i] {
+                self.q[i] = seed_value;
+                self.mobility[i] = 0.0;
+            }
+        }
+        let (converged, used) = self.attempt(objective)?;
+        if !(converged && accept(&self.q)) {
+            self.q.copy_from_slice(&self.q_best);
+            // Only pose, error and cost of the evaluation are read after a solve.
+            self.current.pose = pose;
+            self.current.error = error;
+            self.current.cost = cost;
+        }
+        Ok(used)
+    }
+
     /// One Levenberg–Marquardt run from `self.q`; returns (converged, iterations used).
     fn attempt<O: IkObjective + ?Sized>(
         &mut self,
         objective: &O,
     ) -> Result<(bool, usize), IkError> {
-        const STALL_RATIO: f64 = 0.98;
-        const MAX_STALLS: usize = 8;
+        const STALL_RATIO: f64 = 0.95;
+        const MAX_STALLS: usize = 5;
         const LAMBDA_MAX: f64 = 1e5;
         let mut lambda = 1e-2;
         let mut stalls = 0;
