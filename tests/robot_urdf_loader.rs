@@ -155,3 +155,26 @@ fn hsr_whole_body_chain_has_the_documented_joints() {
     let chain = KinematicChain::new(&m, "odom", "hand_palm_link").unwrap();
     assert_eq!(chain.names, jamb::robot::hsr::WHOLE_BODY_JOINTS.to_vec());
 }
+
+#[test]
+fn frame_tree_lookups_match_forward_kinematics() {
+    let m = RobotModel::from_urdf_file(OURS).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let q = m.random_configuration(&mut rng);
+    let tree = jamb::robot::kinematics::frame_tree(&m, &q).unwrap();
+    let poses = forward_kinematics(&m, &q).unwrap();
+    let (cam, palm) = (
+        m.link_id("head_rgbd_sensor_link").unwrap(),
+        m.link_id("hand_palm_link").unwrap(),
+    );
+    let expected = poses[cam].inverse() * poses[palm];
+    let got = tree
+        .lookup("head_rgbd_sensor_link", "hand_palm_link")
+        .unwrap();
+    assert!(
+        (expected.to_homogeneous() - got.to_homogeneous())
+            .abs()
+            .max()
+            < 1e-12
+    );
+}

@@ -1,13 +1,15 @@
-//! SE(3) helpers on nalgebra: RPY angles, 4x4 matrices, pose errors, planes and the one
-//! place where nalgebra values are converted to the glam types parry3d works in.
+//! SE(3) helpers on nalgebra: RPY angles, 4x4 matrices, pose errors, named frame trees,
+//! planes, and the one place where nalgebra values become the glam types parry3d uses.
 
 pub mod error;
+pub mod frame;
 pub mod glam_convert;
 pub mod plane;
 pub mod pose;
 pub mod rpy;
 
 pub use error::GeometryError;
+pub use frame::{FrameError, FrameTree};
 pub use plane::Plane;
 pub use pose::{
     isometry_from_row_major, isometry_to_row_major, pose_error, rotation_distance,

@@ -4,6 +4,7 @@
 use nalgebra::Isometry3;
 
 use super::{ModelError, RobotModel};
+use crate::geometry::FrameTree;
 
 /// Writes the pose of every link in the root frame into `poses` (one entry per link).
 ///
@@ -63,4 +64,21 @@ pub fn relative_pose(
     tip: usize,
 ) -> Result<Isometry3<f64>, ModelError> {
     Ok(link_pose(model, q, base)?.inverse() * link_pose(model, q, tip)?)
+}
+
+/// A [`FrameTree`] with every link of the model at configuration `q`, rooted at the model's
+/// root link, for TF-style lookups between any two links.
+pub fn frame_tree(model: &RobotModel, q: &[f64]) -> Result<FrameTree, ModelError> {
+    model.check_configuration(q)?;
+    let mut tree = FrameTree::new();
+    tree.add_root(&model.root().name);
+    for joint in &model.joints {
+        tree.set(
+            &model.links[joint.parent].name,
+            &model.links[joint.child].name,
+            joint.transform(q),
+        )
+        .map_err(|e| ModelError::BadConfiguration(e.to_string()))?;
+    }
+    Ok(tree)
 }
