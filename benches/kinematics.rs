@@ -72,14 +72,14 @@ fn run_ik(name: &str, solver: &mut IkSolver, ranges: &[(usize, f64, f64)], watch
     let mut micros = Vec::with_capacity(CASES);
     let mut iterations = 0usize;
     for _ in 0..CASES {
-        let target = chain.forward(&sample(&chain, ranges, &mut rng));
+        let target = chain.forward(&sample(&chain, ranges, &mut rng)).unwrap();
         let start = Instant::now();
         let result = solver.solve(&PoseTarget { target }, Some(&seed));
         micros.push(start.elapsed().as_secs_f64() * 1e6);
         match result {
             Ok(sol) => {
                 iterations += sol.iterations;
-                let pose = chain.forward(&sol.q);
+                let pose = chain.forward(&sol.q).unwrap();
                 let dp = (pose.translation.vector - target.translation.vector).norm();
                 let dr = pose.rotation.angle_to(&target.rotation);
                 if dp < 1e-3 && dr < 0.01 && chain.within_limits(&sol.q, 0.0) {
@@ -117,7 +117,7 @@ fn main() {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let q_full = hsr_model.random_configuration(&mut rng);
     let mut q_hsr = vec![0.0; hsr_chain.dof()];
-    hsr_chain.extract(&q_full, &mut q_hsr);
+    hsr_chain.extract(&q_full, &mut q_hsr).unwrap();
     let mut poses = vec![nalgebra::Isometry3::identity(); hsr_model.links.len()];
     time_per_call("HSR full-tree FK (all 51 links)", 20_000, || {
         jamb::robot::kinematics::forward_kinematics_into(
@@ -128,7 +128,7 @@ fn main() {
         .unwrap();
     });
     time_per_call("HSR chain FK odom→hand_palm_link", 200_000, || {
-        black_box(hsr_chain.forward(black_box(&q_hsr)));
+        black_box(hsr_chain.forward(black_box(&q_hsr)).unwrap());
     });
     let mut jac = Matrix6xX::zeros(hsr_chain.dof());
     time_per_call("HSR chain FK + Jacobian (8 DoF)", 200_000, || {

@@ -35,7 +35,7 @@ fn fk_prints_the_pose() {
     let m: [[f64; 4]; 4] = serde_json::from_slice(&out.stdout).unwrap();
     let model = RobotModel::from_urdf_file(HSR).unwrap();
     let chain = KinematicChain::new(&model, "base_footprint", "hand_palm_link").unwrap();
-    let expected = isometry_to_row_major(&chain.forward(&[0.2, -0.5, 0.3, -1.0, 0.4]));
+    let expected = isometry_to_row_major(&chain.forward(&[0.2, -0.5, 0.3, -1.0, 0.4]).unwrap());
     for r in 0..4 {
         for c in 0..4 {
             assert!((m[r][c] - expected[r][c]).abs() < 1e-12);
@@ -58,8 +58,8 @@ fn ik_solves_cases_from_json() {
     let mut cases = Vec::new();
     for i in 0..10 {
         let q = model.random_configuration(&mut rng);
-        chain.extract(&q, &mut qc);
-        let target = isometry_to_row_major(&chain.forward(&qc));
+        chain.extract(&q, &mut qc).unwrap();
+        let target = isometry_to_row_major(&chain.forward(&qc).unwrap());
         if i % 2 == 0 {
             cases.push(serde_json::json!({ "target": target }));
         } else {

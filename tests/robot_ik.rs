@@ -28,8 +28,8 @@ fn random_targets(
     (0..n)
         .map(|_| {
             let q = model.random_configuration(&mut rng);
-            chain.extract(&q, &mut qc);
-            chain.forward(&qc)
+            chain.extract(&q, &mut qc).unwrap();
+            chain.forward(&qc).unwrap()
         })
         .collect()
 }
@@ -43,7 +43,7 @@ fn arm7_reaches_random_targets_within_limits() {
     let mut solved = 0;
     for target in &targets {
         if let Ok(sol) = solver.solve(&PoseTarget { target: *target }, None) {
-            let pose = chain.forward(&sol.q);
+            let pose = chain.forward(&sol.q).unwrap();
             assert!((pose.translation.vector - target.translation.vector).norm() < 1e-4);
             assert!(pose.rotation.angle_to(&target.rotation) < 1e-3);
             assert!(
@@ -66,7 +66,7 @@ fn hsr_base_stays_when_the_arm_reaches() {
     q[chain.variable_index("arm_lift_joint").unwrap()] = 0.3;
     q[chain.variable_index("arm_flex_joint").unwrap()] = -1.2;
     q[chain.variable_index("wrist_flex_joint").unwrap()] = -0.4;
-    let target = chain.forward(&q);
+    let target = chain.forward(&q).unwrap();
     let seed = vec![0.0; chain.dof()];
     let sol = solver.solve(&PoseTarget { target }, Some(&seed)).unwrap();
     for name in hsr::BASE_JOINTS {
@@ -90,7 +90,7 @@ fn hsr_base_moves_when_the_arm_cannot_reach() {
     let sol = solver.solve(&PoseTarget { target }, None).unwrap();
     let x = sol.q[chain.variable_index("odom_x").unwrap()];
     assert!(x > 1.0, "base did not move: {:?}", sol.q);
-    let pose = chain.forward(&sol.q);
+    let pose = chain.forward(&sol.q).unwrap();
     assert!((pose.translation.vector - target.translation.vector).norm() < 1e-4);
 }
 
@@ -118,7 +118,7 @@ fn position_only_and_free_axis_tasks() {
     let mut solver = IkSolver::new(chain.clone(), IkOptions::default()).unwrap();
     let p = Vector3::new(0.4, 0.2, 0.5);
     let sol = solver.solve(&PositionTarget { target: p }, None).unwrap();
-    assert!((chain.forward(&sol.q).translation.vector - p).norm() < 1e-4);
+    assert!((chain.forward(&sol.q).unwrap().translation.vector - p).norm() < 1e-4);
 
     // Free rotation about the tool's z axis: only the z axis direction must match.
     let target = Isometry3::from_parts(
@@ -130,7 +130,7 @@ fn position_only_and_free_axis_tasks() {
         axis: Vector3::z_axis(),
     };
     let sol = solver.solve(&task, None).unwrap();
-    let pose = chain.forward(&sol.q);
+    let pose = chain.forward(&sol.q).unwrap();
     let z = pose.rotation * Vector3::z();
     let z_star = target.rotation * Vector3::z();
     assert!(
@@ -201,12 +201,12 @@ fn collision_filter_rejects_solutions_in_collision() {
     let sol = solver
         .solve_filtered(&PoseTarget { target }, None, |q| {
             calls += 1;
-            chain.insert(q, &mut q_full);
+            chain.insert(q, &mut q_full).unwrap();
             collision.is_free(&model, &q_full, &table, 0.005).unwrap()
         })
         .unwrap();
     assert!(calls >= 1);
-    chain.insert(&sol.q, &mut q_full);
+    chain.insert(&sol.q, &mut q_full).unwrap();
     assert!(collision.is_free(&model, &q_full, &table, 0.005).unwrap());
     let refused = solver.solve_filtered(&PoseTarget { target }, None, |_| false);
     assert!(

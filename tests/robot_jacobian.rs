@@ -19,10 +19,10 @@ fn check(path: &str, base: &str, tip: &str) {
     let mut qc = vec![0.0; n];
     for _ in 0..100 {
         let q = model.random_configuration(&mut rng);
-        chain.extract(&q, &mut qc);
+        chain.extract(&q, &mut qc).unwrap();
         let pose = chain_jacobian(&chain, &qc, &mut j).unwrap();
         assert!(
-            (pose.to_homogeneous() - chain.forward(&qc).to_homogeneous())
+            (pose.to_homogeneous() - chain.forward(&qc).unwrap().to_homogeneous())
                 .abs()
                 .max()
                 < 1e-12
@@ -32,7 +32,7 @@ fn check(path: &str, base: &str, tip: &str) {
             let mut qm = qc.clone();
             qp[i] += h;
             qm[i] -= h;
-            let (tp, tm) = (chain.forward(&qp), chain.forward(&qm));
+            let (tp, tm) = (chain.forward(&qp).unwrap(), chain.forward(&qm).unwrap());
             let v = (tp.translation.vector - tm.translation.vector) / (2.0 * h);
             // ω ≈ log(R₊ R₋ᵀ) / 2h (base frame).
             let w = (tp.rotation * tm.rotation.inverse()).scaled_axis() / (2.0 * h);

@@ -136,9 +136,9 @@ fn chain_forward_kinematics_equals_tree_forward_kinematics() {
         for _ in 0..200 {
             let q = m.random_configuration(&mut rng);
             let poses = forward_kinematics(&m, &q).unwrap();
-            chain.extract(&q, &mut qc);
+            chain.extract(&q, &mut qc).unwrap();
             let expected = poses[b].inverse() * poses[t];
-            let got = chain.forward(&qc);
+            let got = chain.forward(&qc).unwrap();
             assert!(
                 (expected.to_homogeneous() - got.to_homogeneous())
                     .abs()

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{bail, Context};
+use anyhow::Context;
 
 use crate::geometry::isometry_to_row_major;
 use crate::robot::{KinematicChain, RobotModel};
@@ -39,19 +39,10 @@ pub fn run(args: FkArgs) -> anyhow::Result<ExitCode> {
         .clone()
         .unwrap_or_else(|| model.root().name.clone());
     let chain = KinematicChain::new(&model, &base, &args.tip)?;
-    if args.q.len() != chain.dof() {
-        bail!(
-            "the chain {base} → {} has {} joint variables ({}), got {} values",
-            args.tip,
-            chain.dof(),
-            chain.names.join(", "),
-            args.q.len()
-        );
-    }
-    if args.q.iter().any(|v| !v.is_finite()) {
-        bail!("joint values must be finite");
-    }
-    let m = isometry_to_row_major(&chain.forward(&args.q));
+    chain
+        .check(&args.q)
+        .with_context(|| format!("chain {base} → {}", args.tip))?;
+    let m = isometry_to_row_major(&chain.forward(&args.q)?);
     if args.json {
         println!("{}", serde_json::to_string(&m)?);
     } else {

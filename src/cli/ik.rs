@@ -113,7 +113,7 @@ pub fn run(args: IkArgs) -> anyhow::Result<ExitCode> {
             Err(e) => (false, Vec::new(), 0, Some(e.to_string())),
         };
         let (pos_err_m, rot_err_rad) = if q.len() == chain.dof() {
-            let pose = chain.forward(&q);
+            let pose = chain.forward(&q)?;
             (
                 (pose.translation.vector - target.translation.vector).norm(),
                 pose.rotation.angle_to(&target.rotation),

@@ -40,6 +40,8 @@ pub struct KinematicChain {
     pub upper: Vec<f64>,
     pub continuous: Vec<bool>,
     pub names: Vec<String>,
+    /// Number of variables of the model the chain was built from.
+    pub model_dof: usize,
 }
 
 impl KinematicChain {
@@ -77,6 +79,7 @@ impl KinematicChain {
             upper: Vec::new(),
             continuous: Vec::new(),
             names: Vec::new(),
+            model_dof: model.dof(),
         };
         let mut pending = Isometry3::identity();
         for j in path {
@@ -134,9 +137,34 @@ impl KinematicChain {
         self.variables.len()
     }
 
-    /// Chain FK `T_base→tip(q_chain)`; allocation-free. `q` must have [`Self::dof`] entries.
-    pub fn forward(&self, q: &[f64]) -> Isometry3<f64> {
-        debug_assert_eq!(q.len(), self.dof());
+    /// Chain FK `T_base→tip(q_chain)`; allocation-free. `q` must have [`Self::dof`] finite
+    /// entries (typed error otherwise).
+    pub fn forward(&self, q: &[f64]) -> Result<Isometry3<f64>, ModelError> {
+        self.check(q)?;
+        Ok(self.forward_unchecked(q))
+    }
+
+    /// Checks that `q` has one finite value per chain variable.
+    pub fn check(&self, q: &[f64]) -> Result<(), ModelError> {
+        if q.len() != self.dof() {
+            return Err(ModelError::BadConfiguration(format!(
+                "chain has {} variables ({}), got {} values",
+                self.dof(),
+                self.names.join(", "),
+                q.len()
+            )));
+        }
+        if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::BadConfiguration(format!(
+                "value for `{}` is not finite",
+                self.names[i]
+            )));
+        }
+        Ok(())
+    }
+
+    /// [`Self::forward`] for a `q` already checked.
+    pub(crate) fn forward_unchecked(&self, q: &[f64]) -> Isometry3<f64> {
         let mut pose = Isometry3::identity();
         for joint in &self.joints {
             pose *= joint.origin;
@@ -146,17 +174,32 @@ impl KinematicChain {
     }
 
     /// Copies this chain's variables out of a full model configuration.
-    pub fn extract(&self, q_model: &[f64], q_chain: &mut [f64]) {
+    pub fn extract(&self, q_model: &[f64], q_chain: &mut [f64]) -> Result<(), ModelError> {
+        self.check_sizes(q_model.len(), q_chain.len())?;
         for (dst, &v) in q_chain.iter_mut().zip(&self.variables) {
             *dst = q_model[v];
         }
+        Ok(())
     }
 
     /// Writes this chain's variables into a full model configuration.
-    pub fn insert(&self, q_chain: &[f64], q_model: &mut [f64]) {
+    pub fn insert(&self, q_chain: &[f64], q_model: &mut [f64]) -> Result<(), ModelError> {
+        self.check_sizes(q_model.len(), q_chain.len())?;
         for (src, &v) in q_chain.iter().zip(&self.variables) {
             q_model[v] = *src;
         }
+        Ok(())
+    }
+
+    fn check_sizes(&self, model_len: usize, chain_len: usize) -> Result<(), ModelError> {
+        if model_len != self.model_dof || chain_len != self.dof() {
+            return Err(ModelError::BadConfiguration(format!(
+                "expected {} model and {} chain values, got {model_len} and {chain_len}",
+                self.model_dof,
+                self.dof()
+            )));
+        }
+        Ok(())
     }
 
     /// Index of a chain variable by joint name.
