@@ -71,6 +71,7 @@ fn run_ik(name: &str, solver: &mut IkSolver, ranges: &[(usize, f64, f64)], watch
     let (mut successes, mut moved) = (0, 0);
     let mut micros = Vec::with_capacity(CASES);
     let mut iterations = 0usize;
+    let mut watched_motion = 0.0;
     for _ in 0..CASES {
         let target = chain.forward(&sample(&chain, ranges, &mut rng)).unwrap();
         let start = Instant::now();
@@ -88,6 +89,12 @@ fn run_ik(name: &str, solver: &mut IkSolver, ranges: &[(usize, f64, f64)], watch
                 if watch.iter().any(|&i| sol.q[i] != seed[i]) {
                     moved += 1;
                 }
+                let d = watch
+                    .iter()
+                    .map(|&i| (sol.q[i] - seed[i]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                watched_motion += d;
             }
             Err(jamb::robot::ik::IkError::Unreachable { iterations: it, .. }) => iterations += it,
             Err(e) => panic!("{e}"),
@@ -103,7 +110,10 @@ fn run_ik(name: &str, solver: &mut IkSolver, ranges: &[(usize, f64, f64)], watch
         iterations as f64 / CASES as f64,
     );
     if !watch.is_empty() {
-        println!("  solutions that moved the base: {moved}/{CASES}");
+        println!(
+            "  solutions that moved the base: {moved}/{CASES}, mean base motion {:.3} (‖Δx, Δy, Δθ‖)",
+            watched_motion / CASES as f64
+        );
     }
 }
 
