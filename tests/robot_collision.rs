@@ -157,3 +157,20 @@ fn world_objects_refuse_bad_sizes() {
     )
     .is_err());
 }
+
+#[test]
+fn reference_model_meshes_are_skipped() {
+    let reference = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/data/urdf/hsrb4s.urdf"
+    );
+    if !std::path::Path::new(reference).exists() {
+        println!("skipping: reference URDF {reference} is absent");
+        return;
+    }
+    let model = RobotModel::from_urdf_file(reference).unwrap();
+    let collision = CollisionModel::new(&model);
+    // 18 mesh collisions are skipped; the 3 cylinders and 2 spheres are kept.
+    assert_eq!(collision.skipped_meshes, 18, "{collision:?}");
+    assert_eq!(collision.shapes.len(), 5);
+}

@@ -214,3 +214,35 @@ fn collision_filter_rejects_solutions_in_collision() {
         "{refused:?}"
     );
 }
+
+/// A user-defined task: keep the tool origin on the plane z = height (any x, y, orientation),
+/// the way Task Space Region bounds will plug in.
+struct OnPlane {
+    height: f64,
+}
+
+impl jamb::robot::ik::IkObjective for OnPlane {
+    fn residual(&self, tip: &Isometry3<f64>) -> jamb::robot::ik::Residual {
+        let mut projector = nalgebra::Matrix6::zeros();
+        projector[(2, 2)] = 1.0;
+        jamb::robot::ik::Residual {
+            error: nalgebra::Vector6::new(0.0, 0.0, self.height - tip.translation.z, 0.0, 0.0, 0.0),
+            projector: Some(projector),
+        }
+    }
+}
+
+#[test]
+fn custom_objectives_plug_in() {
+    let model = RobotModel::from_urdf_file(ARM7).unwrap();
+    let chain = KinematicChain::new(&model, "arm7_link0", "arm7_hand_tcp").unwrap();
+    let mut solver = IkSolver::new(chain.clone(), IkOptions::default()).unwrap();
+    let seed = [0.3, -0.2, 0.1, -1.5, 0.2, 1.4, 0.5];
+    let sol = solver
+        .solve(&OnPlane { height: 0.25 }, Some(&seed))
+        .unwrap();
+    assert!((chain.forward(&sol.q).unwrap().translation.z - 0.25).abs() < 1e-5);
+    // Directions the task leaves free barely move: the solution stays near the seed.
+    let moved: f64 = sol.q.iter().zip(&seed).map(|(a, b)| (a - b).abs()).sum();
+    assert!(moved < 2.0, "moved {moved}");
+}
