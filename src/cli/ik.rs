@@ -134,10 +134,10 @@ pub fn run(args: IkArgs) -> anyhow::Result<ExitCode> {
         println!("{}", serde_json::to_string(&line)?);
     }
     micros.sort_by(f64::total_cmp);
-    let median_micros = if micros.is_empty() {
-        0.0
-    } else {
-        micros[micros.len() / 2]
+    let median_micros = match micros.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => micros[n / 2],
+        n => 0.5 * (micros[n / 2 - 1] + micros[n / 2]),
     };
     let summary = Summary {
         cases: cases.len(),
