@@ -16,7 +16,9 @@
 //!
 //! Secondary joints (the HSR's virtual base joints) are held at their seed values for the
 //! first `primary_attempts` attempts and only unlocked, with their weights, when the
-//! primary joints alone cannot reach.
+//! primary joints alone cannot reach. A solution that moved them gets one more arm-only
+//! attempt from its own primary joints with the secondary joints back at the seed, which
+//! wins if it converges.
 
 use nalgebra::{Isometry3, Matrix6, Matrix6xX, Vector6};
 use rand::{Rng, SeedableRng};
