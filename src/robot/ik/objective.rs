@@ -31,6 +31,12 @@ impl Residual {
 pub trait IkObjective {
     /// The residual of the task when the tip is at `tip` (base frame).
     fn residual(&self, tip: &Isometry3<f64>) -> Residual;
+
+    /// A position (base frame) the tip must reach exactly, if the task has one. The solver
+    /// uses it only to skip arm-only attempts that cannot reach; `None` is always safe.
+    fn required_position(&self) -> Option<Vector3<f64>> {
+        None
+    }
 }
 
 /// Reach a full 6-D pose: `e = [p* − p; log(R* Rᵀ)]`.
@@ -45,6 +51,10 @@ impl IkObjective for PoseTarget {
             error: pose_error(tip, &self.target),
             projector: None,
         }
+    }
+
+    fn required_position(&self) -> Option<Vector3<f64>> {
+        Some(self.target.translation.vector)
     }
 }
 
@@ -64,6 +74,10 @@ impl IkObjective for PositionTarget {
             error: Vector6::new(d.x, d.y, d.z, 0.0, 0.0, 0.0),
             projector: Some(p),
         }
+    }
+
+    fn required_position(&self) -> Option<Vector3<f64>> {
+        Some(self.target)
     }
 }
 
@@ -108,5 +122,9 @@ impl IkObjective for FreeAxisTarget {
             error: Vector6::new(d.x, d.y, d.z, w.x, w.y, w.z),
             projector: Some(p),
         }
+    }
+
+    fn required_position(&self) -> Option<Vector3<f64>> {
+        Some(self.target.translation.vector)
     }
 }

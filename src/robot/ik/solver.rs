@@ -25,7 +25,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::objective::IkObjective;
-use crate::robot::chain::KinematicChain;
+use crate::robot::chain::{joint_motion, KinematicChain};
 use crate::robot::jacobian::chain_jacobian_unchecked;
 
 /// Solver settings. [`IkOptions::default`] suits arms; [`IkOptions::whole_body`] adds base
@@ -171,6 +171,9 @@ pub struct IkSolver {
     mobility: Vec<f64>,
     current: Evaluation,
     trial: Evaluation,
+    /// Where the primary joints begin and how far their sub-chain can reach, when every
+    /// secondary joint precedes every primary one (see [`primary_reach`]).
+    primary_reach: Option<(usize, f64)>,
 }
 
 impl IkSolver {
@@ -208,6 +211,7 @@ impl IkSolver {
                 "tolerances must be positive and iteration/attempt counts non-zero".into(),
             ));
         }
+        let primary_reach = primary_reach(&chain, &secondary);
         Ok(Self {
             weights,
             secondary,
@@ -219,6 +223,7 @@ impl IkSolver {
             mobility: vec![0.0; n],
             current: Evaluation::new(n),
             trial: Evaluation::new(n),
+            primary_reach,
             chain,
             options,
         })
@@ -274,7 +279,8 @@ impl IkSolver {
 
         let mut rng = ChaCha8Rng::seed_from_u64(self.options.random_seed);
         let has_secondary = self.secondary.iter().any(|&s| s);
-        let primary_attempts = if has_secondary {
+        let primary_attempts = if has_secondary && self.primary_joints_may_reach(objective, &seed_q)
+        {
             self.options.primary_attempts
         } else {
             0
@@ -340,6 +346,27 @@ impl IkSolver {
             rotation_error: best_errors.1,
             iterations,
         })
+    }
+
+    /// False when the task's required position is farther from the first primary joint (with
+    /// the secondary joints at the seed) than the primary sub-chain can reach, so arm-only
+    /// attempts are hopeless.
+    fn primary_joints_may_reach<O: IkObjective + ?Sized>(
+        &self,
+        objective: &O,
+        seed_q: &[f64],
+    ) -> bool {
+        let (Some((start, reach)), Some(target)) =
+            (self.primary_reach, objective.required_position())
+        else {
+            return true;
+        };
+        let mut pose = Isometry3::identity();
+        for joint in &self.chain.joints[..start] {
+            pose *= joint.origin * joint_motion(joint, seed_q);
+        }
+        pose *= self.chain.joints[start].origin;
+        (target - pose.translation.vector).norm() <= reach + self.options.position_tolerance
     }
 
     /// After a solution that moved the secondary joints, tries once more with them back at
@@ -490,6 +517,31 @@ impl IkSolver {
     }
 }
 
+/// `(k, R)`: chain joint `k` is the first primary one and no secondary joint follows it, and
+/// every tip position the joints from `k` on can produce lies within `R` of joint `k`'s frame.
+///
+/// By the triangle inequality `R = Σ_{j>k} |tⱼ| + Σ_{prismatic j≥k} maxᵢ|travelⱼ| + |t_tip|`,
+/// with `tⱼ` the translation of joint `j`'s (folded) origin: rotations keep lengths.
+fn primary_reach(chain: &KinematicChain, secondary: &[bool]) -> Option<(usize, f64)> {
+    let start = chain.joints.iter().position(|j| !secondary[j.variable])?;
+    if chain.joints[start..].iter().any(|j| secondary[j.variable]) {
+        return None;
+    }
+    let mut reach = chain.tip_offset.translation.vector.norm();
+    for (k, joint) in chain.joints.iter().enumerate().skip(start) {
+        if k > start {
+            reach += joint.origin.translation.vector.norm();
+        }
+        if joint.prismatic {
+            let v = joint.variable;
+            let ends = [chain.lower[v], chain.upper[v]]
+                .map(|x| (joint.multiplier * x + joint.offset).abs());
+            reach += ends[0].max(ends[1]);
+        }
+    }
+    reach.is_finite().then_some((start, reach))
+}
+
 /// FK + Jacobian + residual at `q`, with the task's projector applied to both.
 fn evaluate<O: IkObjective + ?Sized>(
     chain: &KinematicChain,
@@ -525,4 +577,43 @@ fn split_norms(e: &Vector6<f64>) -> (f64, f64) {
 fn wrap_angle(v: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
     v - TAU * ((v + PI) / TAU).floor()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{hsr, RobotModel};
+    use rand::SeedableRng;
+
+    #[test]
+    fn primary_reach_bounds_every_reachable_tip() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/hsrb.urdf");
+        let model = RobotModel::from_urdf_file(path).unwrap();
+        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+        let secondary: Vec<bool> = chain.names.iter().map(|n| n.starts_with("odom_")).collect();
+        let (start, reach) = primary_reach(&chain, &secondary).unwrap();
+        assert_eq!(chain.names[chain.joints[start].variable], "arm_lift_joint");
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut q = vec![0.0; chain.dof()];
+        let mut farthest: f64 = 0.0;
+        for _ in 0..2000 {
+            let full = model.random_configuration(&mut rng);
+            chain.extract(&full, &mut q).unwrap();
+            let mut frame = Isometry3::identity();
+            for joint in &chain.joints[..start] {
+                frame *= joint.origin * joint_motion(joint, &q);
+            }
+            frame *= chain.joints[start].origin;
+            let tip = chain.forward(&q).unwrap();
+            let d = (tip.translation.vector - frame.translation.vector).norm();
+            assert!(d <= reach + 1e-12, "{d} > {reach}");
+            farthest = farthest.max(d);
+        }
+        // The bound is not wildly loose: sampled reach gets within 20% of it.
+        assert!(farthest > 0.8 * reach, "{farthest} vs {reach}");
+        // Secondary joints after a primary one disable the screen.
+        let mut mixed = secondary.clone();
+        mixed[chain.dof() - 1] = true;
+        assert!(primary_reach(&chain, &mixed).is_none());
+    }
 }
