@@ -13,6 +13,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod fk;
+pub mod ik;
+
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]
 #[command(name = "jamb", version, about, long_about = None)]
@@ -35,6 +38,10 @@ pub enum Command {
     Nodes(nodes::NodesArgs),
     /// Benchmarks.
     Bench(bench::BenchArgs),
+    /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
+    Ik(ik::IkArgs),
+    /// Print the forward-kinematics pose of a link for given joint values.
+    Fk(fk::FkArgs),
 }
 
 /// Runs one parsed command line.
@@ -46,5 +53,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Tree(args) => tree::run(args),
         Command::Nodes(args) => nodes::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Ik(args) => ik::run(args),
+        Command::Fk(args) => fk::run(args),
     }
 }
