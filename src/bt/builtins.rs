@@ -11,11 +11,14 @@ use super::decorator::{
     Delay, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Repeat,
     RetryUntilSuccessful, RunOnce, Timeout,
 };
-use super::leaf::{AlwaysFailure, AlwaysSuccess, PortBindings, SetBlackboard, Sleep};
+use super::leaf::{
+    AlwaysFailure, AlwaysSuccess, PortBindings, ScriptCondition, ScriptLeaf, SetBlackboard, Sleep,
+};
 use super::node::{Behavior, TreeNode};
 use super::param::Param;
 use super::ports::{entry_reference, PortSpec, PortType, PortValue, Value};
 use super::registry::{BuildArgs, Builder, Category, NodeSpec, Registry};
+use super::script::Script;
 
 fn param<T: serde::de::DeserializeOwned + Clone>(
     ports: &PortBindings,
@@ -83,6 +86,16 @@ fn leaf(
 
 fn int(name: &str, description: &str) -> PortSpec {
     PortSpec::input(name, PortType::Int).describe(description)
+}
+
+/// A `code` port's script (checked for syntax at load time).
+fn literal_script(ports: &PortBindings) -> Result<Script, String> {
+    match ports.values.get("code") {
+        Some(PortValue::Literal(Value::String(code))) => {
+            Script::parse(code).map_err(|e| e.to_string())
+        }
+        _ => Err("code must be a literal script".into()),
+    }
 }
 
 /// Registers every built-in kind.
@@ -318,6 +331,24 @@ pub fn register(r: &mut Registry) {
                 .cloned()
                 .ok_or("value is missing")?;
             boxed(SetBlackboard::new(key, value, a.blackboard))
+        },
+    );
+
+    leaf(r, "Script", "Runs a script over the blackboard, then succeeds (fails with ScriptError on a run-time error).",
+        vec![PortSpec::input("code", PortType::Named("script".into())).describe("statements separated by ';'")],
+        |a| {
+            let script = literal_script(&a.ports)?;
+            boxed(ScriptLeaf::new(script, a.blackboard, a.enums))
+        });
+    leaf(
+        r,
+        "ScriptCondition",
+        "Succeeds when the expression is true; fails with ConditionFalse when false.",
+        vec![PortSpec::input("code", PortType::Named("script".into()))
+            .describe("a boolean expression")],
+        |a| {
+            let script = literal_script(&a.ports)?;
+            boxed(ScriptCondition::new(script, a.blackboard, a.enums))
         },
     );
 

@@ -6,6 +6,7 @@
 pub mod blackboard;
 mod builtins;
 pub mod clock;
+pub mod conditions;
 pub mod control;
 pub mod decorator;
 pub mod leaf;
@@ -15,6 +16,7 @@ pub mod node;
 pub mod param;
 pub mod ports;
 pub mod registry;
+pub mod script;
 pub mod status;
 pub mod testing;
 pub mod trace;

@@ -5,8 +5,15 @@ use std::sync::Arc;
 use std::task::Waker;
 use std::time::Duration;
 
+use super::blackboard::Blackboard;
+use super::conditions::{Conditions, Pre};
+use super::ports::Value;
 use super::status::{Failure, Status};
 use super::trace::{Observer, TraceEvent};
+
+/// The blackboard entry where a failing node leaves its reason code, so a
+/// tree can branch on it (`last_failure == GripperSlipped`).
+pub const LAST_FAILURE_ENTRY: &str = "last_failure";
 
 /// What every node knows about itself, shared with trace events.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -50,12 +57,15 @@ pub trait Behavior: Send {
     }
 }
 
-/// A node in a tree: its behaviour, its current status and its identity.
+/// A node in a tree: its behaviour, its current status and its identity,
+/// the scope it lives in and its pre/post conditions.
 pub struct TreeNode {
     info: Arc<NodeInfo>,
     status: Status,
     last_failure: Option<Failure>,
     behavior: Box<dyn Behavior>,
+    scope: Option<Arc<Blackboard>>,
+    conditions: Option<Box<Conditions>>,
 }
 
 impl TreeNode {
@@ -65,7 +75,21 @@ impl TreeNode {
             status: Status::Idle,
             last_failure: None,
             behavior,
+            scope: None,
+            conditions: None,
         }
+    }
+
+    /// The blackboard scope the node lives in; failures leave their reason
+    /// code there under [`LAST_FAILURE_ENTRY`].
+    pub fn with_scope(mut self, scope: Arc<Blackboard>) -> Self {
+        self.scope = Some(scope);
+        self
+    }
+
+    pub fn with_conditions(mut self, conditions: Conditions) -> Self {
+        self.conditions = Some(Box::new(conditions));
+        self
     }
 
     pub fn info(&self) -> &Arc<NodeInfo> {
@@ -85,20 +109,52 @@ impl TreeNode {
         self.behavior.children()
     }
 
-    /// Ticks the node, records the status change and the failure reason.
+    /// Ticks the node (after its pre-conditions), runs its post-conditions,
+    /// records the status change and the failure reason.
     ///
     /// The reason of a failure is the one the deepest failing leaf gave during
     /// this tick (controls and decorators pass it up); a node that does not
-    /// fail leaves the context's reason as it found it.
+    /// fail leaves the context's reason as it found it. A skipped node stays
+    /// `Idle`, as in BehaviorTree.CPP, but reports `Skipped` to its parent.
     pub fn tick(&mut self, cx: &mut TickContext<'_>) -> Status {
         let before = self.status;
-        if cx.observing() {
-            for o in cx.observers.iter_mut() {
-                o.on_node_tick(&self.info, before);
-            }
-        }
         let outer_reason = cx.failure.take();
-        let mut status = self.behavior.tick(cx);
+        let mut halted = false;
+        let pre = self.conditions.as_ref().map(|c| c.pre(before));
+        let mut status = match pre {
+            None | Some(Ok(Pre::Tick)) => {
+                if cx.observing() {
+                    for o in cx.observers.iter_mut() {
+                        o.on_node_tick(&self.info, before);
+                    }
+                }
+                self.behavior.tick(cx)
+            }
+            Some(Ok(Pre::Return(status))) => {
+                if status == Status::Failure {
+                    cx.fail(Failure::new(
+                        "FailureIf",
+                        format!("{}: _failureIf is true", self.info.path),
+                    ));
+                }
+                status
+            }
+            Some(Ok(Pre::HaltAndSkip)) => {
+                self.halt_behavior(cx);
+                halted = true;
+                Status::Skipped
+            }
+            Some(Err(e)) => {
+                if before == Status::Running {
+                    self.halt_behavior(cx);
+                    halted = true;
+                }
+                cx.fail(Failure::new(
+                    "ScriptError",
+                    format!("{}: {e}", self.info.path),
+                ))
+            }
+        };
         if status == Status::Idle {
             cx.failure = Some(Failure::new(
                 "InvalidStatus",
@@ -106,11 +162,22 @@ impl TreeNode {
             ));
             status = Status::Failure;
         }
+        if let Some(conditions) = &self.conditions {
+            if let Err(e) = conditions.post(status) {
+                status = cx.fail(Failure::new(
+                    "ScriptError",
+                    format!("{}: {e}", self.info.path),
+                ));
+            }
+        }
         let reason = if status == Status::Failure {
             let reason = cx
                 .failure
                 .get_or_insert_with(|| Failure::new("Failed", format!("{} failed", self.info.kind)))
                 .clone();
+            if let Some(scope) = &self.scope {
+                scope.set(LAST_FAILURE_ENTRY, Value::String(reason.code.clone()));
+            }
             self.last_failure = Some(reason.clone());
             Some(reason)
         } else {
@@ -118,18 +185,30 @@ impl TreeNode {
             None
         };
         if status != before {
-            cx.emit(&self.info, before, status, reason, false);
+            cx.emit(&self.info, before, status, reason, halted);
         }
-        self.status = status;
+        self.status = if status == Status::Skipped {
+            Status::Idle
+        } else {
+            status
+        };
         status
     }
 
-    /// Halts the node if it is running (its running descendants first), then
-    /// resets it to `Idle`.
+    fn halt_behavior(&mut self, cx: &mut TickContext<'_>) {
+        self.behavior.halt(cx);
+        if let Some(conditions) = &self.conditions {
+            // A halt cannot fail; a broken `_onHalted` only loses its effect.
+            let _ = conditions.halted();
+        }
+    }
+
+    /// Halts the node if it is running (its running descendants first, then
+    /// its `_onHalted`), then resets it to `Idle`.
     pub fn halt(&mut self, cx: &mut TickContext<'_>) {
         let before = self.status;
         if before == Status::Running {
-            self.behavior.halt(cx);
+            self.halt_behavior(cx);
         }
         if before != Status::Idle {
             self.status = Status::Idle;

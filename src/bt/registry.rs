@@ -9,6 +9,7 @@ use super::clock::Clock;
 use super::leaf::{LeafContext, LeafFuture, PortBindings, Skill, SkillLeaf};
 use super::node::{Behavior, NodeInfo, TreeNode};
 use super::ports::PortSpec;
+use super::script::Enums;
 use super::status::Failure;
 
 /// How a kind is written in a tree file and how many children it takes.
@@ -79,6 +80,8 @@ pub struct BuildArgs {
     pub children: Vec<TreeNode>,
     pub blackboard: Arc<Blackboard>,
     pub clock: Arc<dyn Clock>,
+    /// The names scripts may use as enums.
+    pub enums: Arc<Enums>,
 }
 
 /// Makes the behaviour of one node instance.
@@ -89,10 +92,33 @@ struct Entry {
     builder: Builder,
 }
 
+/// Failure reasons the engine itself reports.
+pub const ENGINE_FAILURES: [&str; 15] = [
+    "Failed",
+    "InvalidStatus",
+    "Panicked",
+    "NoSkill",
+    "MissingInput",
+    "PortType",
+    "InvalidParameter",
+    "Inverted",
+    "ForcedFailure",
+    "Timeout",
+    "AlwaysFailure",
+    "ScriptError",
+    "ConditionFalse",
+    "FailureIf",
+    "MockFailure",
+];
+
+/// Status names as script enums (BehaviorTree.CPP spells them in capitals).
+pub const STATUS_ENUMS: [&str; 5] = ["IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"];
+
 /// The palette of node kinds.
 #[derive(Clone, Default)]
 pub struct Registry {
     kinds: BTreeMap<String, Arc<Entry>>,
+    extra_enums: std::collections::BTreeSet<String>,
 }
 
 impl Registry {
@@ -147,6 +173,23 @@ impl Registry {
                 },
             ))
         });
+    }
+
+    /// Adds a name scripts may use as an enum (e.g. a reason a mock reports).
+    pub fn add_enum(&mut self, name: &str) {
+        self.extra_enums.insert(name.to_string());
+    }
+
+    /// Every enum name: statuses, the engine's failure reasons, the reasons
+    /// every kind declares, and added names.
+    pub fn enums(&self) -> Enums {
+        let mut enums: Enums = self.extra_enums.clone();
+        enums.extend(STATUS_ENUMS.iter().map(|s| s.to_string()));
+        enums.extend(ENGINE_FAILURES.iter().map(|s| s.to_string()));
+        for entry in self.kinds.values() {
+            enums.extend(entry.spec.failures.iter().cloned());
+        }
+        enums
     }
 
     pub fn spec(&self, kind: &str) -> Option<&NodeSpec> {

@@ -84,8 +84,9 @@ impl TraceEvent {
 /// Receives the tree's events. Observers run inside the tick, so they must be quick.
 pub trait Observer: Send {
     fn on_event(&mut self, event: &TraceEvent);
-    /// Called for every tick of every node with its status before the tick;
-    /// only observers that count ticks need it.
+    /// Called whenever a node's behaviour is ticked (not when a pre-condition
+    /// decided for it), with its status before the tick; only observers that
+    /// count ticks need it.
     fn on_node_tick(&mut self, _node: &Arc<NodeInfo>, _before: Status) {}
     /// Called after each root tick.
     fn on_root_tick(&mut self, _tick: u64, _status: Status) {}

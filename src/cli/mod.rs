@@ -2,6 +2,8 @@
 //! and a `run(args) -> anyhow::Result<ExitCode>` function; this file only wires them.
 
 mod bench;
+mod fk;
+mod ik;
 mod nodes;
 pub mod palette;
 mod run;
@@ -12,9 +14,6 @@ mod validate;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-
-pub mod fk;
-pub mod ik;
 
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]

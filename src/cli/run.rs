@@ -103,6 +103,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
             script.clone(),
             a.ports.clone(),
             a.blackboard.clone(),
+            a.enums.clone(),
         )))
     };
     let mut tree = set.instantiate(

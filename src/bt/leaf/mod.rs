@@ -2,12 +2,14 @@
 
 mod always;
 mod context;
+mod script_leaf;
 mod set_blackboard;
 mod skill;
 mod sleep;
 
 pub use always::{AlwaysFailure, AlwaysSuccess};
 pub use context::{LeafContext, PortBindings};
+pub use script_leaf::{ScriptCondition, ScriptLeaf};
 pub use set_blackboard::SetBlackboard;
 pub use skill::{FnSkill, LeafFuture, LeafResult, Skill, SkillLeaf};
 pub use sleep::Sleep;

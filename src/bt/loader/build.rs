@@ -5,11 +5,13 @@ use std::sync::Arc;
 
 use crate::bt::blackboard::Blackboard;
 use crate::bt::clock::Clock;
+use crate::bt::conditions::Conditions;
 use crate::bt::decorator::SubTree;
 use crate::bt::leaf::PortBindings;
 use crate::bt::node::{Behavior, NodeInfo, TreeNode};
 use crate::bt::ports::PortValue;
 use crate::bt::registry::{BuildArgs, Category, Registry};
+use crate::bt::script::Enums;
 
 use super::resolved::{ResolvedNode, ResolvedTree};
 
@@ -18,6 +20,7 @@ pub struct OverrideArgs<'a> {
     pub info: &'a NodeInfo,
     pub ports: &'a PortBindings,
     pub blackboard: &'a Arc<Blackboard>,
+    pub enums: &'a Arc<Enums>,
 }
 
 /// Replaces leaves (and subtree nodes) by other behaviours, e.g. mocks.
@@ -32,6 +35,7 @@ pub struct BuildError {
 }
 
 pub struct Builder<'a> {
+    pub enums: Arc<Enums>,
     pub registry: &'a Registry,
     pub trees: &'a BTreeMap<String, ResolvedTree>,
     pub clock: Arc<dyn Clock>,
@@ -97,6 +101,7 @@ impl Builder<'_> {
                 info: &info,
                 ports: &def.ports,
                 blackboard,
+                enums: &self.enums,
             }),
             _ => None,
         };
@@ -105,7 +110,7 @@ impl Builder<'_> {
                 is_leaf: true,
                 ..info
             };
-            return Ok(TreeNode::new(info, behavior));
+            return Ok(self.finish(TreeNode::new(info, behavior), def, blackboard));
         }
         if let Some((tree, auto_remap)) = &def.subtree {
             let mut remap = HashMap::new();
@@ -123,7 +128,11 @@ impl Builder<'_> {
                 scope.set_local(&port, value);
             }
             let root = self.tree(tree, &scope, &path)?;
-            return Ok(TreeNode::new(info, Box::new(SubTree::new(root))));
+            return Ok(self.finish(
+                TreeNode::new(info, Box::new(SubTree::new(root))),
+                def,
+                blackboard,
+            ));
         }
         let mut children = Vec::with_capacity(def.children.len());
         let mut seen: HashMap<&str, usize> = HashMap::new();
@@ -143,11 +152,25 @@ impl Builder<'_> {
             children,
             blackboard: blackboard.clone(),
             clock: self.clock.clone(),
+            enums: self.enums.clone(),
         })
         .map_err(|message| BuildError {
             location: def.location.clone(),
             message: format!("{}: {message}", def.kind),
         })?;
-        Ok(TreeNode::new(info, behavior))
+        Ok(self.finish(TreeNode::new(info, behavior), def, blackboard))
+    }
+
+    /// Attaches the node's scope and its pre/post conditions.
+    fn finish(&self, node: TreeNode, def: &ResolvedNode, blackboard: &Arc<Blackboard>) -> TreeNode {
+        let node = node.with_scope(blackboard.clone());
+        if def.conditions.is_empty() {
+            return node;
+        }
+        node.with_conditions(Conditions::new(
+            def.conditions.clone(),
+            blackboard.clone(),
+            self.enums.clone(),
+        ))
     }
 }

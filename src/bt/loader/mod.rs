@@ -278,6 +278,7 @@ impl TreeSet {
             .clock
             .unwrap_or_else(|| Arc::new(SystemClock::new()));
         let mut builder = build::Builder {
+            enums: Arc::new(self.registry.enums()),
             registry: &self.registry,
             trees: &self.trees,
             clock: clock.clone(),

@@ -1,7 +1,9 @@
 //! The validated form of trees: every node's kind known, every port bound.
 
+use crate::bt::conditions::ConditionKind;
 use crate::bt::leaf::PortBindings;
 use crate::bt::registry::Category;
+use crate::bt::script::Script;
 
 use super::ast::TreePort;
 
@@ -16,6 +18,8 @@ pub struct ResolvedNode {
     pub ports: PortBindings,
     /// For a subtree node: the tree it instantiates and whether it auto-remaps.
     pub subtree: Option<(String, bool)>,
+    /// Pre- and post-condition scripts (`_skipIf`, `_onSuccess`, ...).
+    pub conditions: Vec<(ConditionKind, Script)>,
     pub children: Vec<ResolvedNode>,
 }
 

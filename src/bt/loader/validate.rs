@@ -3,10 +3,12 @@
 
 use std::collections::{BTreeMap, HashMap};
 
+use crate::bt::conditions::ConditionKind;
 use crate::bt::leaf::PortBindings;
 use crate::bt::ports::{entry_reference, PortDirection, PortSpec, PortType, PortValue};
 use crate::bt::registry::{Category, Registry};
-use crate::bt::yaml::Mark;
+use crate::bt::script::Script;
+use crate::bt::yaml::{Mark, YamlNode};
 
 use super::ast::{NodeDef, TreeDef};
 use super::error::{did_you_mean, Diagnostics};
@@ -95,8 +97,12 @@ impl Validator<'_> {
                 );
             }
         }
+        let conditions = self.conditions(def, diag);
         let mut ports = PortBindings::default();
         for arg in &def.args {
+            if ConditionKind::from_key(&arg.name).is_some() {
+                continue;
+            }
             let Some(port) = spec.find_port(&arg.name) else {
                 if spec.open_ports {
                     let value = bind(&arg.value, &arg.name, &PortType::Any);
@@ -144,6 +150,18 @@ impl Validator<'_> {
                             what: format!("port '{}' of {}", port.name, def.kind),
                         });
                     }
+                    if let (
+                        PortValue::Literal(serde_json::Value::String(code)),
+                        PortType::Named(ty),
+                    ) = (&value, &port.ty)
+                    {
+                        if ty == "script" {
+                            if let Err(e) = Script::parse(code) {
+                                let (line, col) = script_position(&arg.value, e.offset);
+                                diag.error(label, Mark { line, col }, format!("{}: {e}", def.kind));
+                            }
+                        }
+                    }
                     ports.values.insert(port.name.clone(), value);
                 }
                 Err(e) => diag.error(
@@ -186,6 +204,7 @@ impl Validator<'_> {
             location,
             ports,
             subtree: None,
+            conditions,
             children,
         })
     }
@@ -208,9 +227,13 @@ impl Validator<'_> {
             );
             return None;
         };
+        let conditions = self.conditions(def, diag);
         let mut ports = PortBindings::default();
         let mut auto_remap = false;
         for arg in &def.args {
+            if ConditionKind::from_key(&arg.name).is_some() {
+                continue;
+            }
             match arg.name.as_str() {
                 "id" if def.kind == "SubTree" => continue,
                 "_autoremap" => {
@@ -261,8 +284,49 @@ impl Validator<'_> {
             location,
             ports,
             subtree: Some((id.to_string(), auto_remap)),
+            conditions,
             children: Vec::new(),
         })
+    }
+
+    /// Parses the node's `_xxx` condition scripts, reporting syntax errors
+    /// at their position in the file.
+    fn conditions(&self, def: &NodeDef, diag: &mut Diagnostics) -> Vec<(ConditionKind, Script)> {
+        let label = &self.files[def.file];
+        let mut out = Vec::new();
+        for arg in &def.args {
+            let Some(kind) = ConditionKind::from_key(&arg.name) else {
+                if arg.name.starts_with('_') && arg.name != "_autoremap" {
+                    let keys = ConditionKind::ALL.map(|k| k.key());
+                    diag.error(
+                        label,
+                        arg.mark,
+                        format!(
+                            "unknown condition '{}'{}",
+                            arg.name,
+                            did_you_mean(&arg.name, keys)
+                        ),
+                    );
+                }
+                continue;
+            };
+            let Some(code) = arg.value.as_str().filter(|_| !arg.value.is_null()) else {
+                diag.error(
+                    label,
+                    arg.value.mark,
+                    format!("{} takes a script", arg.name),
+                );
+                continue;
+            };
+            match Script::parse(code) {
+                Ok(script) => out.push((kind, script)),
+                Err(e) => {
+                    let (line, col) = script_position(&arg.value, e.offset);
+                    diag.error(label, Mark { line, col }, format!("{}: {e}", arg.name));
+                }
+            }
+        }
+        out
     }
 
     fn check_entry_types(&self, uses: &HashMap<String, Vec<EntryUse>>, diag: &mut Diagnostics) {
@@ -291,6 +355,24 @@ impl Validator<'_> {
                 }
             }
         }
+    }
+}
+
+/// Where a script's character offset lies in the file: exact for one-line
+/// scalars, the scalar's start otherwise.
+fn script_position(value: &YamlNode, offset: usize) -> (usize, usize) {
+    let text = value.as_str().unwrap_or_default();
+    let quoted = matches!(
+        &value.kind,
+        crate::bt::yaml::YamlKind::Scalar { plain: false, .. }
+    );
+    if text.contains('\n') {
+        (value.mark.line, value.mark.col)
+    } else {
+        (
+            value.mark.line,
+            value.mark.col + offset + usize::from(quoted),
+        )
     }
 }
 

@@ -71,7 +71,10 @@ impl TreeTestBuilder {
     /// unless it is already a registered kind.
     fn registry_with_mocks(&self) -> Registry {
         let mut registry = self.registry.clone();
-        for (key, _) in &self.mocks {
+        for (key, outcomes) in &self.mocks {
+            for outcome in outcomes {
+                outcome.visit_failures(&mut |code| registry.add_enum(code));
+            }
             if !registry.contains(key) {
                 let mut spec = NodeSpec::new(key, Category::Leaf, "mocked leaf");
                 spec.open_ports = true;
@@ -125,6 +128,7 @@ impl TreeTestBuilder {
                 script.clone(),
                 args.ports.clone(),
                 args.blackboard.clone(),
+                args.enums.clone(),
             )))
         };
         let clock = Arc::new(VirtualClock::new());

@@ -6,6 +6,7 @@ use crate::bt::blackboard::Blackboard;
 use crate::bt::leaf::PortBindings;
 use crate::bt::node::{Behavior, TickContext};
 use crate::bt::ports::{PortValue, Value};
+use crate::bt::script::{Enums, Script};
 use crate::bt::status::{Failure, Status};
 use crate::bt::yaml::YamlNode;
 
@@ -21,6 +22,9 @@ pub enum MockOutcome {
         ticks: Option<u32>,
         then: Box<MockOutcome>,
     },
+    /// Runs a script over the blackboard: a `false` result fails with
+    /// `ConditionFalse`, anything else succeeds; a script error fails.
+    Script(Script),
 }
 
 impl MockOutcome {
@@ -39,9 +43,18 @@ impl MockOutcome {
         }
     }
 
+    /// Calls `f` with every failure code this outcome can report.
+    pub fn visit_failures(&self, f: &mut dyn FnMut(&str)) {
+        match self {
+            MockOutcome::Failure(failure) => f(&failure.code),
+            MockOutcome::Running { then, .. } => then.visit_failures(f),
+            MockOutcome::Success(_) | MockOutcome::Skipped | MockOutcome::Script(_) => {}
+        }
+    }
+
     /// Reads the scenario forms: `success`, `failure`, `skipped`, `running`,
     /// `{failure: Code}`, `{success: {outputs: {port: value}}}`,
-    /// `{running: N, then: OUTCOME}`.
+    /// `{running: N, then: OUTCOME}`, `{script: "code"}`.
     pub fn from_yaml(node: &YamlNode) -> Result<MockOutcome, String> {
         if let Some(word) = node.as_str() {
             return match word {
@@ -69,6 +82,11 @@ impl MockOutcome {
                 None => MockOutcome::success(),
             };
             return Ok(MockOutcome::running_then(ticks, then));
+        }
+        if let Some(code) = key("script") {
+            let text = code.as_str().ok_or("`script:` takes the script's code")?;
+            let script = Script::parse(text).map_err(|e| format!("mock script: {e}"))?;
+            return Ok(MockOutcome::Script(script));
         }
         if let Some(f) = key("failure") {
             let failure = match (f.as_str(), f.get("code")) {
@@ -131,6 +149,7 @@ pub struct MockLeaf {
     script: Arc<Mutex<MockScript>>,
     ports: PortBindings,
     blackboard: Arc<Blackboard>,
+    enums: Arc<Enums>,
     /// While running: ticks left (None = forever) and the final outcome.
     running: Option<(Option<u32>, MockOutcome)>,
 }
@@ -140,11 +159,13 @@ impl MockLeaf {
         script: Arc<Mutex<MockScript>>,
         ports: PortBindings,
         blackboard: Arc<Blackboard>,
+        enums: Arc<Enums>,
     ) -> Self {
         MockLeaf {
             script,
             ports,
             blackboard,
+            enums,
             running: None,
         }
     }
@@ -163,6 +184,17 @@ impl MockLeaf {
             }
             MockOutcome::Failure(f) => cx.fail(f),
             MockOutcome::Skipped => Status::Skipped,
+            MockOutcome::Script(script) => match script.run(&self.blackboard, &self.enums) {
+                Ok(serde_json::Value::Bool(false)) => cx.fail(Failure::new(
+                    "ConditionFalse",
+                    format!("mock script '{}' is false", script.source),
+                )),
+                Ok(_) => Status::Success,
+                Err(e) => cx.fail(Failure::new(
+                    "ScriptError",
+                    format!("mock script '{}': {e}", script.source),
+                )),
+            },
             MockOutcome::Running { ticks, then } => {
                 if ticks == Some(0) {
                     return self.finish(*then, cx);

@@ -182,3 +182,28 @@ fn includes_are_resolved_relative_to_the_including_file() {
     assert!(err.contains("bad.yaml:1:11: included file"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn script_errors_are_load_errors_with_positions() {
+    let r = registry();
+    let text = errors(
+        "trees:\n  M:\n    root:\n      Say: { _skipIf: \"done ==\" }\n",
+        &r,
+    );
+    assert!(
+        text.starts_with("test.yaml:4:31: _skipIf: script syntax error at character 8"),
+        "{text}"
+    );
+    let text = errors(
+        "trees:\n  M:\n    root:\n      Script: { code: \"x := (1\" }\n",
+        &r,
+    );
+    assert!(
+        text.starts_with("test.yaml:4:31: Script: script syntax error"),
+        "{text}"
+    );
+    assert!(
+        errors("trees: { M: { root: { Say: { _skipif: \"true\" } } } }", &r)
+            .contains("did you mean '_skipIf'")
+    );
+}
