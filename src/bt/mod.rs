@@ -16,6 +16,7 @@ pub mod node;
 pub mod param;
 pub mod ports;
 pub mod registry;
+pub mod schema;
 pub mod script;
 pub mod status;
 pub mod testing;

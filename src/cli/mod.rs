@@ -7,6 +7,7 @@ mod ik;
 mod nodes;
 pub mod palette;
 mod run;
+mod schema;
 mod test;
 mod tree;
 mod validate;
@@ -37,6 +38,8 @@ pub enum Command {
     Nodes(nodes::NodesArgs),
     /// Benchmarks.
     Bench(bench::BenchArgs),
+    /// Print the JSON Schema of tree files (for editor completion).
+    Schema(schema::SchemaArgs),
     /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
     Ik(ik::IkArgs),
     /// Print the forward-kinematics pose of a link for given joint values.
@@ -52,6 +55,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Tree(args) => tree::run(args),
         Command::Nodes(args) => nodes::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Schema(args) => schema::run(args),
         Command::Ik(args) => ik::run(args),
         Command::Fk(args) => fk::run(args),
     }
