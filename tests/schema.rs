@@ -29,8 +29,16 @@ fn every_tree_file_matches_the_schema() {
     }
     for path in files {
         let doc = as_json(&std::fs::read_to_string(&path).unwrap());
-        let errors: Vec<String> = validator.iter_errors(&doc).map(|e| format!("{e} at {}", e.instance_path())).collect();
-        assert!(errors.is_empty(), "{}: {}", path.display(), errors.join("\n"));
+        let errors: Vec<String> = validator
+            .iter_errors(&doc)
+            .map(|e| format!("{e} at {}", e.instance_path()))
+            .collect();
+        assert!(
+            errors.is_empty(),
+            "{}: {}",
+            path.display(),
+            errors.join("\n")
+        );
     }
 }
 

@@ -9,6 +9,7 @@ pub mod clock;
 pub mod conditions;
 pub mod control;
 pub mod decorator;
+pub mod import_xml;
 pub mod leaf;
 pub mod loader;
 pub mod manifest;

@@ -29,22 +29,34 @@ fn port_schema(port: &PortSpec) -> Value {
     }
     let mut schema = if port.direction == PortDirection::Output {
         entry_ref()
-    } else if matches!(port.ty, PortType::Any | PortType::Named(_) | PortType::String) {
+    } else if matches!(
+        port.ty,
+        PortType::Any | PortType::Named(_) | PortType::String
+    ) {
         literal
     } else {
         json!({ "anyOf": [literal, entry_ref()] })
     };
     if let Value::Object(map) = &mut schema {
-        map.insert("description".into(), Value::String(description.trim().to_string()));
+        map.insert(
+            "description".into(),
+            Value::String(description.trim().to_string()),
+        );
     }
     schema
 }
 
 /// The keys every node body may have besides its ports.
 fn common_keys(props: &mut Map<String, Value>) {
-    props.insert("name".into(), json!({ "type": "string", "description": "instance name (for traces and mocks)" }));
+    props.insert(
+        "name".into(),
+        json!({ "type": "string", "description": "instance name (for traces and mocks)" }),
+    );
     for kind in ConditionKind::ALL {
-        props.insert(kind.key().into(), json!({ "type": "string", "description": "a script (pre/post condition)" }));
+        props.insert(
+            kind.key().into(),
+            json!({ "type": "string", "description": "a script (pre/post condition)" }),
+        );
     }
 }
 
@@ -54,10 +66,18 @@ fn body_schema(spec: &NodeSpec) -> Value {
     for p in &spec.ports {
         props.insert(p.name.clone(), port_schema(p));
     }
-    let required: Vec<&str> = spec.ports.iter().filter(|p| p.is_required()).map(|p| p.name.as_str()).collect();
+    let required: Vec<&str> = spec
+        .ports
+        .iter()
+        .filter(|p| p.is_required())
+        .map(|p| p.name.as_str())
+        .collect();
     match spec.category {
         Category::Control { .. } => {
-            props.insert("children".into(), json!({ "type": "array", "items": { "$ref": "#/definitions/node" } }));
+            props.insert(
+                "children".into(),
+                json!({ "type": "array", "items": { "$ref": "#/definitions/node" } }),
+            );
             json!({ "oneOf": [
                 { "type": "array", "items": { "$ref": "#/definitions/node" } },
                 { "type": "object", "properties": props, "required": ["children"], "additionalProperties": false }
@@ -94,7 +114,9 @@ fn body_schema(spec: &NodeSpec) -> Value {
 /// The schema for tree files with the kinds of `registry`.
 pub fn tree_schema(registry: &Registry) -> Value {
     let mut definitions = Map::new();
-    let mut alternatives = vec![json!({ "type": "string", "description": "a leaf without ports, or a tree used as a node" })];
+    let mut alternatives = vec![
+        json!({ "type": "string", "description": "a leaf without ports, or a tree used as a node" }),
+    ];
     let kinds: Vec<&str> = registry.specs().map(|s| s.kind.as_str()).collect();
     for spec in registry.specs() {
         let key = format!("kind_{}", spec.kind);
@@ -106,7 +128,11 @@ pub fn tree_schema(registry: &Registry) -> Value {
             "description": spec.description,
         });
         if !spec.failures.is_empty() {
-            node["description"] = Value::String(format!("{} Fails with: {}.", spec.description, spec.failures.join(", ")));
+            node["description"] = Value::String(format!(
+                "{} Fails with: {}.",
+                spec.description,
+                spec.failures.join(", ")
+            ));
         }
         definitions.insert(key.clone(), node);
         alternatives.push(json!({ "$ref": format!("#/definitions/{key}") }));

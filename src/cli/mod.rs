@@ -4,6 +4,7 @@
 mod bench;
 mod fk;
 mod ik;
+mod import_xml;
 mod nodes;
 pub mod palette;
 mod run;
@@ -40,6 +41,8 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// Print the JSON Schema of tree files (for editor completion).
     Schema(schema::SchemaArgs),
+    /// Convert a BehaviorTree.CPP v4 XML tree file to jamb YAML.
+    ImportXml(import_xml::ImportXmlArgs),
     /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
     Ik(ik::IkArgs),
     /// Print the forward-kinematics pose of a link for given joint values.
@@ -56,6 +59,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Nodes(args) => nodes::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Schema(args) => schema::run(args),
+        Command::ImportXml(args) => import_xml::run(args),
         Command::Ik(args) => ik::run(args),
         Command::Fk(args) => fk::run(args),
     }

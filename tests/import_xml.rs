@@ -1,0 +1,100 @@
+//! BehaviorTree.CPP XML trees convert to YAML that loads and behaves as the
+//! XML does in BehaviorTree.CPP v4 (statuses worked out from its semantics).
+
+use std::path::PathBuf;
+
+use jamb::bt::import_xml::import_xml;
+use jamb::bt::testing::{MockOutcome, TreeTest};
+use jamb::bt::{Registry, Status, Value};
+
+fn fixture(name: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/btcpp")
+        .join(name);
+    std::fs::read_to_string(path).unwrap()
+}
+
+#[test]
+fn crossdoor_with_a_locked_door() {
+    let imported = import_xml(&fixture("crossdoor.xml")).unwrap();
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .mock("IsDoorClosed", vec![MockOutcome::success()])
+        .mock("OpenDoor", vec![MockOutcome::failure("Locked")])
+        .mock(
+            "PickLock",
+            vec![
+                MockOutcome::failure("Jammed"),
+                MockOutcome::failure("Jammed"),
+                MockOutcome::success(),
+            ],
+        )
+        .mock("SmashDoor", vec![MockOutcome::success()])
+        .mock("PassThroughDoor", vec![MockOutcome::success()])
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.run(20), Status::Success);
+    assert_eq!(
+        test.stats().root_statuses,
+        vec![Status::Running, Status::Running, Status::Success]
+    );
+    assert_eq!(test.calls("PickLock"), 3);
+    assert_eq!(test.calls("SmashDoor"), 0);
+    assert_eq!(
+        test.blackboard().get("door_open"),
+        Some(Value::Bool(true)),
+        "_onSuccess through _autoremap"
+    );
+}
+
+#[test]
+fn crossdoor_with_an_open_door() {
+    let imported = import_xml(&fixture("crossdoor.xml")).unwrap();
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .mock("IsDoorClosed", vec![MockOutcome::failure("Open")])
+        .mock("OpenDoor", vec![MockOutcome::success()])
+        .mock("PickLock", vec![MockOutcome::success()])
+        .mock("SmashDoor", vec![MockOutcome::success()])
+        .mock("PassThroughDoor", vec![MockOutcome::success()])
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.run(20), Status::Success);
+    assert_eq!(test.ticks(), 1);
+    assert_eq!(test.calls("OpenDoor"), 0);
+    assert_eq!(test.blackboard().get("door_open"), None);
+}
+
+#[test]
+fn remapping_scripts_v3_names_and_reported_leftovers() {
+    let imported = import_xml(&fixture("remap.xml")).unwrap();
+    assert_eq!(imported.issues.len(), 1, "{:?}", imported.issues);
+    assert_eq!(imported.issues[0].line, 9);
+    assert!(imported.issues[0].message.contains("Switch2"));
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .mock(
+            "CloseGripper",
+            vec![MockOutcome::failure("GraspMissed"), MockOutcome::success()],
+        )
+        .mock("Report", vec![MockOutcome::success()])
+        .load_str(&imported.yaml)
+        .unwrap();
+    // The Switch2 became AlwaysFailure, so the tree fails after everything before it ran.
+    assert_eq!(test.run(20), Status::Failure);
+    assert_eq!(test.calls("CloseGripper"), 2);
+    assert_eq!(test.calls("report_done"), 1);
+    assert_eq!(test.blackboard().get("grasped"), Some(Value::from("yes")));
+    assert_eq!(
+        test.blackboard().get("result"),
+        None,
+        "subtree entries stay in its scope"
+    );
+}
+
+#[test]
+fn broken_xml_is_reported_with_its_line() {
+    let err =
+        import_xml("<root>\n  <BehaviorTree ID=\"A\">\n    <Sequence>\n  </BehaviorTree>\n</root>")
+            .unwrap_err();
+    assert_eq!(err.line, 4, "{}", err.message);
+    assert!(import_xml("<tree/>").is_err());
+}
