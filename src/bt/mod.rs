@@ -23,6 +23,7 @@ pub mod status;
 pub mod testing;
 pub mod trace;
 pub mod tree;
+pub mod visual;
 pub mod yaml;
 
 pub use blackboard::Blackboard;

@@ -30,6 +30,17 @@ impl Wake for TreeWaker {
     }
 }
 
+/// One node of a tree's outline: enough to draw it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct OutlineNode {
+    pub id: usize,
+    pub parent: Option<usize>,
+    pub path: String,
+    pub kind: String,
+    pub name: String,
+    pub is_leaf: bool,
+}
+
 /// A tree ready to tick.
 pub struct Tree {
     root: TreeNode,
@@ -159,6 +170,26 @@ impl Tree {
             wait = wait.min(at.saturating_sub(now));
         }
         let _ = tokio::time::timeout(wait, self.waker_state.notify.notified()).await;
+    }
+
+    /// Every node with its parent, depth first (for drawing the tree).
+    pub fn outline(&self) -> Vec<OutlineNode> {
+        let mut out: Vec<OutlineNode> = Vec::new();
+        let mut stack: Vec<usize> = Vec::new();
+        self.root.visit(0, &mut |node, depth| {
+            stack.truncate(depth);
+            let info = node.info();
+            out.push(OutlineNode {
+                id: info.id,
+                parent: stack.last().copied(),
+                path: info.path.clone(),
+                kind: info.kind.clone(),
+                name: info.name.clone(),
+                is_leaf: info.is_leaf,
+            });
+            stack.push(info.id);
+        });
+        out
     }
 
     /// Visits every node depth first with its depth.
