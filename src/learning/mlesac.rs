@@ -1,0 +1,382 @@
+//! MLESAC fitting of one candidate model (thesis 6.4): hypotheses from minimal
+//! samples, each scored by the EM-fitted mixture log-likelihood; the best is
+//! refined by weighted least squares on its soft inliers.
+
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use super::hypotheses::{circle_through, line_through, rigid_from};
+use super::mixture::{fit_mixture, MixtureFit};
+use super::models::{any_perpendicular, unwrap_angle, ArticulationModel, ModelKind};
+use super::params::FitParams;
+use super::refine::{refine_prismatic, refine_revolute, refine_rigid};
+use super::LearningError;
+
+/// One model fitted to a trajectory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelFit {
+    /// The parameters; `q = 0` at the first inlier, `q` grows with time.
+    pub model: ArticulationModel,
+    /// Maximised mixture log-likelihood `log L(D | M, θ̂)`.
+    pub log_likelihood: f64,
+    /// Inlier mixing coefficient γ (outlier ratio `1 − γ`).
+    pub gamma: f64,
+    /// Smallest and largest configuration over the inliers (metres or radians).
+    pub q_min: f64,
+    pub q_max: f64,
+    /// Configuration of the last inlier: how far the door was opened.
+    pub q_last: f64,
+    /// Observations used, and how many of them are inliers (`zᵢ > ½`).
+    pub observations: usize,
+    pub inliers: usize,
+}
+
+/// Checks that every observation is finite.
+pub fn check_finite(points: &[Vector3<f64>]) -> Result<(), LearningError> {
+    match points.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+        Some(index) => Err(LearningError::NonFinite { index }),
+        None => Ok(()),
+    }
+}
+
+/// Scratch buffers reused across hypotheses so the inner loop does not allocate.
+struct Scratch {
+    residuals: Vec<f64>,
+    density: Vec<f64>,
+    weights: Vec<f64>,
+}
+
+fn score(
+    model: &ArticulationModel,
+    points: &[Vector3<f64>],
+    params: &FitParams,
+    s: &mut Scratch,
+    want_weights: bool,
+) -> MixtureFit {
+    s.residuals.clear();
+    s.residuals.extend(points.iter().map(|p| model.residual(p)));
+    let weights = if want_weights {
+        Some(&mut s.weights)
+    } else {
+        None
+    };
+    fit_mixture(&s.residuals, model.kind(), params, &mut s.density, weights)
+}
+
+/// One index from each of `k` equal strata of `0..n`: samples spread along the
+/// trajectory give well-conditioned lines and circles.
+fn stratified_sample(rng: &mut ChaCha8Rng, n: usize, out: &mut [usize]) {
+    let k = out.len();
+    for (j, slot) in out.iter_mut().enumerate() {
+        let lo = j * n / k;
+        let hi = ((j + 1) * n / k).max(lo + 1);
+        *slot = rng.random_range(lo..hi);
+    }
+}
+
+fn hypothesis(
+    kind: ModelKind,
+    points: &[Vector3<f64>],
+    idx: &[usize],
+    params: &FitParams,
+) -> Option<ArticulationModel> {
+    match kind {
+        ModelKind::Rigid => Some(rigid_from(&points[idx[0]])),
+        ModelKind::Prismatic => line_through(&points[idx[0]], &points[idx[1]]),
+        ModelKind::Revolute => circle_through(
+            &points[idx[0]],
+            &points[idx[1]],
+            &points[idx[2]],
+            params.max_radius,
+        ),
+    }
+}
+
+fn refine(
+    model: &ArticulationModel,
+    points: &[Vector3<f64>],
+    weights: &[f64],
+    params: &FitParams,
+) -> Option<ArticulationModel> {
+    match model {
+        ArticulationModel::Rigid { .. } => refine_rigid(points, weights),
+        ArticulationModel::Prismatic { direction, .. } => {
+            refine_prismatic(points, weights, direction)
+        }
+        ArticulationModel::Revolute { .. } => refine_revolute(
+            points,
+            weights,
+            model,
+            params.lm_iterations,
+            params.max_radius,
+        ),
+    }
+}
+
+/// Fixes the gauge of the parameters so they read naturally: `q = 0` at the
+/// first inlier and `q` increasing towards the last inlier (prismatic origin moved
+/// onto the first inlier's projection, revolute reference towards it, axis or
+/// direction flipped if the motion ran backwards).
+fn canonicalize(
+    model: ArticulationModel,
+    first: &Vector3<f64>,
+    last: &Vector3<f64>,
+) -> ArticulationModel {
+    match model {
+        ArticulationModel::Rigid { .. } => model,
+        ArticulationModel::Prismatic { origin, direction } => {
+            let direction = if (last - first).dot(&direction) < 0.0 {
+                -direction
+            } else {
+                direction
+            };
+            let origin = origin + direction * (first - origin).dot(&direction);
+            ArticulationModel::Prismatic { origin, direction }
+        }
+        ArticulationModel::Revolute {
+            center,
+            axis,
+            radius,
+            ..
+        } => {
+            let in_plane = |p: &Vector3<f64>| {
+                let v = p - center;
+                v - axis * v.dot(&axis)
+            };
+            let (a, b) = (in_plane(first), in_plane(last));
+            let axis = if a.cross(&b).dot(&axis) < 0.0 {
+                -axis
+            } else {
+                axis
+            };
+            let reference = if a.norm() > 1e-12 {
+                a.normalize()
+            } else {
+                any_perpendicular(&axis)
+            };
+            ArticulationModel::Revolute {
+                center,
+                axis,
+                radius,
+                reference,
+            }
+        }
+    }
+}
+
+/// Configuration range over inliers, in time order (revolute angles unwrapped).
+fn configuration_range(
+    model: &ArticulationModel,
+    points: &[Vector3<f64>],
+    weights: &[f64],
+) -> (f64, f64, f64) {
+    let mut range: Option<(f64, f64, f64)> = None;
+    let mut previous = 0.0;
+    for (p, &w) in points.iter().zip(weights) {
+        if w <= 0.5 {
+            continue;
+        }
+        let mut q = model.configuration(p);
+        if model.kind() == ModelKind::Revolute {
+            q = unwrap_angle(q, previous);
+        }
+        previous = q;
+        range = Some(match range {
+            None => (q, q, q),
+            Some((lo, hi, _)) => (lo.min(q), hi.max(q), q),
+        });
+    }
+    range.unwrap_or((0.0, 0.0, 0.0))
+}
+
+/// Fits one model kind by MLESAC + EM, then refines it.
+///
+/// Hypotheses: every model in `seeds` of this kind (e.g. the previous step's fit),
+/// then stratified minimal samples until
+/// `h ≥ max(min_hypotheses, log(1 − confidence) / log(1 − γ̂ˢ))` or `max_hypotheses`,
+/// where γ̂ is the best hypothesis' inlier ratio and `s` the sample size.
+/// Refinement: `refine_rounds` of (weighted LS with the EM weights, EM), kept while
+/// the log-likelihood does not decrease.
+pub fn fit_model(
+    kind: ModelKind,
+    points: &[Vector3<f64>],
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+) -> Result<ModelFit, LearningError> {
+    params.validate()?;
+    check_finite(points)?;
+    let s = kind.minimal_sample();
+    if points.len() < s {
+        return Err(LearningError::TooFewObservations {
+            model: kind.name(),
+            needed: s,
+            got: points.len(),
+        });
+    }
+    let n = points.len();
+    let mut scratch = Scratch {
+        residuals: Vec::with_capacity(n),
+        density: Vec::with_capacity(n),
+        weights: Vec::with_capacity(n),
+    };
+    let mut best: Option<(ArticulationModel, MixtureFit)> = None;
+    let consider = |m: ArticulationModel,
+                    scratch: &mut Scratch,
+                    best: &mut Option<(ArticulationModel, MixtureFit)>| {
+        if !m.is_finite() {
+            return;
+        }
+        let fit = score(&m, points, params, scratch, false);
+        if best
+            .as_ref()
+            .is_none_or(|(_, b)| fit.log_likelihood > b.log_likelihood)
+        {
+            *best = Some((m, fit));
+        }
+    };
+    for seed in seeds.iter().filter(|m| m.kind() == kind) {
+        consider(*seed, &mut scratch, &mut best);
+    }
+    let salt = match kind {
+        ModelKind::Rigid => 0x5249_4749,
+        ModelKind::Prismatic => 0x5052_4953,
+        ModelKind::Revolute => 0x5245_564f,
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed ^ salt);
+    let mut idx = [0usize; 3];
+    let idx = &mut idx[..s];
+    let log_fail = (1.0 - params.confidence).ln();
+    // With exactly s points there is a single sample.
+    let max_h = if n == s { 1 } else { params.max_hypotheses };
+    for h in 0..max_h {
+        if let Some((_, b)) = &best {
+            let inlier_sample = b.gamma.powi(s as i32).min(1.0 - 1e-12);
+            let needed = (log_fail / (1.0 - inlier_sample).ln()).ceil();
+            if h >= params.min_hypotheses && (h as f64) >= needed {
+                break;
+            }
+        }
+        stratified_sample(&mut rng, n, idx);
+        if let Some(m) = hypothesis(kind, points, idx, params) {
+            consider(m, &mut scratch, &mut best);
+        }
+    }
+    let Some((mut model, _)) = best else {
+        return Err(LearningError::Degenerate {
+            model: kind.name(),
+            why: match kind {
+                ModelKind::Prismatic => "all observations coincide",
+                _ => "observations are collinear or on a circle larger than max_radius",
+            },
+        });
+    };
+    // Refinement rounds: weights from EM, weighted LS, rescore.
+    let mut mixture = score(&model, points, params, &mut scratch, true);
+    for _ in 0..params.refine_rounds {
+        let Some(candidate) = refine(&model, points, &scratch.weights, params) else {
+            break;
+        };
+        let weights_before = std::mem::take(&mut scratch.weights);
+        let fit = score(&candidate, points, params, &mut scratch, true);
+        if fit.log_likelihood + 1e-9 < mixture.log_likelihood {
+            scratch.weights = weights_before;
+            break;
+        }
+        let gain = fit.log_likelihood - mixture.log_likelihood;
+        model = candidate;
+        mixture = fit;
+        if gain < 1e-6 {
+            break;
+        }
+    }
+    let weights = &scratch.weights;
+    let first = points
+        .iter()
+        .zip(weights)
+        .find(|(_, &w)| w > 0.5)
+        .map(|(p, _)| *p);
+    let last = points
+        .iter()
+        .zip(weights)
+        .rev()
+        .find(|(_, &w)| w > 0.5)
+        .map(|(p, _)| *p);
+    if let (Some(first), Some(last)) = (first, last) {
+        model = canonicalize(model, &first, &last);
+    }
+    let (q_min, q_max, q_last) = configuration_range(&model, points, weights);
+    let inliers = weights.iter().filter(|&&w| w > 0.5).count();
+    Ok(ModelFit {
+        model,
+        log_likelihood: mixture.log_likelihood,
+        gamma: mixture.gamma,
+        q_min,
+        q_max,
+        q_last,
+        observations: n,
+        inliers,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn arc(n: usize) -> Vec<Vector3<f64>> {
+        (0..n)
+            .map(|i| {
+                let a = i as f64 / (n - 1) as f64 * 1.4;
+                Vector3::new(0.6 * a.cos(), 0.6 * a.sin(), 0.9)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn revolute_fit_of_a_clean_arc_is_exact() {
+        let fit = fit_model(ModelKind::Revolute, &arc(30), &FitParams::default(), &[]).unwrap();
+        let ArticulationModel::Revolute {
+            center,
+            radius,
+            axis,
+            ..
+        } = fit.model
+        else {
+            panic!()
+        };
+        assert!((radius - 0.6).abs() < 1e-6);
+        assert!((center - Vector3::new(0.0, 0.0, 0.9)).norm() < 1e-6);
+        assert!(axis.dot(&Vector3::z()) > 0.999_999);
+        assert!(fit.q_min.abs() < 1e-9 && (fit.q_max - 1.4).abs() < 1e-6);
+        assert_eq!(fit.inliers, 30);
+    }
+
+    #[test]
+    fn too_few_points_and_nan_are_errors() {
+        let p = FitParams::default();
+        assert!(matches!(
+            fit_model(ModelKind::Revolute, &arc(30)[..2], &p, &[]),
+            Err(LearningError::TooFewObservations { .. })
+        ));
+        let mut pts = arc(10);
+        pts[4].x = f64::NAN;
+        assert_eq!(
+            fit_model(ModelKind::Prismatic, &pts, &p, &[]),
+            Err(LearningError::NonFinite { index: 4 })
+        );
+        let same = vec![Vector3::new(1.0, 2.0, 3.0); 5];
+        assert!(matches!(
+            fit_model(ModelKind::Prismatic, &same, &p, &[]),
+            Err(LearningError::Degenerate { .. })
+        ));
+    }
+
+    #[test]
+    fn same_seed_same_fit() {
+        let p = FitParams::default();
+        let a = fit_model(ModelKind::Revolute, &arc(25), &p, &[]).unwrap();
+        let b = fit_model(ModelKind::Revolute, &arc(25), &p, &[]).unwrap();
+        assert_eq!(a, b);
+    }
+}

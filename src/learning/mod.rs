@@ -1,0 +1,26 @@
+//! Learning the kinematic model of a door from its handle trajectory (thesis
+//! ch. 6, after Sturm et al.): candidate models, MLESAC + EM fitting, BIC
+//! selection, incremental use while opening, priors from experience and
+//! learning from demonstrations. Pure functions over plain data.
+
+pub mod demonstrations;
+mod error;
+pub mod hypotheses;
+pub mod incremental;
+pub mod mixture;
+pub mod mlesac;
+pub mod models;
+pub mod params;
+pub mod priors;
+pub mod refine;
+pub mod selection;
+pub mod synthetic;
+pub mod trajectory;
+
+pub use error::LearningError;
+pub use incremental::IncrementalLearner;
+pub use mlesac::{fit_model, ModelFit};
+pub use models::{ArticulationModel, ModelKind};
+pub use params::FitParams;
+pub use priors::{DoorClass, Experience, ExperienceStore, PriorDecision};
+pub use selection::{learn, learn_with_seeds, Candidate, Selection};

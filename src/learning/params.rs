@@ -1,0 +1,80 @@
+//! Fitting parameters, with the defaults `config/learning.yaml` documents.
+
+use serde::{Deserialize, Serialize};
+
+use super::LearningError;
+
+/// Parameters of MLESAC + EM fitting and of the observation model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FitParams {
+    /// Standard deviation σ of the Gaussian observation noise, metres (eq. 6.4).
+    pub sigma: f64,
+    /// Largest error an outlier can have, metres: outliers are uniform in a cube of
+    /// side `2 e_max` (eq. 6.5 in three dimensions), density `1 / (2 e_max)³`.
+    pub e_max: f64,
+    /// Nominal travel of a door, metres: the configuration `q` of a prismatic or
+    /// revolute model is a priori uniform over this much travel, so their inlier
+    /// density `(1/L) N₂(e; σ)` is a density in ℝ³ comparable with rigid's `N₃(e; σ)`.
+    pub nominal_travel: f64,
+    /// Upper bound on MLESAC hypotheses per model.
+    pub max_hypotheses: usize,
+    /// Lower bound on MLESAC hypotheses per model (noise makes single samples poor).
+    pub min_hypotheses: usize,
+    /// Probability that at least one minimal sample is outlier-free (stops sampling early).
+    pub confidence: f64,
+    /// Upper bound on EM iterations for the mixing coefficient γ.
+    pub em_iterations: usize,
+    /// Rounds of (weighted least squares, EM) after MLESAC.
+    pub refine_rounds: usize,
+    /// Levenberg–Marquardt iterations per refinement round (revolute model).
+    pub lm_iterations: usize,
+    /// Revolute hypotheses with a larger radius are rejected, metres.
+    pub max_radius: f64,
+    /// Seed of the hypothesis sampler (fits are deterministic given the seed).
+    pub seed: u64,
+}
+
+impl Default for FitParams {
+    fn default() -> Self {
+        FitParams {
+            sigma: 0.005,
+            e_max: 0.5,
+            nominal_travel: 1.0,
+            max_hypotheses: 40,
+            min_hypotheses: 12,
+            confidence: 0.99,
+            em_iterations: 20,
+            refine_rounds: 3,
+            lm_iterations: 15,
+            max_radius: 20.0,
+            seed: 7,
+        }
+    }
+}
+
+impl FitParams {
+    /// Checks every parameter's domain.
+    pub fn validate(&self) -> Result<(), LearningError> {
+        let bad = |name, why| Err(LearningError::InvalidParameter { name, why });
+        if !(self.sigma.is_finite() && self.sigma > 0.0) {
+            return bad("sigma", "must be finite and > 0");
+        }
+        if !(self.e_max.is_finite() && self.e_max > self.sigma) {
+            return bad("e_max", "must be finite and > sigma");
+        }
+        if !(self.nominal_travel.is_finite() && self.nominal_travel > 0.0) {
+            return bad("nominal_travel", "must be finite and > 0");
+        }
+        if self.max_hypotheses == 0 || self.min_hypotheses > self.max_hypotheses {
+            return bad("max_hypotheses", "must be ≥ 1 and ≥ min_hypotheses");
+        }
+        if !(self.confidence > 0.0 && self.confidence < 1.0) {
+            return bad("confidence", "must be in (0, 1)");
+        }
+        if !(self.max_radius.is_finite() && self.max_radius > 0.0) {
+            return bad("max_radius", "must be finite and > 0");
+        }
+        Ok(())
+    }
+}

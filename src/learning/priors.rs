@@ -1,0 +1,261 @@
+//! Priors from experience (thesis 6.7, Algorithm 6.2): trajectories of earlier
+//! openings, grouped by door class, are models a new trajectory may join.
+//!
+//! A new trajectory `D_new` is merged with the stored `D_s` when one joint model
+//! explains both better than two separate models (eq. 6.11):
+//! `BIC(M_new+s | D_new ∪ D_s) < BIC(M_new | D_new) + BIC(M_s | D_s)`.
+//! Of all merges that pass, the one with the largest BIC gain wins; with none, the
+//! trajectory founds a new experience. Trajectories are compared in the handle
+//! frame of their opening (see [`in_handle_frame`]), so that doors of one kind
+//! at different places coincide.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use super::models::ArticulationModel;
+use super::params::FitParams;
+use super::selection::{learn_with_seeds, Selection};
+use super::LearningError;
+
+/// The door classes of the perception system (thesis 6.7) plus drawers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DoorClass {
+    Door,
+    CabinetDoor,
+    RefrigeratorDoor,
+    Drawer,
+}
+
+impl DoorClass {
+    pub const ALL: [DoorClass; 4] = [
+        DoorClass::Door,
+        DoorClass::CabinetDoor,
+        DoorClass::RefrigeratorDoor,
+        DoorClass::Drawer,
+    ];
+
+    /// The snake-case name used in files and the database.
+    pub fn name(self) -> &'static str {
+        match self {
+            DoorClass::Door => "door",
+            DoorClass::CabinetDoor => "cabinet_door",
+            DoorClass::RefrigeratorDoor => "refrigerator_door",
+            DoorClass::Drawer => "drawer",
+        }
+    }
+
+    /// Parses the snake-case name (also accepts spaces or dashes for underscores).
+    pub fn from_name(name: &str) -> Option<DoorClass> {
+        let norm = name.trim().to_ascii_lowercase().replace([' ', '-'], "_");
+        DoorClass::ALL.into_iter().find(|c| c.name() == norm)
+    }
+}
+
+/// Observations expressed in the handle frame of the opening: `d' = T⁻¹ d` where
+/// `T` is the handle pose at the grasp in the observations' frame.
+pub fn in_handle_frame(points: &[Vector3<f64>], handle_pose: &Isometry3<f64>) -> Vec<Vector3<f64>> {
+    let inv = handle_pose.inverse();
+    points
+        .iter()
+        .map(|p| inv.transform_point(&Point3::from(*p)).coords)
+        .collect()
+}
+
+/// One learned kind of door: the (merged) trajectories and their fitted models.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Experience {
+    pub class: DoorClass,
+    /// All observations of the merged openings, in the handle frame.
+    pub points: Vec<Vector3<f64>>,
+    /// How many openings were merged into this experience.
+    pub openings: usize,
+    /// `Kinematic_Model(D_s)`: the selection fitted to `points`.
+    pub selection: Selection,
+}
+
+/// The outcome of Algorithm 6.2 for one new trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PriorDecision {
+    /// Index (in the store) of the experience the trajectory merges with.
+    pub merged_with: Option<usize>,
+    /// The model to use now: the joint fit when merged, else the new data's own.
+    pub selection: Selection,
+    /// The new data's own fit, `Kinematic_Model(D_new)`.
+    pub own: Selection,
+    /// `BIC(M_new) + BIC(M_s) − BIC(M_new+s)` of the chosen merge (0 if none).
+    pub bic_gain: f64,
+}
+
+/// All experiences, of every class.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ExperienceStore {
+    pub experiences: Vec<Experience>,
+}
+
+impl ExperienceStore {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Experiences of one class, with their store indices.
+    pub fn of_class(&self, class: DoorClass) -> impl Iterator<Item = (usize, &Experience)> {
+        self.experiences
+            .iter()
+            .enumerate()
+            .filter(move |(_, e)| e.class == class)
+    }
+
+    /// Algorithm 6.2 without changing the store: which experience of `class`, if
+    /// any, `new` should merge with, and the model to use. `seeds` (e.g. the last
+    /// step's models) warm-start the new data's own fit; each joint fit is
+    /// warm-started from the experience's models.
+    pub fn decide(
+        &self,
+        class: DoorClass,
+        new: &[Vector3<f64>],
+        params: &FitParams,
+        seeds: &[ArticulationModel],
+    ) -> Result<PriorDecision, LearningError> {
+        let own = learn_with_seeds(new, params, seeds)?;
+        let own_bic = own.best_bic();
+        let mut best: Option<(usize, Selection, f64)> = None;
+        let mut joint = Vec::new();
+        for (index, exp) in self.of_class(class) {
+            joint.clear();
+            joint.extend_from_slice(&exp.points);
+            joint.extend_from_slice(new);
+            let mut joint_seeds = exp.selection.models();
+            joint_seeds.extend_from_slice(&own.models());
+            let fit = learn_with_seeds(&joint, params, &joint_seeds)?;
+            let gain = own_bic + exp.selection.best_bic() - fit.best_bic();
+            if gain > 0.0 && best.as_ref().is_none_or(|(_, _, g)| gain > *g) {
+                best = Some((index, fit, gain));
+            }
+        }
+        Ok(match best {
+            Some((index, selection, bic_gain)) => PriorDecision {
+                merged_with: Some(index),
+                selection,
+                own,
+                bic_gain,
+            },
+            None => PriorDecision {
+                merged_with: None,
+                selection: own.clone(),
+                own,
+                bic_gain: 0.0,
+            },
+        })
+    }
+
+    /// Applies a decision for a finished opening: merges `new` into the chosen
+    /// experience, or stores it as a new one. Returns the experience's index.
+    pub fn commit(
+        &mut self,
+        class: DoorClass,
+        new: &[Vector3<f64>],
+        decision: PriorDecision,
+    ) -> usize {
+        match decision.merged_with {
+            Some(index) => {
+                let exp = &mut self.experiences[index];
+                exp.points.extend_from_slice(new);
+                exp.openings += 1;
+                exp.selection = decision.selection;
+                index
+            }
+            None => {
+                self.experiences.push(Experience {
+                    class,
+                    points: new.to_vec(),
+                    openings: 1,
+                    selection: decision.own,
+                });
+                self.experiences.len() - 1
+            }
+        }
+    }
+
+    /// Algorithm 6.2 for a finished opening: decide, then update the store.
+    pub fn add(
+        &mut self,
+        class: DoorClass,
+        new: &[Vector3<f64>],
+        params: &FitParams,
+    ) -> Result<(usize, PriorDecision), LearningError> {
+        let decision = self.decide(class, new, params, &[])?;
+        let index = self.commit(class, new, decision.clone());
+        Ok((index, decision))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learning::models::ModelKind;
+    use crate::learning::synthetic::{observe, Mechanism, Observation};
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn opening(m: Mechanism, q_end: f64, count: usize, seed: u64) -> Vec<Vector3<f64>> {
+        let obs = Observation {
+            count,
+            sigma: 0.003,
+            outlier_ratio: 0.0,
+            outlier_extent: 0.0,
+        };
+        observe(
+            &m.model(&Isometry3::identity()),
+            q_end,
+            &obs,
+            &mut ChaCha8Rng::seed_from_u64(seed),
+        )
+    }
+
+    #[test]
+    fn same_kind_merges_other_kind_founds_a_new_experience() {
+        let params = FitParams::default();
+        let door = Mechanism::Revolute {
+            radius: 0.5,
+            hinge_left: true,
+        };
+        let mut store = ExperienceStore::new();
+        let (i0, d0) = store
+            .add(DoorClass::Door, &opening(door, 1.3, 40, 1), &params)
+            .unwrap();
+        assert_eq!((i0, d0.merged_with), (0, None));
+        let (i1, d1) = store
+            .add(DoorClass::Door, &opening(door, 1.0, 30, 2), &params)
+            .unwrap();
+        assert_eq!((i1, d1.merged_with), (0, Some(0)));
+        assert!(d1.bic_gain > 0.0);
+        assert_eq!(store.experiences[0].openings, 2);
+        let (i2, d2) = store
+            .add(
+                DoorClass::Door,
+                &opening(Mechanism::Prismatic, 0.4, 40, 3),
+                &params,
+            )
+            .unwrap();
+        assert_eq!((i2, d2.merged_with), (1, None));
+        assert_eq!(store.experiences[1].selection.best, ModelKind::Prismatic);
+        // Another class never sees these experiences.
+        let (i3, d3) = store
+            .add(DoorClass::Drawer, &opening(door, 1.0, 30, 4), &params)
+            .unwrap();
+        assert_eq!((i3, d3.merged_with), (2, None));
+    }
+
+    #[test]
+    fn class_names_round_trip() {
+        for c in DoorClass::ALL {
+            assert_eq!(DoorClass::from_name(c.name()), Some(c));
+        }
+        assert_eq!(
+            DoorClass::from_name("Cabinet door"),
+            Some(DoorClass::CabinetDoor)
+        );
+        assert_eq!(DoorClass::from_name("window"), None);
+    }
+}

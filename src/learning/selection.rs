@@ -1,0 +1,172 @@
+//! Model selection (thesis 6.5): every candidate is fitted, scored by the BIC
+//! (eq. 6.8), and given a posterior from the ΔBIC values.
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::mlesac::{check_finite, fit_model, ModelFit};
+use super::models::{ArticulationModel, ModelKind};
+use super::params::FitParams;
+use super::LearningError;
+
+/// `BIC = −2 log L̂ + k log N` (eq. 6.8).
+pub fn bic(log_likelihood: f64, parameter_count: usize, observations: usize) -> f64 {
+    -2.0 * log_likelihood + parameter_count as f64 * (observations.max(1) as f64).ln()
+}
+
+/// Posteriors under equal model priors (end of 6.5):
+/// `pᵢ = exp(−½ ΔBICᵢ) / Σⱼ exp(−½ ΔBICⱼ)`, `ΔBICᵢ = BICᵢ − BIC_min`.
+pub fn posteriors_from_bic(bics: &[f64]) -> Vec<f64> {
+    let min = bics.iter().copied().fold(f64::INFINITY, f64::min);
+    let weights: Vec<f64> = bics.iter().map(|b| (-0.5 * (b - min)).exp()).collect();
+    let total: f64 = weights.iter().sum();
+    weights.iter().map(|w| w / total).collect()
+}
+
+/// One fitted candidate with its BIC and posterior.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Candidate {
+    pub fit: ModelFit,
+    pub bic: f64,
+    pub posterior: f64,
+}
+
+impl Candidate {
+    pub fn kind(&self) -> ModelKind {
+        self.fit.model.kind()
+    }
+}
+
+/// The outcome of fitting all candidates to one trajectory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Selection {
+    /// The kind with the lowest BIC.
+    pub best: ModelKind,
+    /// Every candidate that could be fitted, in [`ModelKind::ALL`] order.
+    pub candidates: Vec<Candidate>,
+    /// Number of observations.
+    pub observations: usize,
+}
+
+impl Selection {
+    /// The candidate of a kind, if it could be fitted.
+    pub fn candidate(&self, kind: ModelKind) -> Option<&Candidate> {
+        self.candidates.iter().find(|c| c.kind() == kind)
+    }
+
+    /// The selected candidate.
+    pub fn best_candidate(&self) -> &Candidate {
+        self.candidate(self.best)
+            .expect("a selection always holds its best candidate")
+    }
+
+    /// Posterior of a kind (0 when it could not be fitted).
+    pub fn posterior(&self, kind: ModelKind) -> f64 {
+        self.candidate(kind).map_or(0.0, |c| c.posterior)
+    }
+
+    /// BIC of the selected model.
+    pub fn best_bic(&self) -> f64 {
+        self.best_candidate().bic
+    }
+
+    /// The fitted models, e.g. to warm-start the next incremental fit.
+    pub fn models(&self) -> Vec<ArticulationModel> {
+        self.candidates.iter().map(|c| c.fit.model).collect()
+    }
+}
+
+/// Fits every candidate kind and selects by BIC.
+pub fn learn(points: &[Vector3<f64>], params: &FitParams) -> Result<Selection, LearningError> {
+    learn_with_seeds(points, params, &[])
+}
+
+/// As [`learn`], with extra hypotheses (a previous fit, a prior) tried first.
+///
+/// Kinds that cannot be fitted (too few or degenerate observations) are left
+/// out; bad input (NaN, bad parameters) and an empty trajectory are errors.
+pub fn learn_with_seeds(
+    points: &[Vector3<f64>],
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+) -> Result<Selection, LearningError> {
+    params.validate()?;
+    check_finite(points)?;
+    if points.is_empty() {
+        return Err(LearningError::TooFewObservations {
+            model: "any model",
+            needed: 1,
+            got: 0,
+        });
+    }
+    let mut fits = Vec::with_capacity(ModelKind::ALL.len());
+    for kind in ModelKind::ALL {
+        match fit_model(kind, points, params, seeds) {
+            Ok(fit) => fits.push(fit),
+            Err(LearningError::TooFewObservations { .. } | LearningError::Degenerate { .. }) => {}
+            Err(other) => return Err(other),
+        }
+    }
+    let n = points.len();
+    let bics: Vec<f64> = fits
+        .iter()
+        .map(|f| bic(f.log_likelihood, f.model.kind().parameter_count(), n))
+        .collect();
+    let posts = posteriors_from_bic(&bics);
+    let candidates: Vec<Candidate> = fits
+        .into_iter()
+        .zip(bics.iter().zip(&posts))
+        .map(|(fit, (&bic, &posterior))| Candidate {
+            fit,
+            bic,
+            posterior,
+        })
+        .collect();
+    let best = candidates
+        .iter()
+        .min_by(|a, b| a.bic.total_cmp(&b.bic))
+        .map(|c| c.kind())
+        .expect("the rigid model fits any non-empty trajectory");
+    Ok(Selection {
+        best,
+        candidates,
+        observations: n,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn posteriors_sum_to_one_and_favour_low_bic() {
+        let p = posteriors_from_bic(&[10.0, 12.0, 40.0]);
+        assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        assert!(p[0] > p[1] && p[1] > p[2]);
+        assert!((p[0] / p[1] - 1.0f64.exp()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn empty_trajectory_is_an_error() {
+        assert!(learn(&[], &FitParams::default()).is_err());
+    }
+
+    #[test]
+    fn static_handle_is_rigid() {
+        use crate::learning::synthetic::{observe, Observation};
+        use rand::SeedableRng;
+        let model = ArticulationModel::Rigid {
+            position: Vector3::new(0.5, 0.2, 0.9),
+        };
+        let obs = Observation {
+            count: 30,
+            sigma: 0.005,
+            outlier_ratio: 0.0,
+            outlier_extent: 0.0,
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let pts = observe(&model, 0.0, &obs, &mut rng);
+        let sel = learn(&pts, &FitParams::default()).unwrap();
+        assert_eq!(sel.best, ModelKind::Rigid);
+    }
+}
