@@ -6,3 +6,4 @@
 pub mod bt;
 pub mod cli;
 pub mod learning;
+pub mod semantic_map;

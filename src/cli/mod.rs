@@ -5,6 +5,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod learn;
+pub mod map;
+
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]
 #[command(name = "jamb", version, about, long_about = None)]
@@ -14,9 +17,17 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Learn door kinematic models (rigid, prismatic, revolute) from handle trajectories.
+    Learn(learn::LearnArgs),
+    /// Inspect, export and import the semantic map of doors.
+    Map(map::MapArgs),
+}
 
 /// Runs one parsed command line.
 pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
-    match cli.command {}
+    match cli.command {
+        Command::Learn(args) => learn::run(args),
+        Command::Map(args) => map::run(args),
+    }
 }

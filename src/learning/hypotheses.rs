@@ -15,7 +15,7 @@ pub fn rigid_from(p: &Vector3<f64>) -> ArticulationModel {
 pub fn line_through(a: &Vector3<f64>, b: &Vector3<f64>) -> Option<ArticulationModel> {
     let d = b - a;
     let len = d.norm();
-    if !(len > 1e-9) {
+    if len.is_nan() || len <= 1e-9 {
         return None;
     }
     Some(ArticulationModel::Prismatic {
@@ -39,7 +39,7 @@ pub fn circle_through(
     let w = u.cross(&v);
     let w2 = w.norm_squared();
     let scale = u.norm_squared() * v.norm_squared();
-    if !(w2 > 1e-12 * scale) || !(scale > 0.0) {
+    if w2.is_nan() || scale.is_nan() || w2 <= 1e-12 * scale || scale <= 0.0 {
         return None;
     }
     let offset = (v * u.norm_squared() - u * v.norm_squared()).cross(&w) / (2.0 * w2);

@@ -3,6 +3,7 @@
 //! selection, incremental use while opening, priors from experience and
 //! learning from demonstrations. Pure functions over plain data.
 
+pub mod config;
 pub mod demonstrations;
 mod error;
 pub mod hypotheses;

@@ -29,7 +29,9 @@ pub struct FitParams {
     pub refine_rounds: usize,
     /// Levenberg–Marquardt iterations per refinement round (revolute model).
     pub lm_iterations: usize,
-    /// Revolute hypotheses with a larger radius are rejected, metres.
+    /// Largest revolute radius, metres. Household hinge-to-handle radii are under
+    /// about 1.2 m; without a bound a slightly bowed drawer trajectory is explained
+    /// by a circle of many metres that wins the BIC by a few nats.
     pub max_radius: f64,
     /// Seed of the hypothesis sampler (fits are deterministic given the seed).
     pub seed: u64,
@@ -47,7 +49,7 @@ impl Default for FitParams {
             em_iterations: 20,
             refine_rounds: 3,
             lm_iterations: 15,
-            max_radius: 20.0,
+            max_radius: 2.0,
             seed: 7,
         }
     }

@@ -46,7 +46,7 @@ pub fn refine_prismatic(
             |best, (i, &l)| if l > best.1 { (i, l) } else { best },
         );
     let mut direction: Vector3<f64> = eig.eigenvectors.column(imax).into_owned();
-    if !(direction.norm() > 0.5) {
+    if direction.norm().is_nan() || direction.norm() <= 0.5 {
         return None;
     }
     direction.normalize_mut();

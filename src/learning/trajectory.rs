@@ -66,7 +66,7 @@ pub fn parse_trajectory(text: &str) -> Result<Trajectory, LearningError> {
         positions.push(Vector3::new(values[0], values[1], values[2]));
         if count == 7 {
             let q = Quaternion::new(values[6], values[3], values[4], values[5]);
-            if !(q.norm() > 1e-9) {
+            if q.norm().is_nan() || q.norm() <= 1e-9 {
                 return Err(LearningError::Parse {
                     line: line_no,
                     why: "zero quaternion".into(),

@@ -1,0 +1,26 @@
+# Learning of door kinematic models and the semantic map (src/learning, src/semantic_map).
+# Every field is optional; the values below are the defaults.
+
+# Directory of the semantic map database (semantic_map.sqlite), relative to the
+# working directory. The environment variable JAMB_DATA_DIR overrides it.
+data_dir: data
+
+# MLESAC + EM fitting (thesis 6.4) and the observation model.
+fit:
+  sigma: 0.005            # Gaussian noise of a handle observation, m (eq. 6.4)
+  e_max: 0.5              # outliers uniform within ±e_max of the model, m (eq. 6.5)
+  nominal_travel: 1.0     # a priori travel of a door, m: q uniform over it
+  max_hypotheses: 40      # MLESAC hypotheses per model, at most
+  min_hypotheses: 12      # ... and at least
+  confidence: 0.99        # stop sampling once an outlier-free sample is this likely
+  em_iterations: 20       # EM iterations for the mixing coefficient gamma, at most
+  refine_rounds: 3        # rounds of weighted least squares + EM after MLESAC
+  lm_iterations: 15       # Levenberg-Marquardt iterations per round (revolute)
+  max_radius: 2.0         # largest revolute radius, m (household hinges are < ~1.2 m;
+                          # a larger arc is read as a straight line)
+  seed: 7                 # hypothesis sampler seed (fits are deterministic)
+
+# Learning from demonstrations (thesis 6.8).
+demonstration:
+  voxel_size: 0.02        # voxel grid edge, m
+  cluster_distance: 0.05  # Euclidean clustering distance d_th, m

@@ -1,0 +1,92 @@
+//! What the semantic map stores about a door, as plain serialisable values.
+
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::learning::{ArticulationModel, DoorClass, Experience};
+
+/// A handle pose in the map frame: position (m) and orientation quaternion
+/// `[qx, qy, qz, qw]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HandlePose {
+    pub position: Vector3<f64>,
+    pub orientation: [f64; 4],
+}
+
+impl HandlePose {
+    pub fn from_isometry(pose: &Isometry3<f64>) -> Self {
+        let q = pose.rotation.quaternion();
+        HandlePose {
+            position: pose.translation.vector,
+            orientation: [q.i, q.j, q.k, q.w],
+        }
+    }
+
+    /// The pose as an isometry; `None` if the quaternion is zero or not finite.
+    pub fn to_isometry(&self) -> Option<Isometry3<f64>> {
+        let [x, y, z, w] = self.orientation;
+        let q = Quaternion::new(w, x, y, z);
+        if q.norm().is_nan() || q.norm() <= 1e-9 || !self.position.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        Some(Isometry3::from_parts(
+            Translation3::from(self.position),
+            UnitQuaternion::from_quaternion(q),
+        ))
+    }
+
+    /// True when every number is finite and the quaternion is not zero.
+    pub fn is_valid(&self) -> bool {
+        self.orientation.iter().all(|v| v.is_finite()) && self.to_isometry().is_some()
+    }
+}
+
+/// One door of the home.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DoorRecord {
+    /// Unique name, e.g. `kitchen-fridge`.
+    pub id: String,
+    pub class: DoorClass,
+    /// The handle pose when closed, in the map frame.
+    pub handle_pose: HandlePose,
+    /// The learned kinematic model and its parameters (map frame), once opened.
+    #[serde(default)]
+    pub model: Option<ArticulationModel>,
+    /// The last opening's handle trajectory (map frame).
+    #[serde(default)]
+    pub trajectory: Vec<Vector3<f64>>,
+    /// Opening reached: radians for revolute, metres for prismatic.
+    #[serde(default)]
+    pub opening: Option<f64>,
+    /// When it was last opened, seconds since the Unix epoch.
+    #[serde(default)]
+    pub last_opened_unix: Option<i64>,
+    /// How many attempts to open it failed.
+    #[serde(default)]
+    pub failures: u32,
+}
+
+impl DoorRecord {
+    /// A door known by its class and handle pose only.
+    pub fn new(id: impl Into<String>, class: DoorClass, handle_pose: HandlePose) -> Self {
+        DoorRecord {
+            id: id.into(),
+            class,
+            handle_pose,
+            model: None,
+            trajectory: Vec::new(),
+            opening: None,
+            last_opened_unix: None,
+            failures: 0,
+        }
+    }
+}
+
+/// The whole map as one document, for YAML import and export.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MapDocument {
+    #[serde(default)]
+    pub doors: Vec<DoorRecord>,
+    #[serde(default)]
+    pub experiences: Vec<Experience>,
+}

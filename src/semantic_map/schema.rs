@@ -1,0 +1,68 @@
+//! Opening the database: WAL journal, full sync, the schema.
+
+use std::path::Path;
+use std::time::Duration;
+
+use rusqlite::Connection;
+
+use super::MapError;
+
+/// Schema version stored in `meta`.
+pub const SCHEMA_VERSION: i64 = 1;
+
+const SCHEMA: &str = "
+CREATE TABLE IF NOT EXISTS meta (
+    key   TEXT PRIMARY KEY,
+    value TEXT NOT NULL
+);
+CREATE TABLE IF NOT EXISTS doors (
+    id               TEXT PRIMARY KEY,
+    class            TEXT NOT NULL,
+    x                REAL NOT NULL,
+    y                REAL NOT NULL,
+    z                REAL NOT NULL,
+    orientation      TEXT NOT NULL,
+    model            TEXT,
+    parameters       TEXT,
+    trajectory       TEXT NOT NULL,
+    opening          REAL,
+    last_opened_unix INTEGER,
+    failures         INTEGER NOT NULL DEFAULT 0
+);
+CREATE INDEX IF NOT EXISTS doors_by_class ON doors(class);
+CREATE TABLE IF NOT EXISTS experiences (
+    id        INTEGER PRIMARY KEY AUTOINCREMENT,
+    class     TEXT NOT NULL,
+    openings  INTEGER NOT NULL,
+    points    TEXT NOT NULL,
+    selection TEXT NOT NULL
+);
+CREATE INDEX IF NOT EXISTS experiences_by_class ON experiences(class);
+";
+
+/// Opens (creating if needed) the database at `path` in WAL mode.
+///
+/// WAL lets readers run while a writer commits; `synchronous = FULL` makes every
+/// committed transaction durable; a writer killed mid-transaction leaves only an
+/// uncommitted WAL tail, which SQLite discards on the next open.
+pub fn open_connection(path: &Path) -> Result<Connection, MapError> {
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|source| MapError::Io {
+            path: parent.display().to_string(),
+            source,
+        })?;
+    }
+    let conn = Connection::open(path)?;
+    conn.busy_timeout(Duration::from_secs(10))?;
+    let mode: String = conn.query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0))?;
+    if !mode.eq_ignore_ascii_case("wal") {
+        return Err(MapError::Sqlite(rusqlite::Error::InvalidQuery));
+    }
+    conn.execute_batch("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;")?;
+    conn.execute_batch(SCHEMA)?;
+    conn.execute(
+        "INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', ?1)",
+        [SCHEMA_VERSION.to_string()],
+    )?;
+    Ok(conn)
+}
