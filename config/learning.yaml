@@ -11,13 +11,15 @@ fit:
   e_max: 0.5              # outliers uniform within ±e_max of the model, m (eq. 6.5)
   nominal_travel: 1.0     # a priori travel of a door, m: q uniform over it
   max_hypotheses: 40      # MLESAC hypotheses per model, at most
-  min_hypotheses: 12      # ... and at least
+  min_hypotheses: 8       # ... and at least
   confidence: 0.99        # stop sampling once an outlier-free sample is this likely
   em_iterations: 20       # EM iterations for the mixing coefficient gamma, at most
+  em_tolerance: 0.0001    # EM stops once gamma changes by less than this
   refine_rounds: 3        # rounds of weighted least squares + EM after MLESAC
   lm_iterations: 15       # Levenberg-Marquardt iterations per round (revolute)
   max_radius: 2.0         # largest revolute radius, m (household hinges are < ~1.2 m;
                           # a larger arc is read as a straight line)
+  parameter_count: intrinsic  # BIC k: intrinsic (3, 4, 6) or thesis (3, 6, 7)
   seed: 7                 # hypothesis sampler seed (fits are deterministic)
 
 # Learning from demonstrations (thesis 6.8).

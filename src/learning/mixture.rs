@@ -35,7 +35,7 @@ pub fn outlier_density(params: &FitParams) -> f64 {
 /// EM for γ over residuals `eᵢ` (thesis 6.4), then the mixture log-likelihood.
 ///
 /// `pᵢ = exp(log Z⁻¹ − eᵢ²/2σ²)`; E-step `zᵢ = γ pᵢ / (γ pᵢ + (1 − γ) p_o)`;
-/// M-step `γ = (1/n) Σ zᵢ`; from γ = ½ until |Δγ| < 1e-6 or `em_iterations`.
+/// M-step `γ = (1/n) Σ zᵢ`; from γ = ½ until |Δγ| < `em_tolerance` or `em_iterations`.
 /// `inlier_density` is scratch (resized, not reallocated once large enough);
 /// `weights`, when given, receives the final `zᵢ`.
 pub fn fit_mixture(
@@ -50,11 +50,15 @@ pub fn fit_mixture(
     let inv_two_var = 0.5 / (params.sigma * params.sigma);
     let p_o = outlier_density(params);
     inlier_density.clear();
-    inlier_density.extend(
-        residuals
-            .iter()
-            .map(|e| (log_norm - e * e * inv_two_var).exp()),
-    );
+    // Beyond 40 σ² the inlier density is below e⁻⁴⁰ of its peak: zero, without exp.
+    inlier_density.extend(residuals.iter().map(|e| {
+        let x = e * e * inv_two_var;
+        if x > 40.0 {
+            0.0
+        } else {
+            (log_norm - x).exp()
+        }
+    }));
     let mut gamma = 0.5;
     if n > 0 {
         for _ in 0..params.em_iterations.max(1) {
@@ -66,7 +70,7 @@ pub fn fit_mixture(
                 })
                 .sum();
             let next = (sum / n as f64).clamp(GAMMA_FLOOR, 1.0 - GAMMA_FLOOR);
-            let done = (next - gamma).abs() < 1e-6;
+            let done = (next - gamma).abs() < params.em_tolerance;
             gamma = next;
             if done {
                 break;

@@ -9,7 +9,9 @@ use serde::{Deserialize, Serialize};
 
 use super::hypotheses::{circle_through, line_through, rigid_from};
 use super::mixture::{fit_mixture, MixtureFit};
-use super::models::{any_perpendicular, unwrap_angle, ArticulationModel, ModelKind};
+use super::models::{
+    any_perpendicular, unwrap_angle, wrap_angle, ArticulationModel, ModelKind, TravelledRange,
+};
 use super::params::FitParams;
 use super::refine::{refine_prismatic, refine_revolute, refine_rigid};
 use super::LearningError;
@@ -46,6 +48,70 @@ struct Scratch {
     residuals: Vec<f64>,
     density: Vec<f64>,
     weights: Vec<f64>,
+    raw: Vec<f64>,
+    configs: Vec<f64>,
+    steps: Vec<f64>,
+}
+
+/// The travelled range of a 1-DOF hypothesis. Candidates are the observations
+/// within 3σ of the model, in time order; one counts when its configuration is
+/// within a step of its predecessor's or successor's candidate — a door moves
+/// continuously, so an outlier that merely lies near the model's continuation is
+/// isolated and does not stretch the range. A step is at most
+/// `max(5 cm, 2.5 × median step)` of travel. The range spans the counted
+/// configurations, widened by 3σ; trajectories merged from several openings
+/// each contribute their own stretch.
+fn travelled_range(
+    model: &ArticulationModel,
+    raw_configs: &[f64],
+    residuals: &[f64],
+    sigma: f64,
+    configs: &mut Vec<f64>,
+    steps: &mut Vec<f64>,
+) -> Option<TravelledRange> {
+    let near = 3.0 * sigma;
+    let metres_per_unit = match model {
+        ArticulationModel::Rigid { .. } => return None,
+        ArticulationModel::Prismatic { .. } => 1.0,
+        ArticulationModel::Revolute { radius, .. } => radius.max(1e-9),
+    };
+    let revolute = model.kind() == ModelKind::Revolute;
+    configs.clear();
+    let mut base = None;
+    for (&q, &e) in raw_configs.iter().zip(residuals) {
+        if e < near {
+            let b = *base.get_or_insert(q);
+            configs.push(if revolute { wrap_angle(q - b) } else { q - b });
+        }
+    }
+    let base = base?;
+    if configs.len() < 2 {
+        return None;
+    }
+    steps.clear();
+    steps.extend(configs.windows(2).map(|w| (w[1] - w[0]).abs()));
+    let mid = steps.len() / 2;
+    let median_step = *steps.select_nth_unstable_by(mid, |a, b| a.total_cmp(b)).1;
+    let max_step = (0.05 / metres_per_unit).max(2.5 * median_step);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let n = configs.len();
+    for i in 0..n {
+        let q = configs[i];
+        let joined = (i > 0 && (q - configs[i - 1]).abs() <= max_step)
+            || (i + 1 < n && (configs[i + 1] - q).abs() <= max_step);
+        if joined {
+            lo = lo.min(q);
+            hi = hi.max(q);
+        }
+    }
+    if lo > hi {
+        return None;
+    }
+    let margin = near / metres_per_unit;
+    Some(TravelledRange {
+        centre: base + 0.5 * (lo + hi),
+        half_width: 0.5 * (hi - lo) + margin,
+    })
 }
 
 fn score(
@@ -57,6 +123,35 @@ fn score(
 ) -> MixtureFit {
     s.residuals.clear();
     s.residuals.extend(points.iter().map(|p| model.residual(p)));
+    if model.kind() != ModelKind::Rigid {
+        s.raw.clear();
+        s.raw.extend(points.iter().map(|p| model.configuration(p)));
+        if let Some(range) = travelled_range(
+            model,
+            &s.raw,
+            &s.residuals,
+            params.sigma,
+            &mut s.configs,
+            &mut s.steps,
+        ) {
+            // Same as `residual_in_range`, reusing the configurations computed above.
+            let revolute = model.kind() == ModelKind::Revolute;
+            let ends = [
+                model.point_at(range.centre - range.half_width),
+                model.point_at(range.centre + range.half_width),
+            ];
+            for ((p, e), &q) in points.iter().zip(s.residuals.iter_mut()).zip(&s.raw) {
+                let offset = if revolute {
+                    wrap_angle(q - range.centre)
+                } else {
+                    q - range.centre
+                };
+                if offset.abs() > range.half_width {
+                    *e = (p - ends[usize::from(offset > 0.0)]).norm();
+                }
+            }
+        }
+    }
     let weights = if want_weights {
         Some(&mut s.weights)
     } else {
@@ -195,7 +290,7 @@ fn configuration_range(
 ///
 /// Hypotheses: every model in `seeds` of this kind (e.g. the previous step's fit),
 /// then stratified minimal samples until
-/// `h ≥ max(min_hypotheses, log(1 − confidence) / log(1 − γ̂ˢ))` or `max_hypotheses`,
+/// `h ≥ max(⌈min_hypotheses · s/3⌉, log(1 − confidence) / log(1 − γ̂ˢ))` or `max_hypotheses`,
 /// where γ̂ is the best hypothesis' inlier ratio and `s` the sample size.
 /// Refinement: `refine_rounds` of (weighted LS with the EM weights, EM), kept while
 /// the log-likelihood does not decrease.
@@ -220,6 +315,9 @@ pub fn fit_model(
         residuals: Vec::with_capacity(n),
         density: Vec::with_capacity(n),
         weights: Vec::with_capacity(n),
+        raw: Vec::with_capacity(n),
+        configs: Vec::with_capacity(n),
+        steps: Vec::with_capacity(n),
     };
     let mut best: Option<(ArticulationModel, MixtureFit)> = None;
     let consider = |m: ArticulationModel,
@@ -250,11 +348,13 @@ pub fn fit_model(
     let log_fail = (1.0 - params.confidence).ln();
     // With exactly s points there is a single sample.
     let max_h = if n == s { 1 } else { params.max_hypotheses };
+    // Smaller samples are outlier-free more often: scale the floor by s/3.
+    let min_hypotheses = (params.min_hypotheses * s).div_ceil(3);
     for h in 0..max_h {
         if let Some((_, b)) = &best {
             let inlier_sample = b.gamma.powi(s as i32).min(1.0 - 1e-12);
             let needed = (log_fail / (1.0 - inlier_sample).ln()).ceil();
-            if h >= params.min_hypotheses && (h as f64) >= needed {
+            if h >= min_hypotheses && (h as f64) >= needed {
                 break;
             }
         }

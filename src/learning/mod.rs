@@ -22,6 +22,6 @@ pub use error::LearningError;
 pub use incremental::IncrementalLearner;
 pub use mlesac::{fit_model, ModelFit};
 pub use models::{ArticulationModel, ModelKind};
-pub use params::FitParams;
+pub use params::{FitParams, ParameterCount};
 pub use priors::{DoorClass, Experience, ExperienceStore, PriorDecision};
 pub use selection::{learn, learn_with_seeds, Candidate, Selection};

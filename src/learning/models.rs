@@ -45,6 +45,19 @@ impl ModelKind {
         }
     }
 
+    /// Number of free parameters once the constraints are taken out: a point 3,
+    /// a line in ℝ³ 4 (the origin may slide along the line, `|e| = 1`), a circle
+    /// in ℝ³ 6 (`|n| = 1`). The revolute model then has two parameters more than
+    /// the prismatic one — the tilt of its plane about the line and its curvature —
+    /// which is what a circle gains over a line on straight data.
+    pub fn intrinsic_parameter_count(self) -> usize {
+        match self {
+            ModelKind::Rigid => 3,
+            ModelKind::Prismatic => 4,
+            ModelKind::Revolute => 6,
+        }
+    }
+
     /// Size of the minimal sample that determines a hypothesis.
     pub fn minimal_sample(self) -> usize {
         match self {
@@ -180,6 +193,39 @@ impl ArticulationModel {
     }
 }
 
+/// The stretch of a 1-DOF model the door actually travelled: configurations
+/// `centre ± half_width` (revolute angles measured like [`ArticulationModel::configuration`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TravelledRange {
+    pub centre: f64,
+    pub half_width: f64,
+}
+
+impl ArticulationModel {
+    /// Distance from `d` to the travelled part of the model: the manifold residual
+    /// inside the range, the distance to the nearer end point outside it. A circle
+    /// may then not bend to reach points beyond where the door went.
+    pub fn residual_in_range(&self, d: &Vector3<f64>, range: &TravelledRange) -> f64 {
+        let offset = match self {
+            ArticulationModel::Rigid { .. } => return self.residual(d),
+            ArticulationModel::Prismatic { .. } => self.configuration(d) - range.centre,
+            ArticulationModel::Revolute { .. } => wrap_angle(self.configuration(d) - range.centre),
+        };
+        if offset.abs() <= range.half_width {
+            self.residual(d)
+        } else {
+            let end = self.point_at(range.centre + range.half_width.copysign(offset));
+            (d - end).norm()
+        }
+    }
+}
+
+/// `a` brought into `(-π, π]`.
+pub fn wrap_angle(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    a - two_pi * ((a + std::f64::consts::PI) / two_pi).ceil() + two_pi
+}
+
 /// Brings angle `a` to the branch closest to `previous` (adds multiples of 2π),
 /// so a sequence of revolute configurations stays continuous past ±π.
 pub fn unwrap_angle(a: f64, previous: f64) -> f64 {
@@ -227,6 +273,36 @@ mod tests {
         let d = Vector3::new(0.3, 0.04, 0.0);
         assert!((model.residual(&d) - 0.04).abs() < 1e-12);
         assert!((model.configuration(&d) - 0.3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn range_limits_the_residual_to_the_travelled_arc() {
+        let model = ArticulationModel::Revolute {
+            center: Vector3::zeros(),
+            axis: Vector3::z(),
+            radius: 1.0,
+            reference: Vector3::x(),
+        };
+        let range = TravelledRange {
+            centre: 0.25,
+            half_width: 0.25,
+        };
+        let inside = model.point_at(0.4);
+        assert!(model.residual_in_range(&inside, &range) < 1e-12);
+        let beyond = model.point_at(1.5);
+        let expected = (beyond - model.point_at(0.5)).norm();
+        assert!((model.residual_in_range(&beyond, &range) - expected).abs() < 1e-12);
+        let before = model.point_at(-1.0);
+        let expected = (before - model.point_at(0.0)).norm();
+        assert!((model.residual_in_range(&before, &range) - expected).abs() < 1e-12);
+        for a in [-7.0, -3.2, -0.1, 0.0, 3.1, 3.2, 9.0] {
+            let w = wrap_angle(a);
+            assert!(w > -std::f64::consts::PI - 1e-12 && w <= std::f64::consts::PI + 1e-12);
+            assert!(
+                ((a - w) / std::f64::consts::TAU).fract().abs() < 1e-9
+                    || ((a - w) / std::f64::consts::TAU).fract().abs() > 1.0 - 1e-9
+            );
+        }
     }
 
     #[test]

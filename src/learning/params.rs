@@ -2,7 +2,20 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::models::ModelKind;
 use super::LearningError;
+
+/// Which parameter count `k` the BIC uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ParameterCount {
+    /// Free parameters: rigid 3, prismatic 4, revolute 6
+    /// ([`ModelKind::intrinsic_parameter_count`]).
+    Intrinsic,
+    /// The thesis' count of vector components: rigid 3, prismatic 6, revolute 7
+    /// ([`ModelKind::parameter_count`]).
+    Thesis,
+}
 
 /// Parameters of MLESAC + EM fitting and of the observation model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -25,6 +38,8 @@ pub struct FitParams {
     pub confidence: f64,
     /// Upper bound on EM iterations for the mixing coefficient γ.
     pub em_iterations: usize,
+    /// EM stops once γ changes by less than this.
+    pub em_tolerance: f64,
     /// Rounds of (weighted least squares, EM) after MLESAC.
     pub refine_rounds: usize,
     /// Levenberg–Marquardt iterations per refinement round (revolute model).
@@ -33,6 +48,8 @@ pub struct FitParams {
     /// about 1.2 m; without a bound a slightly bowed drawer trajectory is explained
     /// by a circle of many metres that wins the BIC by a few nats.
     pub max_radius: f64,
+    /// The parameter count `k` of the BIC.
+    pub parameter_count: ParameterCount,
     /// Seed of the hypothesis sampler (fits are deterministic given the seed).
     pub seed: u64,
 }
@@ -44,18 +61,28 @@ impl Default for FitParams {
             e_max: 0.5,
             nominal_travel: 1.0,
             max_hypotheses: 40,
-            min_hypotheses: 12,
+            min_hypotheses: 8,
             confidence: 0.99,
             em_iterations: 20,
+            em_tolerance: 1e-4,
             refine_rounds: 3,
             lm_iterations: 15,
             max_radius: 2.0,
+            parameter_count: ParameterCount::Intrinsic,
             seed: 7,
         }
     }
 }
 
 impl FitParams {
+    /// `k` of a model kind in the BIC.
+    pub fn bic_parameters(&self, kind: ModelKind) -> usize {
+        match self.parameter_count {
+            ParameterCount::Intrinsic => kind.intrinsic_parameter_count(),
+            ParameterCount::Thesis => kind.parameter_count(),
+        }
+    }
+
     /// Checks every parameter's domain.
     pub fn validate(&self) -> Result<(), LearningError> {
         let bad = |name, why| Err(LearningError::InvalidParameter { name, why });
@@ -73,6 +100,9 @@ impl FitParams {
         }
         if !(self.confidence > 0.0 && self.confidence < 1.0) {
             return bad("confidence", "must be in (0, 1)");
+        }
+        if !(self.em_tolerance.is_finite() && self.em_tolerance > 0.0) {
+            return bad("em_tolerance", "must be finite and > 0");
         }
         if !(self.max_radius.is_finite() && self.max_radius > 0.0) {
             return bad("max_radius", "must be finite and > 0");

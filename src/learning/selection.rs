@@ -110,7 +110,7 @@ pub fn learn_with_seeds(
     let n = points.len();
     let bics: Vec<f64> = fits
         .iter()
-        .map(|f| bic(f.log_likelihood, f.model.kind().parameter_count(), n))
+        .map(|f| bic(f.log_likelihood, params.bic_parameters(f.model.kind()), n))
         .collect();
     let posts = posteriors_from_bic(&bics);
     let candidates: Vec<Candidate> = fits

@@ -1,0 +1,551 @@
+//! Learning benchmarks and experiments (plain timing loops, seeded):
+//!
+//! - `timing`: fitting time for 100 observations, per model and for the full selection;
+//! - `accuracy`: model-selection accuracy and radius error on synthetic trajectories
+//!   (revolute radii 0.2–1.0 m, arcs 10°–90°, prismatic 5–50 cm, σ 1–10 mm,
+//!   0–20 % outliers) against the number of observations;
+//! - `priors`: the prior experiments of thesis 6.7.2 (Algorithm 6.2) on synthetic doors;
+//! - `real`: the 20 real trajectories of `../shared/data/articulation/`.
+//!
+//! `cargo bench --bench learning` runs all; `cargo bench --bench learning -- priors`
+//! runs one section.
+
+use std::time::Instant;
+
+use jamb::learning::synthetic::{observe, random_pose, Mechanism, Observation};
+use jamb::learning::trajectory::read_trajectory;
+use jamb::learning::{
+    fit_model, learn, ArticulationModel, DoorClass, ExperienceStore, FitParams, IncrementalLearner,
+    ModelKind, ParameterCount,
+};
+use nalgebra::{Isometry3, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let i = ((sorted.len() - 1) as f64 * p).round() as usize;
+    sorted[i]
+}
+
+fn sorted(mut v: Vec<f64>) -> Vec<f64> {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len().max(1) as f64
+}
+
+fn std_dev(v: &[f64]) -> f64 {
+    let m = mean(v);
+    (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / v.len().max(1) as f64).sqrt()
+}
+
+fn radius_of(model: &ArticulationModel) -> Option<f64> {
+    match model {
+        ArticulationModel::Revolute { radius, .. } => Some(*radius),
+        _ => None,
+    }
+}
+
+/// Times `f` `runs` times; returns sorted microseconds.
+fn time_us(runs: usize, mut f: impl FnMut()) -> Vec<f64> {
+    for _ in 0..runs / 10 {
+        f();
+    }
+    let mut t = Vec::with_capacity(runs);
+    for _ in 0..runs {
+        let s = Instant::now();
+        f();
+        t.push(s.elapsed().as_secs_f64() * 1e6);
+    }
+    sorted(t)
+}
+
+fn timing() {
+    println!("## timing: 100 observations, σ = 5 mm, 10 % outliers (µs)\n");
+    println!("| what | min | median | p99 | max |\n|---|---|---|---|---|");
+    let params = FitParams::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let obs = Observation {
+        count: 100,
+        sigma: 0.005,
+        outlier_ratio: 0.1,
+        outlier_extent: 0.25,
+    };
+    let door = Mechanism::Revolute {
+        radius: 0.7,
+        hinge_left: true,
+    }
+    .model(&random_pose(&mut rng));
+    let revolute_pts = observe(&door, 1.4, &obs, &mut rng);
+    let drawer = Mechanism::Prismatic.model(&random_pose(&mut rng));
+    let drawer_pts = observe(&drawer, 0.4, &obs, &mut rng);
+    let row = |name: &str, t: &[f64]| {
+        println!(
+            "| {name} | {:.1} | {:.1} | {:.1} | {:.1} |",
+            t[0],
+            percentile(t, 0.5),
+            percentile(t, 0.99),
+            t[t.len() - 1]
+        )
+    };
+    for kind in ModelKind::ALL {
+        let t = time_us(1000, || {
+            std::hint::black_box(fit_model(kind, &revolute_pts, &params, &[]).unwrap());
+        });
+        row(&format!("fit {} (door data)", kind.name()), &t);
+    }
+    let t = time_us(1000, || {
+        std::hint::black_box(learn(&revolute_pts, &params).unwrap());
+    });
+    row("learn: all 3 models + BIC (door data)", &t);
+    let t = time_us(1000, || {
+        std::hint::black_box(learn(&drawer_pts, &params).unwrap());
+    });
+    row("learn: all 3 models + BIC (drawer data)", &t);
+    // One control step of an incremental opening at 100 observations (warm start).
+    let mut learner = IncrementalLearner::new(params);
+    for p in &revolute_pts[..99] {
+        learner.push(*p).unwrap();
+    }
+    let t = time_us(1000, || {
+        let mut l = learner.clone();
+        std::hint::black_box(l.push(revolute_pts[99]).unwrap());
+    });
+    row("incremental step at n = 100 (warm start, incl. clone)", &t);
+    let t = time_us(20, || {
+        let mut l = IncrementalLearner::new(params);
+        for p in &revolute_pts {
+            l.push(*p).unwrap();
+        }
+    });
+    row("whole incremental opening, 100 steps", &t);
+    println!();
+}
+
+/// One synthetic case of the accuracy grid.
+struct Case {
+    truth: ModelKind,
+    radius: f64,
+    arc_deg: f64,
+    length: f64,
+    sigma: f64,
+    outliers: f64,
+    n: usize,
+}
+
+fn accuracy(parameter_count: ParameterCount) {
+    const COUNTS: [usize; 7] = [5, 10, 15, 20, 30, 50, 100];
+    const SIGMAS: [f64; 4] = [0.001, 0.002, 0.005, 0.010];
+    const OUTLIERS: [f64; 3] = [0.0, 0.1, 0.2];
+    const RADII: [f64; 5] = [0.2, 0.4, 0.6, 0.8, 1.0];
+    const ARCS: [f64; 5] = [10.0, 30.0, 50.0, 70.0, 90.0];
+    const LENGTHS: [f64; 5] = [0.05, 0.10, 0.20, 0.35, 0.50];
+    const TRIALS_REV: usize = 3;
+    const TRIALS_PRI: usize = 15;
+    let mut cases = Vec::new();
+    for &n in &COUNTS {
+        for &sigma in &SIGMAS {
+            for &outliers in &OUTLIERS {
+                for &radius in &RADII {
+                    for &arc_deg in &ARCS {
+                        for _ in 0..TRIALS_REV {
+                            cases.push(Case {
+                                truth: ModelKind::Revolute,
+                                radius,
+                                arc_deg,
+                                length: 0.0,
+                                sigma,
+                                outliers,
+                                n,
+                            });
+                        }
+                    }
+                }
+                for &length in &LENGTHS {
+                    for _ in 0..TRIALS_PRI {
+                        cases.push(Case {
+                            truth: ModelKind::Prismatic,
+                            radius: 0.0,
+                            arc_deg: 0.0,
+                            length,
+                            sigma,
+                            outliers,
+                            n,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(2026);
+    // (case index, selected, revolute radius error if any)
+    let mut results: Vec<(ModelKind, Option<f64>)> = Vec::with_capacity(cases.len());
+    let start = Instant::now();
+    for c in &cases {
+        let pose = random_pose(&mut rng);
+        let obs = Observation {
+            count: c.n,
+            sigma: c.sigma,
+            outlier_ratio: c.outliers,
+            outlier_extent: 0.25,
+        };
+        let (model, q_end) = match c.truth {
+            ModelKind::Revolute => (
+                Mechanism::Revolute {
+                    radius: c.radius,
+                    hinge_left: rng.random(),
+                }
+                .model(&pose),
+                c.arc_deg.to_radians(),
+            ),
+            _ => (Mechanism::Prismatic.model(&pose), c.length),
+        };
+        let pts = observe(&model, q_end, &obs, &mut rng);
+        let params = FitParams {
+            sigma: c.sigma,
+            seed: rng.random(),
+            parameter_count,
+            ..FitParams::default()
+        };
+        let sel = learn(&pts, &params).expect("fit");
+        let err = sel
+            .candidate(ModelKind::Revolute)
+            .and_then(|cand| radius_of(&cand.fit.model))
+            .map(|r| (r - c.radius).abs());
+        results.push((sel.best, err));
+    }
+    let secs = start.elapsed().as_secs_f64();
+    println!(
+        "## accuracy, BIC k {:?}: {} synthetic trajectories ({:.1} s, {:.0} µs per fit on average)\n",
+        parameter_count,
+        cases.len(),
+        secs,
+        secs * 1e6 / cases.len() as f64
+    );
+    println!("Right model, by number of observations (σ = model σ = true σ; outliers uniform in ±25 cm):\n");
+    println!("| n | all | revolute | prismatic | revolute, arc ≥ 30° | revolute, 10° arc |\n|---|---|---|---|---|---|");
+    let frac = |f: &dyn Fn(&Case) -> bool| {
+        let sel: Vec<bool> = cases
+            .iter()
+            .zip(&results)
+            .filter(|(c, _)| f(c))
+            .map(|(c, r)| r.0 == c.truth)
+            .collect();
+        (
+            100.0 * sel.iter().filter(|&&b| b).count() as f64 / sel.len().max(1) as f64,
+            sel.len(),
+        )
+    };
+    for &n in &COUNTS {
+        let (a, _) = frac(&|c| c.n == n);
+        let (r, _) = frac(&|c| c.n == n && c.truth == ModelKind::Revolute);
+        let (p, _) = frac(&|c| c.n == n && c.truth == ModelKind::Prismatic);
+        let (r30, _) = frac(&|c| c.n == n && c.truth == ModelKind::Revolute && c.arc_deg >= 30.0);
+        let (r10, _) = frac(&|c| c.n == n && c.truth == ModelKind::Revolute && c.arc_deg < 30.0);
+        println!("| {n} | {a:.1} % | {r:.1} % | {p:.1} % | {r30:.1} % | {r10:.1} % |");
+    }
+    let (all30, count30) = frac(&|c| c.n >= 30);
+    println!("\nWith n ≥ 30: {all30:.2} % right of {count30}.\n");
+    println!("n ≥ 30, by σ and arc (revolute) / length (prismatic):\n");
+    println!("| σ | arc 10° | 30° | 50° | 70° | 90° | prism 5 cm | 10 cm | 20 cm | 35 cm | 50 cm |\n|---|---|---|---|---|---|---|---|---|---|---|");
+    for &s in &SIGMAS {
+        let mut row = format!("| {:.0} mm |", s * 1000.0);
+        for &a in &ARCS {
+            let (v, _) = frac(&|c| {
+                c.n >= 30 && c.sigma == s && c.truth == ModelKind::Revolute && c.arc_deg == a
+            });
+            row.push_str(&format!(" {v:.0} % |"));
+        }
+        for &l in &LENGTHS {
+            let (v, _) = frac(&|c| {
+                c.n >= 30 && c.sigma == s && c.truth == ModelKind::Prismatic && c.length == l
+            });
+            row.push_str(&format!(" {v:.0} % |"));
+        }
+        println!("{row}");
+    }
+    println!("\nn ≥ 30, revolute, by radius and arc (all σ, outlier ratios):\n");
+    println!("| radius | 10° | 30° | 50° | 70° | 90° |\n|---|---|---|---|---|---|");
+    for &r in &RADII {
+        let mut row = format!("| {r:.1} m |");
+        for &a in &ARCS {
+            let (v, _) = frac(&|c| {
+                c.n >= 30 && c.radius == r && c.truth == ModelKind::Revolute && c.arc_deg == a
+            });
+            row.push_str(&format!(" {v:.0} % |"));
+        }
+        println!("{row}");
+    }
+    println!("\nn ≥ 30, by outlier ratio: ");
+    for &o in &OUTLIERS {
+        let (v, k) = frac(&|c| c.n >= 30 && c.outliers == o);
+        print!(" {:.0} %: {v:.2} % of {k};", o * 100.0);
+    }
+    println!("\n");
+    println!("Radius error of the revolute fit at σ = 5 mm (revolute trajectories, any outlier ratio):\n");
+    println!("| n | arcs | mean | median | p95 | max |\n|---|---|---|---|---|---|");
+    for &n in &COUNTS {
+        for (label, lo) in [("all", 0.0), ("≥ 30°", 30.0)] {
+            let errs = sorted(
+                cases
+                    .iter()
+                    .zip(&results)
+                    .filter(|(c, _)| {
+                        c.n == n
+                            && c.sigma == 0.005
+                            && c.truth == ModelKind::Revolute
+                            && c.arc_deg >= lo
+                    })
+                    .filter_map(|(_, r)| r.1)
+                    .collect(),
+            );
+            println!(
+                "| {n} | {label} | {:.1} cm | {:.1} cm | {:.1} cm | {:.1} cm |",
+                100.0 * mean(&errs),
+                100.0 * percentile(&errs, 0.5),
+                100.0 * percentile(&errs, 0.95),
+                100.0 * errs.last().copied().unwrap_or(f64::NAN)
+            );
+        }
+    }
+    println!();
+}
+
+/// One opening in the handle frame, with a few millimetres of grasp offset.
+fn opening(m: Mechanism, q_end: f64, count: usize, rng: &mut ChaCha8Rng) -> Vec<Vector3<f64>> {
+    let offset = Isometry3::translation(
+        rng.random_range(-0.003..0.003),
+        rng.random_range(-0.003..0.003),
+        rng.random_range(-0.003..0.003),
+    );
+    let obs = Observation {
+        count,
+        sigma: 0.005,
+        outlier_ratio: 0.05,
+        outlier_extent: 0.25,
+    };
+    observe(&m.model(&offset), q_end, &obs, rng)
+}
+
+fn priors() {
+    const TRIALS: usize = 10;
+    const STEPS: usize = 60;
+    const REPORT: [usize; 10] = [3, 5, 8, 10, 15, 20, 25, 30, 45, 60];
+    let door = Mechanism::Revolute {
+        radius: 0.55,
+        hinge_left: true,
+    };
+    let drawer = Mechanism::Prismatic;
+    let params = FitParams::default();
+    let class = DoorClass::RefrigeratorDoor;
+    println!(
+        "## priors (thesis 6.7.2): {TRIALS} openings per door and prior, {STEPS} observations each"
+    );
+    println!(
+        "(σ = 5 mm, 5 % outliers; door r = 0.55 m opened 90°; drawer pulled 40 cm; priors are"
+    );
+    println!("earlier openings of the same door / drawer kind, merged by Algorithm 6.2)\n");
+    let conditions: [(&str, usize, usize); 4] = [
+        ("no prior", 0, 0),
+        ("mostly revolute (4 rev + 1 prism)", 4, 1),
+        ("balanced (2 rev + 2 prism)", 2, 2),
+        ("mostly prismatic (1 rev + 4 prism)", 1, 4),
+    ];
+    for (name, n_rev, n_pri) in conditions {
+        let mut rng = ChaCha8Rng::seed_from_u64(62);
+        let mut store = ExperienceStore::new();
+        for i in 0..n_rev.max(n_pri) {
+            if i < n_rev {
+                let arc = rng.random_range(60f64..90.0).to_radians();
+                store
+                    .add(class, &opening(door, arc, 50, &mut rng), &params)
+                    .unwrap();
+            }
+            if i < n_pri {
+                let len = rng.random_range(0.3..0.45);
+                store
+                    .add(class, &opening(drawer, len, 50, &mut rng), &params)
+                    .unwrap();
+            }
+        }
+        let summary: Vec<String> = store
+            .experiences
+            .iter()
+            .map(|e| format!("{} × {}", e.openings, e.selection.best.name()))
+            .collect();
+        println!("### prior: {name} — store: [{}]\n", summary.join(", "));
+        for (truth_name, truth, mech, q_end) in [
+            (
+                "revolute door",
+                ModelKind::Revolute,
+                door,
+                90f64.to_radians(),
+            ),
+            ("drawer", ModelKind::Prismatic, drawer, 0.40),
+        ] {
+            // posterior[trial][step], radius error, merged flag
+            let mut post = vec![vec![0.0; STEPS]; TRIALS];
+            let mut rerr = vec![vec![f64::NAN; STEPS]; TRIALS];
+            let mut merged = vec![vec![false; STEPS]; TRIALS];
+            let mut converged_at = Vec::new();
+            for trial in 0..TRIALS {
+                let pts = opening(mech, q_end, STEPS, &mut rng);
+                let mut seeds: Vec<ArticulationModel> = Vec::new();
+                let mut last_wrong = 0;
+                for n in 2..=STEPS {
+                    let d = store.decide(class, &pts[..n], &params, &seeds).unwrap();
+                    seeds = d.own.models();
+                    post[trial][n - 1] = d.selection.posterior(truth);
+                    merged[trial][n - 1] = d.merged_with.is_some();
+                    if let Some(r) = d
+                        .selection
+                        .candidate(ModelKind::Revolute)
+                        .and_then(|c| radius_of(&c.fit.model))
+                    {
+                        rerr[trial][n - 1] = (r - 0.55).abs();
+                    }
+                    if d.selection.best != truth {
+                        last_wrong = n;
+                    }
+                }
+                converged_at.push((last_wrong + 1) as f64);
+            }
+            println!("{truth_name}: p(true model) mean ± sd over {TRIALS} openings; merged = openings merged with a prior");
+            let mut header = "| n |".to_string();
+            let mut sep = "|---|".to_string();
+            for n in REPORT {
+                header.push_str(&format!(" {n} |"));
+                sep.push_str("---|");
+            }
+            println!("{header}\n{sep}");
+            let mut row = "| p(true) |".to_string();
+            let mut mrow = "| merged |".to_string();
+            let mut rrow = "| radius error (median) |".to_string();
+            for n in REPORT {
+                let ps: Vec<f64> = (0..TRIALS).map(|t| post[t][n - 1]).collect();
+                row.push_str(&format!(" {:.2} ± {:.2} |", mean(&ps), std_dev(&ps)));
+                mrow.push_str(&format!(
+                    " {}/{TRIALS} |",
+                    (0..TRIALS).filter(|&t| merged[t][n - 1]).count()
+                ));
+                let es = sorted(
+                    (0..TRIALS)
+                        .map(|t| rerr[t][n - 1])
+                        .filter(|e| e.is_finite())
+                        .collect(),
+                );
+                rrow.push_str(&format!(" {:.1} cm |", 100.0 * percentile(&es, 0.5)));
+            }
+            println!("{row}\n{mrow}");
+            if truth == ModelKind::Revolute {
+                println!("{rrow}");
+            }
+            let conv = sorted(converged_at);
+            println!(
+                "\nright model from n = {:.0} on (median; worst {:.0})\n",
+                percentile(&conv, 0.5),
+                conv.last().unwrap()
+            );
+        }
+    }
+}
+
+fn real() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/articulation");
+    if !std::path::Path::new(root).exists() {
+        println!("## real: {root} absent, skipped\n");
+        return;
+    }
+    for (label, params) in [
+        ("σ = 5 mm (default)", FitParams::default()),
+        (
+            "σ = 10 mm",
+            FitParams {
+                sigma: 0.01,
+                ..FitParams::default()
+            },
+        ),
+        (
+            "σ = 5 mm, max_radius = 20 m",
+            FitParams {
+                max_radius: 20.0,
+                ..FitParams::default()
+            },
+        ),
+        (
+            "σ = 5 mm, thesis k",
+            FitParams {
+                parameter_count: ParameterCount::Thesis,
+                ..FitParams::default()
+            },
+        ),
+        (
+            "σ = 5 mm, thesis k, max_radius = 20 m",
+            FitParams {
+                parameter_count: ParameterCount::Thesis,
+                max_radius: 20.0,
+                ..FitParams::default()
+            },
+        ),
+    ] {
+        println!("## real trajectories, {label}\n");
+        println!("| file | n | model | p(rev) | p(prism) | radius | axis | µs |\n|---|---|---|---|---|---|---|---|");
+        let mut right = 0;
+        for (dir, truth) in [
+            ("cabinet_one", ModelKind::Revolute),
+            ("drawer_one", ModelKind::Prismatic),
+        ] {
+            for i in 1..=10 {
+                let path = format!("{root}/{dir}/{i:03}.log");
+                let t = read_trajectory(std::path::Path::new(&path)).unwrap();
+                let s = Instant::now();
+                let sel = learn(&t.positions, &params).unwrap();
+                let us = s.elapsed().as_secs_f64() * 1e6;
+                if sel.best == truth {
+                    right += 1;
+                }
+                let (radius, axis) = match sel.candidate(ModelKind::Revolute).map(|c| c.fit.model) {
+                    Some(ArticulationModel::Revolute { radius, axis, .. }) => (
+                        format!("{radius:.3}"),
+                        format!("[{:.3}, {:.3}, {:.3}]", axis.x, axis.y, axis.z),
+                    ),
+                    _ => ("-".into(), "-".into()),
+                };
+                println!(
+                    "| {dir}/{i:03} | {} | {} | {:.3} | {:.3} | {radius} | {axis} | {us:.0} |",
+                    t.positions.len(),
+                    sel.best.name(),
+                    sel.posterior(ModelKind::Revolute),
+                    sel.posterior(ModelKind::Prismatic)
+                );
+            }
+        }
+        println!("\n{right}/20 right\n");
+    }
+}
+
+fn main() {
+    let wanted: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect();
+    let run = |name: &str| wanted.is_empty() || wanted.iter().any(|w| w == name);
+    if run("timing") {
+        timing();
+    }
+    if run("accuracy") {
+        accuracy(ParameterCount::Intrinsic);
+        accuracy(ParameterCount::Thesis);
+    }
+    if run("priors") {
+        priors();
+    }
+    if run("real") {
+        real();
+    }
+}
