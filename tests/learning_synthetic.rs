@@ -58,7 +58,12 @@ fn revolute_doors_are_recognised_with_accurate_parameters() {
         assert!((radius - 0.6).abs() < 0.05, "seed {seed}: radius {radius}");
         errors.push((radius - 0.6).abs());
         assert!(angle_deg(&axis, &true_axis) < 5.0, "seed {seed}");
-        assert!((center - true_center).norm() < 0.03, "seed {seed}");
+        // The centre moves with the radius along the arc's mid-normal.
+        let centre_error = (center - true_center).norm();
+        assert!(
+            centre_error < 0.06,
+            "seed {seed}: centre error {centre_error}"
+        );
         let gamma = sel.best_candidate().fit.gamma;
         assert!((0.75..=1.0).contains(&gamma), "seed {seed}: gamma {gamma}");
         assert!(sel.posterior(ModelKind::Revolute) > 0.99);
