@@ -250,7 +250,30 @@ fn accuracy(parameter_count: ParameterCount) {
         println!("| {n} | {a:.1} % | {r:.1} % | {p:.1} % | {r30:.1} % | {r10:.1} % |");
     }
     let (all30, count30) = frac(&|c| c.n >= 30);
-    println!("\nWith n ≥ 30: {all30:.2} % right of {count30}.\n");
+    println!("\nWith n ≥ 30: {all30:.2} % right of {count30}.");
+    let (inf30, inf_count) = frac(&|c| {
+        c.n >= 30
+            && !(c.truth == ModelKind::Revolute && c.arc_deg < 30.0)
+            && !(c.truth == ModelKind::Prismatic && c.length < 0.1)
+    });
+    println!("With n ≥ 30, without the 10° arcs and the 5 cm drawers: {inf30:.2} % right of {inf_count}.\n");
+    println!("Confusion with n ≥ 30 (truth → selected):\n");
+    for truth in [ModelKind::Revolute, ModelKind::Prismatic] {
+        let mut counts = [0usize; 3];
+        for (c, r) in cases.iter().zip(&results) {
+            if c.n >= 30 && c.truth == truth {
+                counts[ModelKind::ALL.iter().position(|k| *k == r.0).unwrap()] += 1;
+            }
+        }
+        println!(
+            "- {} → rigid {}, prismatic {}, revolute {}",
+            truth.name(),
+            counts[0],
+            counts[1],
+            counts[2]
+        );
+    }
+    println!();
     println!("n ≥ 30, by σ and arc (revolute) / length (prismatic):\n");
     println!("| σ | arc 10° | 30° | 50° | 70° | 90° | prism 5 cm | 10 cm | 20 cm | 35 cm | 50 cm |\n|---|---|---|---|---|---|---|---|---|---|---|");
     for &s in &SIGMAS {
@@ -350,8 +373,10 @@ fn priors() {
         "(σ = 5 mm, 5 % outliers; door r = 0.55 m opened 90°; drawer pulled 40 cm; priors are"
     );
     println!("earlier openings of the same door / drawer kind, merged by Algorithm 6.2)\n");
-    let conditions: [(&str, usize, usize); 4] = [
+    let conditions: [(&str, usize, usize); 6] = [
         ("no prior", 0, 0),
+        ("revolute only (3 rev)", 3, 0),
+        ("prismatic only (3 prism)", 0, 3),
         ("mostly revolute (4 rev + 1 prism)", 4, 1),
         ("balanced (2 rev + 2 prism)", 2, 2),
         ("mostly prismatic (1 rev + 4 prism)", 1, 4),
@@ -390,6 +415,7 @@ fn priors() {
         ] {
             // posterior[trial][step], radius error, merged flag
             let mut post = vec![vec![0.0; STEPS]; TRIALS];
+            let mut rigid = vec![vec![0.0; STEPS]; TRIALS];
             let mut rerr = vec![vec![f64::NAN; STEPS]; TRIALS];
             let mut merged = vec![vec![false; STEPS]; TRIALS];
             let mut converged_at = Vec::new();
@@ -401,6 +427,7 @@ fn priors() {
                     let d = store.decide(class, &pts[..n], &params, &seeds).unwrap();
                     seeds = d.own.models();
                     post[trial][n - 1] = d.selection.posterior(truth);
+                    rigid[trial][n - 1] = d.selection.posterior(ModelKind::Rigid);
                     merged[trial][n - 1] = d.merged_with.is_some();
                     if let Some(r) = d
                         .selection
@@ -425,10 +452,13 @@ fn priors() {
             println!("{header}\n{sep}");
             let mut row = "| p(true) |".to_string();
             let mut mrow = "| merged |".to_string();
+            let mut rigrow = "| p(rigid) |".to_string();
             let mut rrow = "| radius error (median) |".to_string();
             for n in REPORT {
                 let ps: Vec<f64> = (0..TRIALS).map(|t| post[t][n - 1]).collect();
                 row.push_str(&format!(" {:.2} ± {:.2} |", mean(&ps), std_dev(&ps)));
+                let rs: Vec<f64> = (0..TRIALS).map(|t| rigid[t][n - 1]).collect();
+                rigrow.push_str(&format!(" {:.2} |", mean(&rs)));
                 mrow.push_str(&format!(
                     " {}/{TRIALS} |",
                     (0..TRIALS).filter(|&t| merged[t][n - 1]).count()
@@ -441,7 +471,7 @@ fn priors() {
                 );
                 rrow.push_str(&format!(" {:.1} cm |", 100.0 * percentile(&es, 0.5)));
             }
-            println!("{row}\n{mrow}");
+            println!("{row}\n{rigrow}\n{mrow}");
             if truth == ModelKind::Revolute {
                 println!("{rrow}");
             }
