@@ -147,6 +147,60 @@ fn incremental_posteriors_start_undecided_and_converge() {
 }
 
 #[test]
+fn a_known_kind_of_door_is_recognised_early_from_priors() {
+    use jamb::learning::{DoorClass, ExperienceStore};
+    let obs = Observation {
+        count: 50,
+        sigma: 0.005,
+        outlier_ratio: 0.0,
+        outlier_extent: 0.0,
+    };
+    let door = Mechanism::Revolute {
+        radius: 0.55,
+        hinge_left: true,
+    }
+    .model(&nalgebra::Isometry3::identity());
+    let params = FitParams::default();
+    let mut store = ExperienceStore::new();
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    store
+        .add(
+            DoorClass::RefrigeratorDoor,
+            &observe(&door, 1.5, &obs, &mut rng),
+            &params,
+        )
+        .unwrap();
+    let now = observe(&door, 1.5, &obs, &mut rng);
+    let mut with_prior = IncrementalLearner::new(params);
+    let mut alone = IncrementalLearner::new(params);
+    let mut first_merge = None;
+    for (i, p) in now.iter().take(12).enumerate() {
+        let d = with_prior
+            .push_with_priors(*p, &store, DoorClass::RefrigeratorDoor)
+            .unwrap();
+        alone.push(*p).unwrap();
+        if d.merged_with.is_some() && first_merge.is_none() {
+            first_merge = Some(i + 1);
+        }
+        if i == 11 {
+            assert_eq!(d.merged_with, Some(0));
+            assert_eq!(d.selection.best, ModelKind::Revolute);
+            let ArticulationModel::Revolute { radius, .. } = d.selection.best_candidate().fit.model
+            else {
+                unreachable!()
+            };
+            assert!((radius - 0.55).abs() < 0.02, "radius {radius}");
+        }
+    }
+    // Alone, twelve observations (20° of arc) do not yet decide for revolute.
+    assert!(alone.latest().unwrap().posterior(ModelKind::Revolute) < 0.99);
+    assert!(
+        first_merge.is_some_and(|n| n <= 8),
+        "merged from {first_merge:?}"
+    );
+}
+
+#[test]
 fn bad_input_is_a_typed_error() {
     let p = FitParams::default();
     assert!(matches!(

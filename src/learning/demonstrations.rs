@@ -5,7 +5,8 @@
 //! After a voxel grid the point density is constant, so a moving handle spans
 //! more voxels than a still one: the biggest Euclidean cluster (clusters are at
 //! least `d_th` apart) is the moving handle. Its detections, in time order, are
-//! the trajectory to learn from.
+//! the trajectory to learn from; `ExperienceStore::add` makes it a prior like
+//! any opening the robot did itself.
 
 use std::collections::HashMap;
 
@@ -245,6 +246,17 @@ mod tests {
         assert_eq!(demo.trajectory[0], moving[0]);
         assert_eq!(demo.cluster_voxels.len(), 3);
         assert_eq!(demo.selection.best, ModelKind::Revolute);
+        // The demonstration becomes a prior.
+        let mut store = crate::learning::ExperienceStore::new();
+        let (index, decision) = store
+            .add(
+                crate::learning::DoorClass::Door,
+                &demo.trajectory,
+                &FitParams::default(),
+            )
+            .unwrap();
+        assert_eq!((index, decision.merged_with), (0, None));
+        assert_eq!(store.experiences[0].selection.best, ModelKind::Revolute);
     }
 
     #[test]
