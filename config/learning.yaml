@@ -10,7 +10,7 @@ fit:
   sigma: 0.005            # Gaussian noise of a handle observation, m (eq. 6.4)
   e_max: 0.5              # outliers uniform within ±e_max of the model, m (eq. 6.5)
   nominal_travel: 1.0     # a priori travel of a door, m: q uniform over it
-  max_hypotheses: 40      # MLESAC hypotheses per model, at most
+  max_hypotheses: 24      # MLESAC hypotheses per model, at most (99 % for 40 % outliers, s = 3)
   min_hypotheses: 8       # ... and at least
   confidence: 0.99        # stop sampling once an outlier-free sample is this likely
   em_iterations: 20       # EM iterations for the mixing coefficient gamma, at most

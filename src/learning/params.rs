@@ -60,7 +60,7 @@ impl Default for FitParams {
             sigma: 0.005,
             e_max: 0.5,
             nominal_travel: 1.0,
-            max_hypotheses: 40,
+            max_hypotheses: 24,
             min_hypotheses: 8,
             confidence: 0.99,
             em_iterations: 20,

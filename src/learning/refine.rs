@@ -148,14 +148,12 @@ pub fn refine_revolute(
             let step = chol.solve(&(-jtr));
             let c_new = c + Vector3::new(step[0], step[1], step[2]);
             let n_new = (n + u1 * step[3] + u2 * step[4]).normalize();
-            let r_new = r + step[5];
-            if !(r_new > 0.0 && r_new <= max_radius) {
-                lambda *= 10.0;
-                continue;
-            }
+            // Projected onto the feasible radii (0, max_radius].
+            let r_new = (r + step[5]).clamp(1e-6, max_radius);
             let cost_new = circle_cost(points, weights, &c_new, &n_new, r_new);
             if cost_new.is_finite() && cost_new < cost {
-                let small = step.norm() < 1e-10;
+                // Converged: a step under 10 nm or a relative gain under 1e-10.
+                let small = step.norm() < 1e-8 || cost - cost_new < 1e-10 * cost;
                 c = c_new;
                 n = n_new;
                 r = r_new;
