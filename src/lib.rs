@@ -7,3 +7,5 @@ pub mod bt;
 pub mod cli;
 pub mod geometry;
 pub mod robot;
+pub mod learning;
+pub mod semantic_map;

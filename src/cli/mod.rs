@@ -5,6 +5,8 @@ mod bench;
 mod fk;
 mod ik;
 mod import_xml;
+mod learn;
+mod map;
 mod nodes;
 pub mod palette;
 mod run;
@@ -16,6 +18,7 @@ mod validate;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+
 
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]
@@ -47,6 +50,10 @@ pub enum Command {
     Ik(ik::IkArgs),
     /// Print the forward-kinematics pose of a link for given joint values.
     Fk(fk::FkArgs),
+    /// Learn door kinematic models (rigid, prismatic, revolute) from handle trajectories.
+    Learn(learn::LearnArgs),
+    /// Inspect, export and import the semantic map of doors.
+    Map(map::MapArgs),
 }
 
 /// Runs one parsed command line.
@@ -62,5 +69,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::ImportXml(args) => import_xml::run(args),
         Command::Ik(args) => ik::run(args),
         Command::Fk(args) => fk::run(args),
+        Command::Learn(args) => learn::run(args),
+        Command::Map(args) => map::run(args),
     }
 }
