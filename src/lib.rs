@@ -6,6 +6,6 @@
 pub mod bt;
 pub mod cli;
 pub mod geometry;
-pub mod robot;
 pub mod learning;
+pub mod robot;
 pub mod semantic_map;

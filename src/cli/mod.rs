@@ -6,11 +6,13 @@ mod fk;
 mod ik;
 mod import_xml;
 mod learn;
+mod live;
 mod map;
 mod nodes;
 pub mod palette;
 mod run;
 mod schema;
+mod show;
 mod test;
 mod tree;
 mod validate;
@@ -18,7 +20,6 @@ mod validate;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-
 
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]
@@ -46,6 +47,8 @@ pub enum Command {
     Schema(schema::SchemaArgs),
     /// Convert a BehaviorTree.CPP v4 XML tree file to jamb YAML.
     ImportXml(import_xml::ImportXmlArgs),
+    /// Draw a run's trace as a self-contained HTML page.
+    Show(show::ShowArgs),
     /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
     Ik(ik::IkArgs),
     /// Print the forward-kinematics pose of a link for given joint values.
@@ -67,6 +70,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Bench(args) => bench::run(args),
         Command::Schema(args) => schema::run(args),
         Command::ImportXml(args) => import_xml::run(args),
+        Command::Show(args) => show::run(args),
         Command::Ik(args) => ik::run(args),
         Command::Fk(args) => fk::run(args),
         Command::Learn(args) => learn::run(args),

@@ -12,7 +12,11 @@ use crate::bt::testing::{parse_outcome_list, MockLeaf, MockScript};
 use crate::bt::trace::{JsonLinesObserver, LogObserver};
 use crate::bt::{Behavior, Blackboard, BuildOptions, Observer, Status, TraceEvent, TreeSet, Value};
 
+use super::live::{self, LiveState};
 use super::palette;
+use crate::bt::visual::TRACE_HEADER_KEY;
+use std::io::Write as _;
+use std::net::SocketAddr;
 
 /// Run a tree until it finishes.
 #[derive(Debug, clap::Args)]
@@ -35,6 +39,15 @@ pub struct RunArgs {
     /// Print only failures and the result, not every leaf change.
     #[arg(long)]
     pub quiet: bool,
+    /// Serve a live picture of the run on 127.0.0.1 (see --live-port).
+    #[arg(long)]
+    pub live: bool,
+    /// Port of the live view (0 picks a free one).
+    #[arg(long, default_value_t = 8471)]
+    pub live_port: u16,
+    /// With --live: seconds to keep serving after the run ends (default: until Ctrl-C).
+    #[arg(long)]
+    pub live_linger: Option<f64>,
     #[arg(long)]
     pub skills: Option<PathBuf>,
 }
@@ -117,9 +130,10 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.trace {
         let file = std::fs::File::create(path)
             .with_context(|| format!("cannot create {}", path.display()))?;
-        tree.add_observer(Box::new(JsonLinesObserver::new(std::io::BufWriter::new(
-            file,
-        ))));
+        let mut out = std::io::BufWriter::new(file);
+        let header = serde_json::json!({ TRACE_HEADER_KEY: tree.outline() });
+        writeln!(out, "{header}").with_context(|| format!("cannot write {}", path.display()))?;
+        tree.add_observer(Box::new(JsonLinesObserver::new(out)));
     }
     if !args.quiet {
         tree.add_observer(Box::new(LogObserver::new(std::io::stderr(), true)));
@@ -130,9 +144,29 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         .worker_threads(2)
         .enable_all()
         .build()?;
+    if args.live {
+        let state = LiveState::new(&set.main, tree.outline());
+        tree.add_observer(Box::new(state.observer()));
+        let addr = SocketAddr::from(([127, 0, 0, 1], args.live_port));
+        let bound = runtime.block_on(live::serve(state, addr))?;
+        eprintln!("live view: http://{bound}/");
+    }
     let started = std::time::Instant::now();
     let status = runtime.block_on(tree.run());
     let elapsed = started.elapsed().as_secs_f64();
+    if args.live {
+        runtime.block_on(async {
+            match args.live_linger {
+                Some(seconds) => {
+                    tokio::time::sleep(std::time::Duration::from_secs_f64(seconds.max(0.0))).await
+                }
+                None => {
+                    eprintln!("run finished; the live view stays up until Ctrl-C");
+                    let _ = tokio::signal::ctrl_c().await;
+                }
+            }
+        });
+    }
     match status {
         Status::Success | Status::Skipped => {
             println!(

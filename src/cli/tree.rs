@@ -17,6 +17,12 @@ pub struct TreeArgs {
     pub main: Option<String>,
     #[arg(long)]
     pub skills: Option<PathBuf>,
+    /// Draw the tree as SVG instead of printing an outline.
+    #[arg(long)]
+    pub svg: bool,
+    /// With --svg: the file to write (default: standard output).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 pub fn run(args: TreeArgs) -> anyhow::Result<ExitCode> {
@@ -28,6 +34,17 @@ pub fn run(args: TreeArgs) -> anyhow::Result<ExitCode> {
             return Ok(ExitCode::FAILURE);
         }
     };
+    if args.svg {
+        let tree = set.instantiate(&set.main, crate::bt::BuildOptions::default())?;
+        let nodes = tree.outline();
+        let svg =
+            crate::bt::visual::tree_svg(&nodes, &|_| "status-idle".to_string(), &|_| String::new());
+        match &args.out {
+            Some(path) => std::fs::write(path, svg)?,
+            None => print!("{svg}"),
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
     let mut out = String::new();
     outline(&set, &set.main_tree().root, 0, &mut out);
     print!("{}:\n{out}", set.main);

@@ -12,7 +12,8 @@ pub struct Placement {
 
 /// Places every node of an outline (indexed like the outline).
 pub fn layout(nodes: &[OutlineNode]) -> Vec<Placement> {
-    let index: std::collections::HashMap<usize, usize> = nodes.iter().enumerate().map(|(i, n)| (n.id, i)).collect();
+    let index: std::collections::HashMap<usize, usize> =
+        nodes.iter().enumerate().map(|(i, n)| (n.id, i)).collect();
     let mut children: Vec<Vec<usize>> = vec![Vec::new(); nodes.len()];
     let mut roots = Vec::new();
     for (i, n) in nodes.iter().enumerate() {
@@ -23,9 +24,18 @@ pub fn layout(nodes: &[OutlineNode]) -> Vec<Placement> {
     }
     let mut places = vec![Placement { x: 0.0, y: 0.0 }; nodes.len()];
     let mut next_column = 0.0;
-    fn place(i: usize, depth: usize, children: &[Vec<usize>], places: &mut [Placement], next: &mut f64) {
+    fn place(
+        i: usize,
+        depth: usize,
+        children: &[Vec<usize>],
+        places: &mut [Placement],
+        next: &mut f64,
+    ) {
         if children[i].is_empty() {
-            places[i] = Placement { x: *next, y: depth as f64 };
+            places[i] = Placement {
+                x: *next,
+                y: depth as f64,
+            };
             *next += 1.0;
             return;
         }
@@ -34,7 +44,10 @@ pub fn layout(nodes: &[OutlineNode]) -> Vec<Placement> {
         }
         let first = places[children[i][0]].x;
         let last = places[*children[i].last().unwrap_or(&children[i][0])].x;
-        places[i] = Placement { x: (first + last) / 2.0, y: depth as f64 };
+        places[i] = Placement {
+            x: (first + last) / 2.0,
+            y: depth as f64,
+        };
     }
     for r in roots {
         place(r, 0, &children, &mut places, &mut next_column);
@@ -47,12 +60,25 @@ mod tests {
     use super::*;
 
     fn node(id: usize, parent: Option<usize>) -> OutlineNode {
-        OutlineNode { id, parent, path: format!("n{id}"), kind: "K".into(), name: "K".into(), is_leaf: false }
+        OutlineNode {
+            id,
+            parent,
+            path: format!("n{id}"),
+            kind: "K".into(),
+            name: "K".into(),
+            is_leaf: false,
+        }
     }
 
     #[test]
     fn parents_are_centred_over_children() {
-        let nodes = vec![node(0, None), node(1, Some(0)), node(2, Some(1)), node(3, Some(1)), node(4, Some(0))];
+        let nodes = vec![
+            node(0, None),
+            node(1, Some(0)),
+            node(2, Some(1)),
+            node(3, Some(1)),
+            node(4, Some(0)),
+        ];
         let p = layout(&nodes);
         assert_eq!(p[2].x, 0.0);
         assert_eq!(p[3].x, 1.0);

@@ -28,7 +28,9 @@ svg.tree .node text.label { font-size: 10px; fill: #263238; }
 .status-skipped rect { fill: #cfd8dc !important; stroke-dasharray: 4 2; }
 .status-halted rect { fill: #ffcc80 !important; }
 .status-idle rect { fill: #eceff1 !important; }
-.faded { opacity: 0.55; }
+.faded { opacity: 0.8; }
+svg.tree.fit { width: 100%; height: auto; }
+#controls button { margin-left: 12px; }
 svg.timeline text { font-size: 11px; }
 svg.timeline .bar-success { fill: #66bb6a; }
 svg.timeline .bar-failure { fill: #e57373; }
@@ -51,7 +53,12 @@ struct NodeSummary {
 fn summarise(trace: &TraceFile) -> BTreeMap<usize, NodeSummary> {
     let mut out: BTreeMap<usize, NodeSummary> = BTreeMap::new();
     for e in &trace.events {
-        let s = out.entry(e.id).or_insert(NodeSummary { starts: 0, halts: 0, last: None, reasons: BTreeSet::new() });
+        let s = out.entry(e.id).or_insert(NodeSummary {
+            starts: 0,
+            halts: 0,
+            last: None,
+            reasons: BTreeSet::new(),
+        });
         if e.from == Status::Idle && e.to != Status::Idle {
             s.starts += 1;
         }
@@ -83,7 +90,9 @@ fn intervals(trace: &TraceFile, id: usize) -> Vec<(u64, u64, &'static str)> {
                 };
                 out.push((open.take().unwrap_or(e.tick), e.tick, class));
             }
-            Status::Idle if e.halted => out.push((open.take().unwrap_or(e.tick), e.tick, "bar-halted")),
+            Status::Idle if e.halted => {
+                out.push((open.take().unwrap_or(e.tick), e.tick, "bar-halted"))
+            }
             Status::Idle => {}
         }
     }
@@ -95,7 +104,11 @@ fn intervals(trace: &TraceFile, id: usize) -> Vec<(u64, u64, &'static str)> {
 }
 
 fn timeline(trace: &TraceFile) -> String {
-    let leaves: Vec<&OutlineNode> = trace.nodes.iter().filter(|n| n.is_leaf && trace.events.iter().any(|e| e.id == n.id)).collect();
+    let leaves: Vec<&OutlineNode> = trace
+        .nodes
+        .iter()
+        .filter(|n| n.is_leaf && trace.events.iter().any(|e| e.id == n.id))
+        .collect();
     let last_tick = trace.events.last().map_or(1, |e| e.tick.max(1));
     let label_w = 260.0;
     let tick_w = (900.0 / last_tick as f64).clamp(2.0, 40.0);
@@ -106,7 +119,13 @@ fn timeline(trace: &TraceFile) -> String {
     let _ = writeln!(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"timeline\" width=\"{width:.0}\" height=\"{height:.0}\" data-tick-width=\"{tick_w}\" data-label-width=\"{label_w}\">");
     for (row, leaf) in leaves.iter().enumerate() {
         let y = row_h * row as f64 + 4.0;
-        let _ = writeln!(out, "<text x=\"4\" y=\"{:.1}\"><title>{}</title>{}</text>", y + 12.0, escape(&leaf.path), escape(&leaf.name));
+        let _ = writeln!(
+            out,
+            "<text x=\"4\" y=\"{:.1}\"><title>{}</title>{}</text>",
+            y + 12.0,
+            escape(&leaf.path),
+            escape(&leaf.name)
+        );
         for (a, b, class) in intervals(trace, leaf.id) {
             let x = label_w + tick_w * (a as f64 - 1.0);
             let w = (tick_w * (b - a + 1) as f64).max(2.0);
@@ -114,8 +133,14 @@ fn timeline(trace: &TraceFile) -> String {
         }
     }
     let axis_y = row_h * leaves.len() as f64 + 14.0;
-    let _ = writeln!(out, "<text x=\"4\" y=\"{axis_y:.1}\">tick 1 … {last_tick}</text>");
-    let _ = writeln!(out, "<line id=\"cursor\" x1=\"{label_w}\" x2=\"{label_w}\" y1=\"0\" y2=\"{height:.0}\"/>");
+    let _ = writeln!(
+        out,
+        "<text x=\"4\" y=\"{axis_y:.1}\">tick 1 … {last_tick}</text>"
+    );
+    let _ = writeln!(
+        out,
+        "<line id=\"cursor\" x1=\"{label_w}\" x2=\"{label_w}\" y1=\"0\" y2=\"{height:.0}\"/>"
+    );
     out.push_str("</svg>\n");
     out
 }
@@ -154,6 +179,13 @@ function render(tick) {
   }
 }
 slider.addEventListener('input', () => render(Number(slider.value)));
+const treeSvg = document.querySelector('svg.tree');
+const fitButton = document.getElementById('fit');
+treeSvg.classList.add('fit');
+fitButton.addEventListener('click', () => {
+  treeSvg.classList.toggle('fit');
+  fitButton.textContent = treeSvg.classList.contains('fit') ? 'actual size' : 'fit to width';
+});
 render(Number(slider.value));
 document.body.dataset.ready = String(document.querySelectorAll('svg.tree g.node').length);
 if (window.LIVE_URL) {
@@ -169,7 +201,9 @@ if (window.LIVE_URL) {
 "#;
 
 fn json_script(id: &str, value: &impl serde::Serialize) -> String {
-    let json = serde_json::to_string(value).unwrap_or_else(|_| "[]".into()).replace("</", "<\\/");
+    let json = serde_json::to_string(value)
+        .unwrap_or_else(|_| "[]".into())
+        .replace("</", "<\\/");
     format!("<script type=\"application/json\" id=\"{id}\">{json}</script>\n")
 }
 
@@ -198,22 +232,48 @@ fn page(title: &str, subtitle: &str, trace: &TraceFile, live_url: Option<&str>) 
     let last_tick = trace.events.last().map_or(0, |e| e.tick);
     let mut html = String::new();
     let _ = write!(html, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title><style>{STYLE}</style></head><body>\n", escape(title));
-    let _ = writeln!(html, "<header><h1>{}</h1><div>{}</div></header>", escape(title), escape(subtitle));
-    let _ = writeln!(html, "<div id=\"controls\"><input type=\"range\" id=\"tick\" min=\"0\" max=\"{last_tick}\" value=\"{last_tick}\"> <span id=\"tick-label\"></span></div>");
-    let _ = writeln!(html, "<div class=\"scroll\">{}</div>", tree_svg(&trace.nodes, &class, &label));
-    let _ = writeln!(html, "<h3 style=\"margin:8px 16px\">Timeline</h3><div class=\"scroll\">{}</div>", timeline(trace));
+    let _ = writeln!(
+        html,
+        "<header><h1>{}</h1><div>{}</div></header>",
+        escape(title),
+        escape(subtitle)
+    );
+    let _ = writeln!(html, "<div id=\"controls\"><input type=\"range\" id=\"tick\" min=\"0\" max=\"{last_tick}\" value=\"{last_tick}\"> <span id=\"tick-label\"></span><button id=\"fit\">actual size</button></div>");
+    let _ = writeln!(
+        html,
+        "<div class=\"scroll\">{}</div>",
+        tree_svg(&trace.nodes, &class, &label)
+    );
+    let _ = writeln!(
+        html,
+        "<h3 style=\"margin:8px 16px\">Timeline</h3><div class=\"scroll\">{}</div>",
+        timeline(trace)
+    );
     html.push_str("<h3 style=\"margin:8px 16px\">Nodes</h3><div class=\"scroll\"><table><tr><th>path</th><th>kind</th><th>last</th><th>starts</th><th>halts</th><th>failure reasons</th></tr>\n");
     for n in &trace.nodes {
         if let Some(s) = summary.get(&n.id) {
             let reasons: Vec<&str> = s.reasons.iter().map(String::as_str).collect();
-            let _ = writeln!(html, "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>", escape(&n.path), escape(&n.kind), s.last.map_or("", |l| l.as_str()), s.starts, s.halts, escape(&reasons.join(", ")));
+            let _ = writeln!(
+                html,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                escape(&n.path),
+                escape(&n.kind),
+                s.last.map_or("", |l| l.as_str()),
+                s.starts,
+                s.halts,
+                escape(&reasons.join(", "))
+            );
         }
     }
     html.push_str("</table></div>\n");
     html.push_str(&json_script("nodes-data", &trace.nodes));
     html.push_str(&json_script("events-data", &trace.events));
     if let Some(url) = live_url {
-        let _ = writeln!(html, "<script>window.LIVE_URL = {};</script>", serde_json::to_string(url).unwrap_or_default());
+        let _ = writeln!(
+            html,
+            "<script>window.LIVE_URL = {};</script>",
+            serde_json::to_string(url).unwrap_or_default()
+        );
     }
     let _ = write!(html, "<script>{SCRIPT}</script>\n</body></html>\n");
     html
@@ -222,7 +282,11 @@ fn page(title: &str, subtitle: &str, trace: &TraceFile, live_url: Option<&str>) 
 /// The page of a finished (or partial) run.
 pub fn run_page(title: &str, trace: &TraceFile) -> String {
     let ticks = trace.events.last().map_or(0, |e| e.tick);
-    let subtitle = format!("{} nodes, {} events, {ticks} ticks", trace.nodes.len(), trace.events.len());
+    let subtitle = format!(
+        "{} nodes, {} events, {ticks} ticks",
+        trace.nodes.len(),
+        trace.events.len()
+    );
     page(title, &subtitle, trace, None)
 }
 

@@ -14,7 +14,10 @@ const ROW_H: f64 = 84.0;
 const MARGIN: f64 = 20.0;
 
 pub fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn short(text: &str, max: usize) -> String {
@@ -28,14 +31,24 @@ fn short(text: &str, max: usize) -> String {
 
 /// Draws the outline; `fill(i)` gives each node's CSS class suffix
 /// (`status-success`, ...) and `label(i)` an optional third line.
-pub fn tree_svg(nodes: &[OutlineNode], class: &dyn Fn(usize) -> String, label: &dyn Fn(usize) -> String) -> String {
+pub fn tree_svg(
+    nodes: &[OutlineNode],
+    class: &dyn Fn(usize) -> String,
+    label: &dyn Fn(usize) -> String,
+) -> String {
     let places = layout(nodes);
     let cols = places.iter().map(|p| p.x).fold(0.0, f64::max) + 1.0;
     let rows = places.iter().map(|p| p.y).fold(0.0, f64::max) + 1.0;
     let width = cols * COL_W + 2.0 * MARGIN;
     let height = rows * ROW_H + 2.0 * MARGIN;
-    let center = |i: usize| (MARGIN + places[i].x * COL_W + COL_W / 2.0, MARGIN + places[i].y * ROW_H);
-    let index: std::collections::HashMap<usize, usize> = nodes.iter().enumerate().map(|(i, n)| (n.id, i)).collect();
+    let center = |i: usize| {
+        (
+            MARGIN + places[i].x * COL_W + COL_W / 2.0,
+            MARGIN + places[i].y * ROW_H,
+        )
+    };
+    let index: std::collections::HashMap<usize, usize> =
+        nodes.iter().enumerate().map(|(i, n)| (n.id, i)).collect();
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -55,7 +68,11 @@ pub fn tree_svg(nodes: &[OutlineNode], class: &dyn Fn(usize) -> String, label: &
         let (cx, y) = center(i);
         let x = cx - NODE_W / 2.0;
         let title = format!("{} ({})", n.path, n.kind);
-        let name_line = if n.name != n.kind { format!("\"{}\"", short(&n.name, 22)) } else { String::new() };
+        let name_line = if n.name != n.kind {
+            format!("\"{}\"", short(&n.name, 22))
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             out,
             "<g class=\"node {}\" id=\"n{}\" data-id=\"{}\"><title>{}</title><rect x=\"{x:.1}\" y=\"{y:.1}\" width=\"{NODE_W}\" height=\"{NODE_H}\" rx=\"7\"/><text x=\"{cx:.1}\" y=\"{:.1}\" text-anchor=\"middle\" class=\"kind\">{}</text><text x=\"{cx:.1}\" y=\"{:.1}\" text-anchor=\"middle\" class=\"name\">{}</text><text x=\"{cx:.1}\" y=\"{:.1}\" text-anchor=\"middle\" class=\"label\">{}</text></g>",

@@ -28,6 +28,24 @@ pub struct TraceLine {
     pub halted: bool,
 }
 
+impl TraceLine {
+    pub fn from_event(e: &crate::bt::trace::TraceEvent) -> Self {
+        TraceLine {
+            tick: e.tick,
+            time_ms: e.time.as_secs_f64() * 1e3,
+            id: e.node.id,
+            path: e.node.path.clone(),
+            kind: e.node.kind.clone(),
+            name: e.node.name.clone(),
+            from: e.from,
+            to: e.to,
+            reason: e.reason.as_ref().map(|r| r.code.clone()),
+            message: e.reason.as_ref().map(|r| r.message.clone()),
+            halted: e.halted,
+        }
+    }
+}
+
 /// A whole trace.
 #[derive(Debug, Clone, Default)]
 pub struct TraceFile {
@@ -49,11 +67,13 @@ pub fn read_trace(text: &str) -> Result<TraceFile, String> {
             continue;
         }
         if n == 0 && line.contains(&format!("\"{TRACE_HEADER_KEY}\"")) {
-            let header: Header = serde_json::from_str(line).map_err(|e| format!("line 1: bad tree header: {e}"))?;
+            let header: Header =
+                serde_json::from_str(line).map_err(|e| format!("line 1: bad tree header: {e}"))?;
             trace.nodes = header.tree;
             continue;
         }
-        let event: TraceLine = serde_json::from_str(line).map_err(|e| format!("line {}: {e}", n + 1))?;
+        let event: TraceLine =
+            serde_json::from_str(line).map_err(|e| format!("line {}: {e}", n + 1))?;
         trace.events.push(event);
     }
     if trace.nodes.is_empty() {
@@ -74,7 +94,17 @@ fn outline_from_paths(events: &[TraceLine]) -> Vec<OutlineNode> {
         let parent_path = e.path.rsplit_once('/').map(|(p, _)| p.to_string());
         let parent = parent_path.and_then(|p| seen.get(&p).copied());
         seen.insert(e.path.clone(), e.id);
-        nodes.push(OutlineNode { id: e.id, parent, path: e.path.clone(), kind: e.kind.clone(), name: e.name.clone(), is_leaf: parent.is_some() && !events.iter().any(|o| o.path.starts_with(&format!("{}/", e.path))) });
+        nodes.push(OutlineNode {
+            id: e.id,
+            parent,
+            path: e.path.clone(),
+            kind: e.kind.clone(),
+            name: e.name.clone(),
+            is_leaf: parent.is_some()
+                && !events
+                    .iter()
+                    .any(|o| o.path.starts_with(&format!("{}/", e.path))),
+        });
     }
     nodes
 }
