@@ -5,3 +5,4 @@
 
 pub mod bt;
 pub mod cli;
+pub mod perception;
