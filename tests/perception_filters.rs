@@ -245,3 +245,46 @@ fn euclidean_clusters_split_at_the_tolerance() {
     )
     .is_err());
 }
+
+#[test]
+fn grid_knn_agrees_with_the_kd_tree() {
+    use jamb::perception::kdtree::PointTree;
+    use jamb::perception::knn_grid::KnnGrid;
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    // A noisy plane, a dense blob and scattered far points: rings must grow for the last.
+    let mut pts: Vec<Point3<f64>> = (0..1500)
+        .map(|_| {
+            Point3::new(
+                rng.random_range(-0.4..0.4),
+                rng.random_range(-0.6..0.6),
+                1.5 + rng.random_range(-0.004..0.004),
+            )
+        })
+        .collect();
+    pts.extend((0..300).map(|_| {
+        Point3::new(
+            rng.random_range(0.0..0.03),
+            rng.random_range(0.0..0.03),
+            rng.random_range(1.45..1.48),
+        )
+    }));
+    pts.extend((0..40).map(|_| {
+        Point3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(1.0..2.0),
+        )
+    }));
+    for k in [8, 20, 50] {
+        let grid = KnnGrid::for_knn(&pts, k, "test")
+            .unwrap()
+            .expect("dense enough for a grid");
+        let tree = PointTree::new(&pts, "test").unwrap();
+        let mut scratch = Vec::new();
+        for (i, p) in pts.iter().enumerate() {
+            let a = grid.mean_knn_distance(p, i, k, &mut scratch);
+            let b = tree.mean_knn_distance(p, i, k);
+            assert!((a - b).abs() < 1e-12, "k={k} point {i}: grid {a} tree {b}");
+        }
+    }
+}

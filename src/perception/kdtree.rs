@@ -85,6 +85,20 @@ impl PointTree {
         }
     }
 
+    /// Distance from `query` to its `n`-th nearest point (the query itself counts if stored).
+    pub fn kth_distance(&self, query: &Point3<f64>, n: usize) -> f64 {
+        let Some(n) = NonZero::new(n.min(self.len)) else {
+            return 0.0;
+        };
+        self.tree
+            .query(&[query.x, query.y, query.z])
+            .nearest_n::<SquaredEuclidean<f64>>(n)
+            .execute()
+            .last()
+            .map(|r| r.distance.sqrt())
+            .unwrap_or(0.0)
+    }
+
     /// Calls `visit(index)` for every point within `radius` of `query` (inclusive).
     pub fn for_each_within(&self, query: &Point3<f64>, radius: f64, mut visit: impl FnMut(usize)) {
         self.tree

@@ -12,6 +12,7 @@ pub mod detector;
 pub mod error;
 pub mod grasp;
 pub mod kdtree;
+pub mod knn_grid;
 pub mod letterbox;
 pub mod model_card;
 pub mod nms;

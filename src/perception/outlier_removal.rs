@@ -3,11 +3,14 @@
 //! For every point `p_i` the mean distance `d̄_i` to its `k` nearest neighbours is computed;
 //! with `μ = (1/n) Σ d̄_i` and `σ² = 1/(n−1) Σ (d̄_i − μ)²`, points with `d̄_i > T = μ + α·σ`
 //! are trimmed. Sparse flying pixels and isolated returns have large `d̄_i` and go.
+//! The neighbours are exact: from a voxel grid ([`KnnGrid`]) when the points are dense
+//! enough for one, from the k-d tree otherwise.
 
 use nalgebra::Point3;
 
 use super::error::{PerceptionError, Result};
 use super::kdtree::PointTree;
+use super::knn_grid::KnnGrid;
 
 /// Parameters of the filter. The thesis uses `k = 50`, `α = 1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,12 +75,24 @@ pub fn statistical_inlier_mask(
     }
     let n = points.len();
     let k = params.k.min(n - 1);
-    let tree = PointTree::new(points, STAGE)?;
-    let mean_dist: Vec<f64> = points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| tree.mean_knn_distance(p, i, k))
-        .collect();
+    let mean_dist: Vec<f64> = match KnnGrid::for_knn(points, k, STAGE)? {
+        Some(grid) => {
+            let mut scratch = Vec::new();
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| grid.mean_knn_distance(p, i, k, &mut scratch))
+                .collect()
+        }
+        None => {
+            let tree = PointTree::new(points, STAGE)?;
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| tree.mean_knn_distance(p, i, k))
+                .collect()
+        }
+    };
     let mu = mean_dist.iter().sum::<f64>() / n as f64;
     let var = mean_dist.iter().map(|d| (d - mu) * (d - mu)).sum::<f64>() / (n - 1) as f64;
     let threshold = mu + params.alpha * var.sqrt();
