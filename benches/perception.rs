@@ -2,7 +2,8 @@
 //! horizontal handle, depth noise, 2% missing pixels, 1% flying pixels), on one core: each
 //! stage on its own, then the whole geometric pipeline (Alg. 5.2), then the detector runtime.
 //!
-//! `cargo bench --bench perception` prints medians and p99 in milliseconds. With
+//! `cargo bench --bench perception` prints wall-clock medians and p99 and the mean CPU time
+//! per run of the benchmarking thread, in milliseconds. With
 //! `JAMB_BENCH_EXPORT=DIR` it also writes the frame (`frame.pcd`), the door ROI
 //! (`door_roi.pcd`) and the boxes (`boxes.json`) so other libraries can be timed on the
 //! same data (see `benches/perception_open3d.py`).
@@ -25,10 +26,18 @@ use jamb::perception::voxel_grid::voxel_downsample;
 use jamb::perception::{Detector, OrganizedCloud};
 use nalgebra::{Isometry3, Point3, Vector3};
 
+/// CPU time this thread has run, from `/proc/thread-self/schedstat` (nanoseconds; Linux), so
+/// the numbers mean "one core" even when other processes share the machine.
+fn thread_cpu_ns() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
 fn time<T>(name: &str, runs: usize, mut f: impl FnMut() -> T) -> Duration {
     for _ in 0..runs.min(3) {
         std::hint::black_box(f());
     }
+    let cpu0 = thread_cpu_ns();
     let mut samples: Vec<Duration> = (0..runs)
         .map(|_| {
             let t0 = Instant::now();
@@ -36,11 +45,15 @@ fn time<T>(name: &str, runs: usize, mut f: impl FnMut() -> T) -> Duration {
             t0.elapsed()
         })
         .collect();
+    let cpu = cpu0
+        .zip(thread_cpu_ns())
+        .map(|(a, b)| format!("cpu {:>9.3} ms/run", (b - a) as f64 / runs as f64 / 1e6))
+        .unwrap_or_default();
     samples.sort_unstable();
     let median = samples[samples.len() / 2];
     let p99 = samples[((samples.len() - 1) as f64 * 0.99).round() as usize];
     println!(
-        "{name:<44} median {:>9.3} ms   p99 {:>9.3} ms   ({runs} runs)",
+        "{name:<44} median {:>9.3} ms   p99 {:>9.3} ms   {cpu}   ({runs} runs)",
         median.as_secs_f64() * 1e3,
         p99.as_secs_f64() * 1e3
     );

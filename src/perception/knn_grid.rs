@@ -4,8 +4,8 @@
 //! then among the candidates, so once the k-th smallest candidate distance is `≤ R·c` the
 //! answer is exact; otherwise the ring grows. `c` is set to the median k-th neighbour
 //! distance of a few sample points (found with the k-d tree), so most queries finish at
-//! `R = 1` after a few hundred distance evaluations and one selection — several times less
-//! work than a k-d tree walk that keeps a sorted list of 50.
+//! `R = 1` after a few hundred distance evaluations and one selection. On the benchmark's door
+//! ROI this takes a third to a half of the time of the k-d tree's k-nearest query.
 
 use nalgebra::{Point3, Vector3};
 
@@ -22,6 +22,10 @@ pub struct KnnGrid {
     /// Points ordered by cell, with their input index.
     sorted: Vec<(Point3<f64>, u32)>,
 }
+
+/// Queries start by scanning this many rings of cells of side `d_k / START_RING`. Tried:
+/// 2 (a `2.5·d_k` cube of smaller cells instead of a `3·d_k` one) was no faster.
+const START_RING: usize = 1;
 
 /// Most cells a grid may have before the caller should use the k-d tree instead.
 const MAX_CELLS: usize = 1 << 22;
@@ -47,7 +51,7 @@ impl KnnGrid {
         }
         let mid = kth.len() / 2;
         let (_, cell, _) = kth.select_nth_unstable_by(mid, f64::total_cmp);
-        let cell = *cell;
+        let cell = *cell / START_RING as f64;
         let mut min = points[0].coords;
         let mut max = points[0].coords;
         for p in points {
@@ -118,7 +122,7 @@ impl KnnGrid {
     ) -> f64 {
         let c = self.coords_of(query);
         let max_ring = self.dims.iter().copied().max().unwrap_or(1);
-        let mut ring = 1usize;
+        let mut ring = START_RING.min(max_ring);
         loop {
             scratch.clear();
             let lo = |a: usize| c[a].saturating_sub(ring);
