@@ -2,9 +2,9 @@
 //! outlier filter. Points are bucketed by a counting sort into cubes of side `c`; a query scans
 //! the cubes within Chebyshev ring `R` of its own cube, and every point closer than `R·c` is
 //! then among the candidates, so once the k-th smallest candidate distance is `≤ R·c` the
-//! answer is exact; otherwise the ring grows. `c` is set to the median k-th neighbour
-//! distance of a few sample points (found with the k-d tree), so most queries finish at
-//! `R = 1` after a few hundred distance evaluations and one selection. On the benchmark's door
+//! answer is exact; otherwise the ring grows. `c` is set to the 90th percentile of the k-th
+//! neighbour distance of a few sample points (found with the k-d tree), so most queries finish
+//! at `R = 1` after a few hundred distance evaluations and one selection. On the benchmark's door
 //! ROI this takes a third to a half of the time of the k-d tree's k-nearest query.
 
 use nalgebra::{Point3, Vector3};
@@ -38,7 +38,8 @@ impl KnnGrid {
         if n < 4 * k.max(1) {
             return Ok(None);
         }
-        // Cell side: the median k-th neighbour distance over up to 33 evenly spaced samples.
+        // Cell side: the 90th percentile of the k-th neighbour distance over up to 33 evenly
+        // spaced samples, so that most queries are answered by the first ring.
         let tree = PointTree::new(points, stage)?;
         let step = (n / 33).max(1);
         let mut kth: Vec<f64> = (0..n)
@@ -49,7 +50,7 @@ impl KnnGrid {
         if kth.is_empty() {
             return Ok(None);
         }
-        let mid = kth.len() / 2;
+        let mid = (kth.len() * 9 / 10).min(kth.len() - 1);
         let (_, cell, _) = kth.select_nth_unstable_by(mid, f64::total_cmp);
         let cell = *cell / START_RING as f64;
         let mut min = points[0].coords;
