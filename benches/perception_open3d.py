@@ -45,8 +45,21 @@ def main():
         200,
         lambda: filt.segment_plane(distance_threshold=0.01, ransac_n=3, num_iterations=1000, probability=0.99),
     )
-    frame = o3d.io.read_point_cloud(f"{d}/frame.pcd", remove_nan_points=False)
-    print(f"frame: {len(np.asarray(frame.points))} points (with NaN)")
+    # The whole door box of the organized frame (index = y*width + x), without the stride.
+    import json
+    import math
+
+    frame = o3d.io.read_point_cloud(f"{d}/frame.pcd", remove_nan_points=False, remove_infinite_points=False)
+    xyz = np.asarray(frame.points)
+    width = 640
+    box = json.load(open(f"{d}/boxes.json"))[0]["box"]
+    x0, y0 = math.ceil(box["x1"] - 0.5), math.ceil(box["y1"] - 0.5)
+    x1, y1 = math.ceil(box["x2"] - 0.5) - 1, math.ceil(box["y2"] - 0.5) - 1
+    idx = [y * width + x for y in range(max(y0, 0), min(y1, 479) + 1) for x in range(max(x0, 0), min(x1, 639) + 1)]
+    sel = xyz[idx]
+    sel = sel[np.isfinite(sel).all(axis=1)]
+    full = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(sel))
+    timed(f"outlier removal k=50 ({len(sel)} pts)", 5, lambda: full.remove_statistical_outlier(50, 1.0))
 
 
 if __name__ == "__main__":

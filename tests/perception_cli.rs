@@ -139,6 +139,14 @@ fn perceive_prints_doors_handles_grasps_and_timings() {
     assert!(ok, "{err}");
     assert_eq!(out2["handles"].as_array().unwrap().len(), 1);
 
+    // Boxes from the detector instead: the fixture model sees no saturated colour in this
+    // frame's colours, so nothing is found, but the run and its timing are reported.
+    let model = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/tiny_yolo.onnx");
+    let (ok, out3, err) = jamb(&["perceive", "--pcd", pcd.to_str().unwrap(), "--model", model]);
+    assert!(ok, "{err}");
+    assert!(out3["doors"].as_array().unwrap().is_empty());
+    assert!(out3["timings_ms"]["detector"].as_f64().unwrap() > 0.0);
+
     let (ok, _, err) = jamb(&["perceive", "--pcd", pcd.to_str().unwrap()]);
     assert!(!ok && err.contains("--boxes"), "{err}");
     let (ok, _, err) = jamb(&[
