@@ -11,7 +11,7 @@ use jamb::perception::synthetic::{
     RenderedFrame, SensorNoise,
 };
 use jamb::perception::OrganizedCloud;
-use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
 fn detection(class_id: usize, bbox: BoundingBox) -> Detection {
     Detection {
@@ -43,8 +43,16 @@ struct Case {
 }
 
 fn build(doors: &[DoorSpec], door_class: usize, seed: u64) -> Case {
+    build_pitched(doors, door_class, seed, 0.0)
+}
+
+/// The doors as seen by a camera 1 m up, pitched down by `pitch` radians.
+fn build_pitched(doors: &[DoorSpec], door_class: usize, seed: u64, pitch: f64) -> Case {
     let camera = PinholeCamera::default();
-    let scene = door_scene(doors);
+    let tilt = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), pitch);
+    let scene = door_scene(doors).rotated(tilt);
+    let pose =
+        level_camera_pose(1.0) * Isometry3::from_parts(Translation3::identity(), tilt.inverse());
     let frame = render(
         &camera,
         &scene.boxes,
@@ -52,7 +60,7 @@ fn build(doors: &[DoorSpec], door_class: usize, seed: u64) -> Case {
             seed,
             ..SensorNoise::default()
         },
-        level_camera_pose(1.0),
+        pose,
     );
     let mut detections = Vec::new();
     let mut door_classes = Vec::new();
@@ -161,6 +169,34 @@ fn door_and_handle_at_1_to_2_m() {
         let est = estimate_grasps(&case.frame.cloud, &case.detections, &params).unwrap();
         check(&case, &est);
     }
+}
+
+#[test]
+fn pitched_camera_still_gives_a_level_handle_frame() {
+    // Looking down 20° at a handle 15 cm below the camera: in the camera frame the door normal is tilted, in odom it is level,
+    // and the handle frame is built from odom (z on the floor plane, x up).
+    let pitch = 20f64.to_radians();
+    let mut door = single_door(1.3, 20.0, true);
+    door.handles[0].offset.1 = -0.15;
+    let case = build_pitched(&[door], 0, 21, pitch);
+    let n_odom = case.frame.cloud.sensor_pose.rotation * case.scene.doors[0].1;
+    assert!(
+        n_odom.z.abs() < 1e-9,
+        "the scene's door is vertical in odom"
+    );
+    assert!(
+        case.scene.doors[0].1.y.abs() > 0.3,
+        "and tilted in the camera frame"
+    );
+    let est = estimate_grasps(
+        &case.frame.cloud,
+        &case.detections,
+        &PipelineParams::default(),
+    )
+    .unwrap();
+    check(&case, &est);
+    let z = est.handles[0].frame_odom.rotation * Vector3::z();
+    assert!(z.z.abs() < 1e-12);
 }
 
 #[test]

@@ -339,3 +339,24 @@ pub fn door_scene(doors: &[DoorSpec]) -> DoorScene {
     }
     scene
 }
+
+impl DoorScene {
+    /// The same scene turned by `rotation` about the camera's optical centre. Seen from a
+    /// camera whose pose is `P · rotation⁻¹`, it is the original scene seen from pose `P`:
+    /// e.g. a camera pitched down by θ about its x axis sees `rotated(R_x(θ))`.
+    pub fn rotated(&self, rotation: UnitQuaternion<f64>) -> DoorScene {
+        let turn = Isometry3::from_parts(Translation3::identity(), rotation);
+        DoorScene {
+            boxes: self
+                .boxes
+                .iter()
+                .map(|b| SceneBox {
+                    pose: turn * b.pose,
+                    ..*b
+                })
+                .collect(),
+            doors: self.doors.iter().map(|(l, n)| (*l, rotation * n)).collect(),
+            handles: self.handles.clone(),
+        }
+    }
+}
