@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
-use super::cloud::{centroid, OrganizedCloud};
+use super::cloud::{centroid, is_finite, OrganizedCloud};
 use super::clustering::{euclidean_clusters, ClusterParams};
 use super::detection::Detection;
 use super::error::{PerceptionError, Result};
@@ -188,7 +188,7 @@ pub fn estimate_grasps(
     params: &PipelineParams,
 ) -> Result<FrameEstimate> {
     let start = Instant::now();
-    if cloud.finite_count() == 0 {
+    if !cloud.points().iter().any(is_finite) {
         return Err(PerceptionError::TooFewPoints {
             stage: "cloud",
             got: 0,
