@@ -7,5 +7,6 @@ pub mod bt;
 pub mod cli;
 pub mod geometry;
 pub mod learning;
+pub mod perception;
 pub mod robot;
 pub mod semantic_map;

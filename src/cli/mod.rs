@@ -2,6 +2,7 @@
 //! and a `run(args) -> anyhow::Result<ExitCode>` function; this file only wires them.
 
 mod bench;
+mod detect;
 mod fk;
 mod ik;
 mod import_xml;
@@ -10,6 +11,7 @@ mod live;
 mod map;
 mod nodes;
 pub mod palette;
+mod perceive;
 mod run;
 mod schema;
 mod show;
@@ -57,6 +59,10 @@ pub enum Command {
     Learn(learn::LearnArgs),
     /// Inspect, export and import the semantic map of doors.
     Map(map::MapArgs),
+    /// Estimate door planes, handles and grasp poses from a recorded RGB-D frame.
+    Perceive(perceive::PerceiveArgs),
+    /// Detect doors and handles in images; with --labels, report per-class AP and mAP.
+    Detect(detect::DetectArgs),
 }
 
 /// Runs one parsed command line.
@@ -75,5 +81,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Fk(args) => fk::run(args),
         Command::Learn(args) => learn::run(args),
         Command::Map(args) => map::run(args),
+        Command::Perceive(args) => perceive::run(args),
+        Command::Detect(args) => detect::run(args),
     }
 }
