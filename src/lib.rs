@@ -3,7 +3,11 @@
 //! `bt` is the engine and knows nothing about robots; the other modules are the
 //! robot side (see DESIGN.md for the layering).
 
+pub mod backends;
 pub mod bt;
 pub mod cli;
 pub mod geometry;
 pub mod robot;
+/// The robot interface skills talk to; it lives in `src/robot/interface/`.
+#[path = "robot/interface/mod.rs"]
+pub mod robot_interface;

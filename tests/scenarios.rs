@@ -10,11 +10,28 @@ fn all_scenarios_pass() {
     std::env::set_current_dir(&root).unwrap();
     let registry = jamb::cli::palette::registry(None, None).expect("skill manifests load");
     let reports = run_scenarios(&[root.join("tests/scenarios")], &registry);
-    assert!(reports.len() >= 30, "expected the engine scenarios, found {}", reports.len());
+    assert!(
+        reports.len() >= 30,
+        "expected the engine scenarios, found {}",
+        reports.len()
+    );
     let failed: Vec<String> = reports
         .iter()
         .filter(|r| !r.passed)
-        .map(|r| format!("{}:\n  {}\n  trace:\n    {}", r.file, r.problems.join("\n  "), r.trace.join("\n    ")))
+        .map(|r| {
+            format!(
+                "{}:\n  {}\n  trace:\n    {}",
+                r.file,
+                r.problems.join("\n  "),
+                r.trace.join("\n    ")
+            )
+        })
         .collect();
-    assert!(failed.is_empty(), "{} of {} scenarios failed:\n{}", failed.len(), reports.len(), failed.join("\n"));
+    assert!(
+        failed.is_empty(),
+        "{} of {} scenarios failed:\n{}",
+        failed.len(),
+        reports.len(),
+        failed.join("\n")
+    );
 }

@@ -30,7 +30,10 @@ fn param<T: serde::de::DeserializeOwned + Clone>(
 
 fn only_child(mut args: BuildArgs) -> Result<(TreeNode, BuildArgs), String> {
     if args.children.len() != 1 {
-        return Err(format!("needs exactly one child, has {}", args.children.len()));
+        return Err(format!(
+            "needs exactly one child, has {}",
+            args.children.len()
+        ));
     }
     let child = args.children.remove(0);
     Ok((child, args))
@@ -84,79 +87,172 @@ fn int(name: &str, description: &str) -> PortSpec {
 
 /// Registers every built-in kind.
 pub fn register(r: &mut Registry) {
-    control(r, "Sequence", None, "Ticks children in order; fails at the first failure, resumes at the running child.", vec![],
-        |a| boxed(Sequence::new(a.children)));
-    control(r, "SequenceWithMemory", None, "A Sequence that resumes at the failed child instead of starting over.", vec![],
-        |a| boxed(SequenceWithMemory::new(a.children)));
-    control(r, "ReactiveSequence", None, "Re-ticks all children from the first on every tick; earlier children guard later ones.", vec![],
-        |a| boxed(ReactiveSequence::new(a.children)));
-    control(r, "Fallback", None, "Tries children in order until one succeeds, resuming at the running child.", vec![],
-        |a| boxed(Fallback::new(a.children)));
-    control(r, "ReactiveFallback", None, "Re-ticks all children from the first on every tick until one does not fail.", vec![],
-        |a| boxed(ReactiveFallback::new(a.children)));
-    control(r, "Parallel", None, "Ticks all children; succeeds at success_count successes, fails at failure_count failures.",
+    control(
+        r,
+        "Sequence",
+        None,
+        "Ticks children in order; fails at the first failure, resumes at the running child.",
+        vec![],
+        |a| boxed(Sequence::new(a.children)),
+    );
+    control(
+        r,
+        "SequenceWithMemory",
+        None,
+        "A Sequence that resumes at the failed child instead of starting over.",
+        vec![],
+        |a| boxed(SequenceWithMemory::new(a.children)),
+    );
+    control(
+        r,
+        "ReactiveSequence",
+        None,
+        "Re-ticks all children from the first on every tick; earlier children guard later ones.",
+        vec![],
+        |a| boxed(ReactiveSequence::new(a.children)),
+    );
+    control(
+        r,
+        "Fallback",
+        None,
+        "Tries children in order until one succeeds, resuming at the running child.",
+        vec![],
+        |a| boxed(Fallback::new(a.children)),
+    );
+    control(
+        r,
+        "ReactiveFallback",
+        None,
+        "Re-ticks all children from the first on every tick until one does not fail.",
+        vec![],
+        |a| boxed(ReactiveFallback::new(a.children)),
+    );
+    control(
+        r,
+        "Parallel",
+        None,
+        "Ticks all children; succeeds at success_count successes, fails at failure_count failures.",
         vec![
             int("success_count", "successes needed; negative: all but n-1").with_default(-1),
-            int("failure_count", "failures that fail the node; negative: all but n-1").with_default(1),
+            int(
+                "failure_count",
+                "failures that fail the node; negative: all but n-1",
+            )
+            .with_default(1),
         ],
         |a| {
             let s = param(&a.ports, "success_count")?;
             let f = param(&a.ports, "failure_count")?;
             boxed(Parallel::new(a.children, s, f, a.blackboard))
-        });
-    control(r, "ParallelAll", None, "Ticks all children until all finish; fails if at least max_failures failed.",
-        vec![int("max_failures", "failures that fail the node; negative: all but n-1").with_default(1)],
+        },
+    );
+    control(
+        r,
+        "ParallelAll",
+        None,
+        "Ticks all children until all finish; fails if at least max_failures failed.",
+        vec![int(
+            "max_failures",
+            "failures that fail the node; negative: all but n-1",
+        )
+        .with_default(1)],
         |a| {
             let m = param(&a.ports, "max_failures")?;
             boxed(ParallelAll::new(a.children, m, a.blackboard))
-        });
-    control(r, "IfThenElse", Some(3), "[condition, then, else?]: runs then or else by the condition's result.", vec![],
-        |a| boxed(IfThenElse::new(a.children)));
-    control(r, "WhileDoElse", Some(3), "[condition, do, else?]: re-checks the condition every tick and switches branch.", vec![],
-        |a| boxed(WhileDoElse::new(a.children)));
+        },
+    );
+    control(
+        r,
+        "IfThenElse",
+        Some(3),
+        "[condition, then, else?]: runs then or else by the condition's result.",
+        vec![],
+        |a| boxed(IfThenElse::new(a.children)),
+    );
+    control(
+        r,
+        "WhileDoElse",
+        Some(3),
+        "[condition, do, else?]: re-checks the condition every tick and switches branch.",
+        vec![],
+        |a| boxed(WhileDoElse::new(a.children)),
+    );
 
     decorator(r, "Inverter", "Swaps Success and Failure.", vec![], |a| {
         let (c, _) = only_child(a)?;
         boxed(Inverter::new(c))
     });
-    decorator(r, "ForceSuccess", "Succeeds whenever the child finishes.", vec![], |a| {
-        let (c, _) = only_child(a)?;
-        boxed(ForceSuccess::new(c))
-    });
-    decorator(r, "ForceFailure", "Fails whenever the child finishes.", vec![], |a| {
-        let (c, _) = only_child(a)?;
-        boxed(ForceFailure::new(c))
-    });
-    decorator(r, "RetryUntilSuccessful", "Retries a failing child up to num_attempts times (-1: forever).",
+    decorator(
+        r,
+        "ForceSuccess",
+        "Succeeds whenever the child finishes.",
+        vec![],
+        |a| {
+            let (c, _) = only_child(a)?;
+            boxed(ForceSuccess::new(c))
+        },
+    );
+    decorator(
+        r,
+        "ForceFailure",
+        "Fails whenever the child finishes.",
+        vec![],
+        |a| {
+            let (c, _) = only_child(a)?;
+            boxed(ForceFailure::new(c))
+        },
+    );
+    decorator(
+        r,
+        "RetryUntilSuccessful",
+        "Retries a failing child up to num_attempts times (-1: forever).",
         vec![int("num_attempts", "attempts in all; -1 for no limit")],
         |a| {
             let n = param(&a.ports, "num_attempts")?;
             let (c, a) = only_child(a)?;
             boxed(RetryUntilSuccessful::new(c, n, a.blackboard))
-        });
-    decorator(r, "Repeat", "Repeats a succeeding child num_cycles times (-1: forever).",
+        },
+    );
+    decorator(
+        r,
+        "Repeat",
+        "Repeats a succeeding child num_cycles times (-1: forever).",
         vec![int("num_cycles", "successful cycles; -1 for no limit")],
         |a| {
             let n = param(&a.ports, "num_cycles")?;
             let (c, a) = only_child(a)?;
             boxed(Repeat::new(c, n, a.blackboard))
-        });
-    decorator(r, "Timeout", "Halts the child and fails with Timeout after msec milliseconds.",
+        },
+    );
+    decorator(
+        r,
+        "Timeout",
+        "Halts the child and fails with Timeout after msec milliseconds.",
         vec![int("msec", "time limit in milliseconds")],
         |a| {
             let n = param(&a.ports, "msec")?;
             let (c, a) = only_child(a)?;
             boxed(Timeout::new(c, n, a.blackboard))
-        });
-    decorator(r, "Delay", "Waits delay_msec milliseconds before ticking the child.",
+        },
+    );
+    decorator(
+        r,
+        "Delay",
+        "Waits delay_msec milliseconds before ticking the child.",
         vec![int("delay_msec", "delay in milliseconds")],
         |a| {
             let n = param(&a.ports, "delay_msec")?;
             let (c, a) = only_child(a)?;
             boxed(Delay::new(c, n, a.blackboard))
-        });
-    decorator(r, "RunOnce", "Runs the child to completion once; then skips (or repeats its result).",
-        vec![PortSpec::input("then_skip", PortType::Bool).with_default(true).describe("skip after the first run instead of returning its result")],
+        },
+    );
+    decorator(
+        r,
+        "RunOnce",
+        "Runs the child to completion once; then skips (or repeats its result).",
+        vec![PortSpec::input("then_skip", PortType::Bool)
+            .with_default(true)
+            .describe("skip after the first run instead of returning its result")],
         |a| {
             let then_skip = match a.ports.values.get("then_skip") {
                 Some(PortValue::Literal(Value::Bool(b))) => *b,
@@ -164,24 +260,48 @@ pub fn register(r: &mut Registry) {
             };
             let (c, _) = only_child(a)?;
             boxed(RunOnce::new(c, then_skip))
-        });
-    decorator(r, "KeepRunningUntilFailure", "Keeps restarting a succeeding child; fails when it fails.", vec![], |a| {
-        let (c, _) = only_child(a)?;
-        boxed(KeepRunningUntilFailure::new(c))
-    });
+        },
+    );
+    decorator(
+        r,
+        "KeepRunningUntilFailure",
+        "Keeps restarting a succeeding child; fails when it fails.",
+        vec![],
+        |a| {
+            let (c, _) = only_child(a)?;
+            boxed(KeepRunningUntilFailure::new(c))
+        },
+    );
 
-    leaf(r, "AlwaysSuccess", "Succeeds.", vec![], |_| boxed(AlwaysSuccess));
-    leaf(r, "AlwaysFailure", "Fails with reason AlwaysFailure.", vec![], |_| boxed(AlwaysFailure));
-    leaf(r, "Sleep", "Runs for msec milliseconds, then succeeds.",
+    leaf(r, "AlwaysSuccess", "Succeeds.", vec![], |_| {
+        boxed(AlwaysSuccess)
+    });
+    leaf(
+        r,
+        "AlwaysFailure",
+        "Fails with reason AlwaysFailure.",
+        vec![],
+        |_| boxed(AlwaysFailure),
+    );
+    leaf(
+        r,
+        "Sleep",
+        "Runs for msec milliseconds, then succeeds.",
         vec![int("msec", "duration in milliseconds")],
         |a| {
             let n = param(&a.ports, "msec")?;
             boxed(Sleep::new(n, a.blackboard))
-        });
-    leaf(r, "SetBlackboard", "Writes value to the entry output_key.",
+        },
+    );
+    leaf(
+        r,
+        "SetBlackboard",
+        "Writes value to the entry output_key.",
         vec![
-            PortSpec::input("output_key", PortType::String).describe("the entry to write: {key} or key"),
-            PortSpec::input("value", PortType::Any).describe("a literal, or {key} to copy another entry"),
+            PortSpec::input("output_key", PortType::String)
+                .describe("the entry to write: {key} or key"),
+            PortSpec::input("value", PortType::Any)
+                .describe("a literal, or {key} to copy another entry"),
         ],
         |a| {
             let key = match a.ports.values.get("output_key") {
@@ -191,15 +311,26 @@ pub fn register(r: &mut Registry) {
                     .to_string(),
                 _ => return Err("output_key must name a blackboard entry".into()),
             };
-            let value = a.ports.values.get("value").cloned().ok_or("value is missing")?;
+            let value = a
+                .ports
+                .values
+                .get("value")
+                .cloned()
+                .ok_or("value is missing")?;
             boxed(SetBlackboard::new(key, value, a.blackboard))
-        });
+        },
+    );
 
     let mut subtree = NodeSpec::new("SubTree", Category::SubTree,
         "An instance of another tree with its own blackboard scope; its ports remap to this tree's entries.");
     subtree.ports = vec![
         PortSpec::input("id", PortType::String).describe("the tree to instantiate"),
-        PortSpec::input("_autoremap", PortType::Bool).with_default(false).describe("share every entry of the same name with the parent"),
+        PortSpec::input("_autoremap", PortType::Bool)
+            .with_default(false)
+            .describe("share every entry of the same name with the parent"),
     ];
-    r.register(subtree, Arc::new(|_| Err("SubTree nodes are built by the loader".to_string())) as Builder);
+    r.register(
+        subtree,
+        Arc::new(|_| Err("SubTree nodes are built by the loader".to_string())) as Builder,
+    );
 }

@@ -73,16 +73,29 @@ fn port(name: &str, entry: PortEntry, parameter: bool) -> Result<PortSpec, Strin
             return Err(format!("default of '{name}' is not a {ty}: {d}"));
         }
     }
-    Ok(PortSpec { name: name.to_string(), direction, ty, default: entry.default, description: entry.description })
+    Ok(PortSpec {
+        name: name.to_string(),
+        direction,
+        ty,
+        default: entry.default,
+        description: entry.description,
+    })
 }
 
 /// Reads one manifest from text (`label` names it in errors).
 pub fn parse_manifest(text: &str, label: &str) -> Result<NodeSpec, ManifestError> {
-    let err = |message: String| ManifestError { file: label.to_string(), message };
+    let err = |message: String| ManifestError {
+        file: label.to_string(),
+        message,
+    };
     let file: ManifestFile = serde_saphyr::from_str(text).map_err(|e| err(e.to_string()))?;
     let category = match file.category.as_deref() {
         None | Some("action") | Some("condition") | Some("leaf") => Category::Leaf,
-        Some(other) => return Err(err(format!("category '{other}' is not a leaf category (action, condition)"))),
+        Some(other) => {
+            return Err(err(format!(
+                "category '{other}' is not a leaf category (action, condition)"
+            )))
+        }
     };
     let mut spec = NodeSpec::new(&file.name, category, file.description.trim());
     for (name, entry) in file.ports {
@@ -101,8 +114,16 @@ pub fn parse_manifest(text: &str, label: &str) -> Result<NodeSpec, ManifestError
 /// Reads every `*.yaml` manifest in a directory, sorted by file name.
 pub fn load_manifests(dir: &Path) -> Result<Vec<NodeSpec>, Vec<ManifestError>> {
     let mut files: Vec<_> = match std::fs::read_dir(dir) {
-        Ok(entries) => entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "yaml" || e == "yml")).collect(),
-        Err(e) => return Err(vec![ManifestError { file: dir.display().to_string(), message: format!("cannot read directory: {e}") }]),
+        Ok(entries) => entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|e| e == "yaml" || e == "yml"))
+            .collect(),
+        Err(e) => {
+            return Err(vec![ManifestError {
+                file: dir.display().to_string(),
+                message: format!("cannot read directory: {e}"),
+            }])
+        }
     };
     files.sort();
     let mut specs = Vec::new();
@@ -112,16 +133,28 @@ pub fn load_manifests(dir: &Path) -> Result<Vec<NodeSpec>, Vec<ManifestError>> {
         match std::fs::read_to_string(&path) {
             Ok(text) => match parse_manifest(&text, &label) {
                 Ok(spec) => {
-                    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
+                    let stem = path
+                        .file_stem()
+                        .and_then(|s| s.to_str())
+                        .unwrap_or_default();
                     if stem != spec.kind {
-                        errors.push(ManifestError { file: label, message: format!("declares '{}' but the file is named '{stem}'", spec.kind) });
+                        errors.push(ManifestError {
+                            file: label,
+                            message: format!(
+                                "declares '{}' but the file is named '{stem}'",
+                                spec.kind
+                            ),
+                        });
                     } else {
                         specs.push(spec);
                     }
                 }
                 Err(e) => errors.push(e),
             },
-            Err(e) => errors.push(ManifestError { file: label, message: e.to_string() }),
+            Err(e) => errors.push(ManifestError {
+                file: label,
+                message: e.to_string(),
+            }),
         }
     }
     if errors.is_empty() {
@@ -153,6 +186,10 @@ mod tests {
     fn rejects_bad_manifests() {
         assert!(parse_manifest("name: X\nportz: {}\n", "X.yaml").is_err());
         assert!(parse_manifest("name: X\nparameters:\n  a: {type: float}\n", "X.yaml").is_err());
-        assert!(parse_manifest("name: X\nparameters:\n  a: {type: float, default: fast}\n", "X.yaml").is_err());
+        assert!(parse_manifest(
+            "name: X\nparameters:\n  a: {type: float, default: fast}\n",
+            "X.yaml"
+        )
+        .is_err());
     }
 }

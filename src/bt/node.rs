@@ -133,7 +133,13 @@ impl TreeNode {
         }
         if before != Status::Idle {
             self.status = Status::Idle;
-            cx.emit(&self.info, before, Status::Idle, None, before == Status::Running);
+            cx.emit(
+                &self.info,
+                before,
+                Status::Idle,
+                None,
+                before == Status::Running,
+            );
         }
     }
 

@@ -96,15 +96,19 @@ impl PortType {
                 "false" | "False" | "FALSE" => Ok(Value::Bool(false)),
                 _ => Err(format!("expected true or false, found '{t}'")),
             },
-            (PortType::Bool | PortType::Int | PortType::Float | PortType::String, None) => {
-                Err(format!("expected {}, found {}", self.describe(), node.shape()))
-            }
+            (PortType::Bool | PortType::Int | PortType::Float | PortType::String, None) => Err(
+                format!("expected {}, found {}", self.describe(), node.shape()),
+            ),
             _ => {
                 let value = node.to_value();
                 if self.accepts(&value) {
                     Ok(value)
                 } else {
-                    Err(format!("expected {}, found {}", self.describe(), node.shape()))
+                    Err(format!(
+                        "expected {}, found {}",
+                        self.describe(),
+                        node.shape()
+                    ))
                 }
             }
         }
@@ -231,13 +235,21 @@ mod tests {
     #[test]
     fn literals_parse_into_the_port_type() {
         assert_eq!(PortType::Int.literal(&node("3")).unwrap(), Value::from(3));
-        assert_eq!(PortType::Float.literal(&node("3")).unwrap(), Value::from(3.0));
-        assert_eq!(PortType::String.literal(&node("3")).unwrap(), Value::from("3"));
+        assert_eq!(
+            PortType::Float.literal(&node("3")).unwrap(),
+            Value::from(3.0)
+        );
+        assert_eq!(
+            PortType::String.literal(&node("3")).unwrap(),
+            Value::from("3")
+        );
         assert!(PortType::Int.literal(&node("three")).is_err());
         assert!(PortType::Float.literal(&node("nan")).is_err());
         assert!(PortType::Bool.literal(&node("[1]")).is_err());
         assert_eq!(
-            PortType::Named("Pose".into()).literal(&node("{x: 1}")).unwrap(),
+            PortType::Named("Pose".into())
+                .literal(&node("{x: 1}"))
+                .unwrap(),
             serde_json::json!({"x": 1})
         );
     }

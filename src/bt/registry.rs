@@ -137,13 +137,15 @@ impl Registry {
         let kind = spec.kind.clone();
         self.register_skill(spec, move || {
             let kind = kind.clone();
-            Box::new(super::leaf::FnSkill(move |_ctx: LeafContext| -> LeafFuture {
-                let failure = Failure::new(
-                    "NoSkill",
-                    format!("no skill implementation is registered for leaf kind '{kind}'"),
-                );
-                Box::pin(async move { Err(failure) })
-            }))
+            Box::new(super::leaf::FnSkill(
+                move |_ctx: LeafContext| -> LeafFuture {
+                    let failure = Failure::new(
+                        "NoSkill",
+                        format!("no skill implementation is registered for leaf kind '{kind}'"),
+                    );
+                    Box::pin(async move { Err(failure) })
+                },
+            ))
         });
     }
 

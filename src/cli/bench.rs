@@ -79,7 +79,11 @@ fn balanced_yaml(depth: usize, fan_out: usize) -> String {
             let _ = writeln!(out, "{pad}- AlwaysSuccess");
             return;
         }
-        let kind = if level % 2 == 0 { "Sequence" } else { "Fallback" };
+        let kind = if level % 2 == 0 {
+            "Sequence"
+        } else {
+            "Fallback"
+        };
         let _ = writeln!(out, "{pad}- {kind}:");
         for _ in 0..fan_out {
             node(level + 1, depth, fan_out, indent + 4, out);
@@ -94,7 +98,9 @@ fn balanced_yaml(depth: usize, fan_out: usize) -> String {
 
 /// A realistic 1,000-node file: retry/fallback blocks of leaves with ports.
 fn thousand_node_yaml() -> (String, usize) {
-    let mut s = String::from("main: Big\ntrees:\n  Big:\n    ports: { attempts: 3 }\n    root:\n      Sequence:\n");
+    let mut s = String::from(
+        "main: Big\ntrees:\n  Big:\n    ports: { attempts: 3 }\n    root:\n      Sequence:\n",
+    );
     let mut nodes = 1;
     let mut i = 0;
     while nodes + 6 <= 1000 {
@@ -116,7 +122,12 @@ fn load(yaml: &str, registry: &Registry) -> anyhow::Result<TreeSet> {
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     match args.what {
         BenchWhat::Engine { seconds } => engine(seconds),
-        BenchWhat::Tree { tree, main, seconds, skills } => {
+        BenchWhat::Tree {
+            tree,
+            main,
+            seconds,
+            skills,
+        } => {
             let registry = palette::registry(skills.as_deref(), Some(&tree))?;
             let set = match TreeSet::load_file(&tree, &registry, main.as_deref()) {
                 Ok(s) => s,
@@ -139,12 +150,18 @@ fn engine(seconds: f64) -> anyhow::Result<ExitCode> {
     let flat = load(&sequence_yaml(1000), &registry)?;
     let mut tree = flat.instantiate(&flat.main, BuildOptions::default())?;
     let rate = tick_rate(&mut tree, seconds);
-    println!("sequence_1000_always_success: {rate:.0} ticks/s, {:.1} us/tick, {:.1} ns/node", 1e6 / rate, 1e9 / rate / 1001.0);
+    println!(
+        "sequence_1000_always_success: {rate:.0} ticks/s, {:.1} us/tick, {:.1} ns/node",
+        1e6 / rate,
+        1e9 / rate / 1001.0
+    );
 
     let balanced = load(&balanced_yaml(6, 4), &registry)?;
     let nodes = balanced.main_tree().root.count();
     let ticked = {
-        let stats = std::sync::Arc::new(std::sync::Mutex::new(crate::bt::testing::RunStats::default()));
+        let stats = std::sync::Arc::new(std::sync::Mutex::new(
+            crate::bt::testing::RunStats::default(),
+        ));
         let mut probe = balanced.instantiate(&balanced.main, BuildOptions::default())?;
         probe.add_observer(Box::new(stats.clone()));
         probe.tick_once();
@@ -170,7 +187,11 @@ fn engine(seconds: f64) -> anyhow::Result<ExitCode> {
     }
     samples.sort_by(f64::total_cmp);
     let median = samples[samples.len() / 2];
-    println!("load_validate_{n}_nodes: median {:.3} ms over {} loads", median * 1e3, samples.len());
+    println!(
+        "load_validate_{n}_nodes: median {:.3} ms over {} loads",
+        median * 1e3,
+        samples.len()
+    );
     let _ = std::fs::remove_dir_all(&dir);
     Ok(ExitCode::SUCCESS)
 }

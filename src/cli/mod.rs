@@ -5,6 +5,7 @@ mod bench;
 mod nodes;
 pub mod palette;
 mod run;
+mod sim;
 mod test;
 mod tree;
 mod validate;
@@ -35,6 +36,8 @@ pub enum Command {
     Nodes(nodes::NodesArgs),
     /// Benchmarks.
     Bench(bench::BenchArgs),
+    /// The built-in door world (render what the robot sees).
+    Sim(sim::SimArgs),
 }
 
 /// Runs one parsed command line.
@@ -46,5 +49,6 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Tree(args) => tree::run(args),
         Command::Nodes(args) => nodes::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Sim(args) => sim::run(args),
     }
 }

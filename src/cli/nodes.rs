@@ -16,12 +16,20 @@ pub struct NodesArgs {
 
 pub fn run(args: NodesArgs) -> anyhow::Result<ExitCode> {
     let registry = palette::registry(args.skills.as_deref(), None)?;
-    let groups = [("Controls", "control"), ("Decorators", "decorator"), ("Leaves", "leaf"), ("Subtrees", "subtree")];
+    let groups = [
+        ("Controls", "control"),
+        ("Decorators", "decorator"),
+        ("Leaves", "leaf"),
+        ("Subtrees", "subtree"),
+    ];
     for (title, category) in groups {
         println!("{title}:");
         for spec in registry.specs().filter(|s| s.category.name() == category) {
             let children = match spec.category {
-                Category::Control { min, max: Some(max) } => format!(" [{min}-{max} children]"),
+                Category::Control {
+                    min,
+                    max: Some(max),
+                } => format!(" [{min}-{max} children]"),
                 _ => String::new(),
             };
             println!("  {}{children} — {}", spec.kind, spec.description);
@@ -31,8 +39,16 @@ pub fn run(args: NodesArgs) -> anyhow::Result<ExitCode> {
                     PortDirection::Output => "out",
                     PortDirection::Inout => "inout",
                 };
-                let default = p.default.as_ref().map(|d| format!(" = {d}")).unwrap_or_default();
-                let desc = if p.description.is_empty() { String::new() } else { format!("  {}", p.description) };
+                let default = p
+                    .default
+                    .as_ref()
+                    .map(|d| format!(" = {d}"))
+                    .unwrap_or_default();
+                let desc = if p.description.is_empty() {
+                    String::new()
+                } else {
+                    format!("  {}", p.description)
+                };
                 println!("      {dir:<5} {}: {}{default}{desc}", p.name, p.ty);
             }
             if !spec.failures.is_empty() {

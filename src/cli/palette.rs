@@ -31,7 +31,11 @@ pub fn registry(skills: Option<&Path>, tree: Option<&Path>) -> anyhow::Result<Re
             Ok(specs) => {
                 for spec in specs {
                     if registry.contains(&spec.kind) {
-                        bail!("{}: skill '{}' has the name of a built-in node", dir.display(), spec.kind);
+                        bail!(
+                            "{}: skill '{}' has the name of a built-in node",
+                            dir.display(),
+                            spec.kind
+                        );
                     }
                     registry.register_declared(spec);
                 }

@@ -40,7 +40,9 @@ pub struct RunArgs {
 }
 
 fn key_value(text: &str, what: &str) -> anyhow::Result<(String, String)> {
-    let (k, v) = text.split_once('=').ok_or_else(|| anyhow!("--{what} expects KEY=VALUE, got '{text}'"))?;
+    let (k, v) = text
+        .split_once('=')
+        .ok_or_else(|| anyhow!("--{what} expects KEY=VALUE, got '{text}'"))?;
     Ok((k.trim().to_string(), v.to_string()))
 }
 
@@ -66,9 +68,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         let (name, outcomes) = key_value(m, "mock")?;
         let outcomes = parse_outcome_list(&outcomes).map_err(|e| anyhow!("--mock {name}: {e}"))?;
         if !registry.contains(&name) {
-            let mut spec = crate::bt::NodeSpec::new(&name, crate::bt::Category::Leaf, "mocked leaf");
+            let mut spec =
+                crate::bt::NodeSpec::new(&name, crate::bt::Category::Leaf, "mocked leaf");
             spec.open_ports = true;
-            registry.register(spec, Arc::new(|_| Err("mocks are built by the runner".to_string())));
+            registry.register(
+                spec,
+                Arc::new(|_| Err("mocks are built by the runner".to_string())),
+            );
         }
         scripts.insert(name, MockScript::new(outcomes));
     }
@@ -90,35 +96,64 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         blackboard.set(&k, v);
     }
     let override_fn = move |a: OverrideArgs<'_>| -> Option<Box<dyn Behavior>> {
-        let script = scripts.get(&a.info.name).or_else(|| scripts.get(&a.info.kind))?;
-        Some(Box::new(MockLeaf::new(script.clone(), a.ports.clone(), a.blackboard.clone())))
+        let script = scripts
+            .get(&a.info.name)
+            .or_else(|| scripts.get(&a.info.kind))?;
+        Some(Box::new(MockLeaf::new(
+            script.clone(),
+            a.ports.clone(),
+            a.blackboard.clone(),
+        )))
     };
     let mut tree = set.instantiate(
         &set.main,
-        BuildOptions { blackboard: Some(blackboard), clock: None, leaf_override: Some(&override_fn as &LeafOverride) },
+        BuildOptions {
+            blackboard: Some(blackboard),
+            clock: None,
+            leaf_override: Some(&override_fn as &LeafOverride),
+        },
     )?;
     if let Some(path) = &args.trace {
-        let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        tree.add_observer(Box::new(JsonLinesObserver::new(std::io::BufWriter::new(file))));
+        let file = std::fs::File::create(path)
+            .with_context(|| format!("cannot create {}", path.display()))?;
+        tree.add_observer(Box::new(JsonLinesObserver::new(std::io::BufWriter::new(
+            file,
+        ))));
     }
     if !args.quiet {
         tree.add_observer(Box::new(LogObserver::new(std::io::stderr(), true)));
     }
     let origin = Arc::new(Mutex::new(FailureOrigin::default()));
     tree.add_observer(Box::new(origin.clone()));
-    let runtime = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build()?;
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()?;
     let started = std::time::Instant::now();
     let status = runtime.block_on(tree.run());
     let elapsed = started.elapsed().as_secs_f64();
     match status {
         Status::Success | Status::Skipped => {
-            println!("result: {status} in {elapsed:.3} s ({} ticks)", tree.ticks());
+            println!(
+                "result: {status} in {elapsed:.3} s ({} ticks)",
+                tree.ticks()
+            );
             Ok(ExitCode::SUCCESS)
         }
         _ => {
-            let reason = tree.failure().map(|f| f.to_string()).unwrap_or_else(|| "failed".into());
-            let at = origin.lock().ok().and_then(|o| o.leaf.as_ref().map(|e| format!(" at {}", e.node.path))).unwrap_or_default();
-            println!("result: failure in {elapsed:.3} s ({} ticks): {reason}{at}", tree.ticks());
+            let reason = tree
+                .failure()
+                .map(|f| f.to_string())
+                .unwrap_or_else(|| "failed".into());
+            let at = origin
+                .lock()
+                .ok()
+                .and_then(|o| o.leaf.as_ref().map(|e| format!(" at {}", e.node.path)))
+                .unwrap_or_default();
+            println!(
+                "result: failure in {elapsed:.3} s ({} ticks): {reason}{at}",
+                tree.ticks()
+            );
             Ok(ExitCode::FAILURE)
         }
     }

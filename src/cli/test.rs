@@ -20,7 +20,10 @@ pub struct TestArgs {
 }
 
 pub fn run(args: TestArgs) -> anyhow::Result<ExitCode> {
-    let registry = palette::registry(args.skills.as_deref(), args.paths.first().map(|p| p.as_path()))?;
+    let registry = palette::registry(
+        args.skills.as_deref(),
+        args.paths.first().map(|p| p.as_path()),
+    )?;
     let reports = run_scenarios(&args.paths, &registry);
     let mut passed = 0;
     for r in &reports {
@@ -41,5 +44,9 @@ pub fn run(args: TestArgs) -> anyhow::Result<ExitCode> {
     }
     let failed = reports.len() - passed;
     println!("{passed} passed, {failed} failed");
-    Ok(if failed == 0 && !reports.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+    Ok(if failed == 0 && !reports.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }

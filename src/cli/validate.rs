@@ -25,7 +25,12 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<ExitCode> {
         match TreeSet::load_file(path, &registry, None) {
             Ok(set) => {
                 let nodes: usize = set.trees.values().map(|t| t.root.count()).sum();
-                println!("ok: {} ({} trees, {nodes} nodes, main {})", path.display(), set.trees.len(), set.main);
+                println!(
+                    "ok: {} ({} trees, {nodes} nodes, main {})",
+                    path.display(),
+                    set.trees.len(),
+                    set.main
+                );
             }
             Err(errors) => {
                 ok = false;
@@ -33,5 +38,9 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<ExitCode> {
             }
         }
     }
-    Ok(if ok { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+    Ok(if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }

@@ -16,7 +16,10 @@ pub struct IfThenElse {
 
 impl IfThenElse {
     pub fn new(children: Vec<TreeNode>) -> Self {
-        IfThenElse { children, branch: 0 }
+        IfThenElse {
+            children,
+            branch: 0,
+        }
     }
 }
 

@@ -22,7 +22,11 @@ pub struct ParallelAll {
 }
 
 impl ParallelAll {
-    pub fn new(children: Vec<TreeNode>, max_failures: Param<i64>, blackboard: Arc<Blackboard>) -> Self {
+    pub fn new(
+        children: Vec<TreeNode>,
+        max_failures: Param<i64>,
+        blackboard: Arc<Blackboard>,
+    ) -> Self {
         let n = children.len();
         ParallelAll {
             children,

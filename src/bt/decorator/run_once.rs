@@ -34,7 +34,9 @@ impl Behavior for RunOnce {
         }
         let status = self.child.tick(cx);
         if status.is_completed() {
-            let reason = (status == Status::Failure).then(|| cx.failure.clone()).flatten();
+            let reason = (status == Status::Failure)
+                .then(|| cx.failure.clone())
+                .flatten();
             self.result = Some((status, reason));
             self.child.halt(cx);
         }

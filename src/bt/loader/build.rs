@@ -42,7 +42,12 @@ pub struct Builder<'a> {
 impl Builder<'_> {
     /// Builds a tree's root in the scope `blackboard`, setting the tree's
     /// port defaults there for entries not set yet.
-    pub fn tree(&mut self, name: &str, blackboard: &Arc<Blackboard>, path: &str) -> Result<TreeNode, BuildError> {
+    pub fn tree(
+        &mut self,
+        name: &str,
+        blackboard: &Arc<Blackboard>,
+        path: &str,
+    ) -> Result<TreeNode, BuildError> {
         let tree = self.trees.get(name).ok_or_else(|| BuildError {
             location: String::new(),
             message: format!("unknown tree '{name}'"),
@@ -59,10 +64,24 @@ impl Builder<'_> {
 
     /// Builds one node; `nth` > 1 marks the nth sibling of the same name,
     /// whose path gets a `#nth` suffix so every path is unique.
-    fn node(&mut self, def: &ResolvedNode, blackboard: &Arc<Blackboard>, parent: &str, nth: usize) -> Result<TreeNode, BuildError> {
+    fn node(
+        &mut self,
+        def: &ResolvedNode,
+        blackboard: &Arc<Blackboard>,
+        parent: &str,
+        nth: usize,
+    ) -> Result<TreeNode, BuildError> {
         let name = def.instance_name().to_string();
-        let segment = if nth > 1 { format!("{name}#{nth}") } else { name.clone() };
-        let path = if parent.is_empty() { segment } else { format!("{parent}/{segment}") };
+        let segment = if nth > 1 {
+            format!("{name}#{nth}")
+        } else {
+            name.clone()
+        };
+        let path = if parent.is_empty() {
+            segment
+        } else {
+            format!("{parent}/{segment}")
+        };
         let info = NodeInfo {
             id: self.next_id,
             path: path.clone(),
@@ -74,11 +93,18 @@ impl Builder<'_> {
         };
         self.next_id += 1;
         let overridden = match (def.category, self.leaf_override) {
-            (Category::Leaf | Category::SubTree, Some(f)) => f(OverrideArgs { info: &info, ports: &def.ports, blackboard }),
+            (Category::Leaf | Category::SubTree, Some(f)) => f(OverrideArgs {
+                info: &info,
+                ports: &def.ports,
+                blackboard,
+            }),
             _ => None,
         };
         if let Some(behavior) = overridden {
-            let info = NodeInfo { is_leaf: true, ..info };
+            let info = NodeInfo {
+                is_leaf: true,
+                ..info
+            };
             return Ok(TreeNode::new(info, behavior));
         }
         if let Some((tree, auto_remap)) = &def.subtree {

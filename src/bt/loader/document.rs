@@ -69,7 +69,11 @@ impl RawSet {
         let file = self.files.len();
         self.files.push(label.to_string());
         let Some(entries) = doc.as_map() else {
-            diag.error(label, doc.mark, "a tree file is a mapping with `trees:` (and optional `main:`, `include:`)");
+            diag.error(
+                label,
+                doc.mark,
+                "a tree file is a mapping with `trees:` (and optional `main:`, `include:`)",
+            );
             return;
         };
         for (key, value) in entries {
@@ -97,7 +101,14 @@ impl RawSet {
                             Some(rel) if !item.is_null() => {
                                 let path = dir.join(rel);
                                 if !path.exists() {
-                                    diag.error(label, item.mark, format!("included file '{}' does not exist", path.display()));
+                                    diag.error(
+                                        label,
+                                        item.mark,
+                                        format!(
+                                            "included file '{}' does not exist",
+                                            path.display()
+                                        ),
+                                    );
                                     continue;
                                 }
                                 self.read_file(&path, false, diag);
@@ -109,7 +120,10 @@ impl RawSet {
                 Some(other) => diag.error(
                     label,
                     key.mark,
-                    format!("unknown top-level key '{other}'{}; expected main, trees or include", did_you_mean(other, TOP_KEYS)),
+                    format!(
+                        "unknown top-level key '{other}'{}; expected main, trees or include",
+                        did_you_mean(other, TOP_KEYS)
+                    ),
                 ),
                 None => diag.error(label, key.mark, "top-level keys are names"),
             }
@@ -118,7 +132,11 @@ impl RawSet {
 
     fn read_trees(&mut self, value: &YamlNode, file: usize, label: &str, diag: &mut Diagnostics) {
         let Some(entries) = value.as_map() else {
-            diag.error(label, value.mark, "`trees` maps tree names to `{ports:, root:}`");
+            diag.error(
+                label,
+                value.mark,
+                "`trees` maps tree names to `{ports:, root:}`",
+            );
             return;
         };
         for (key, body) in entries {
@@ -127,11 +145,22 @@ impl RawSet {
                 continue;
             };
             if let Some(other) = self.trees.iter().find(|t| t.name == name) {
-                diag.error(label, key.mark, format!("tree '{name}' is defined twice (also in {})", self.files[other.file]));
+                diag.error(
+                    label,
+                    key.mark,
+                    format!(
+                        "tree '{name}' is defined twice (also in {})",
+                        self.files[other.file]
+                    ),
+                );
                 continue;
             }
             let Some(fields) = body.as_map() else {
-                diag.error(label, body.mark, format!("tree '{name}' must be a mapping with `root:` (and optional `ports:`)"));
+                diag.error(
+                    label,
+                    body.mark,
+                    format!("tree '{name}' must be a mapping with `root:` (and optional `ports:`)"),
+                );
                 continue;
             };
             let mut root = None;
@@ -149,7 +178,12 @@ impl RawSet {
                 }
             }
             match root {
-                Some(root) => self.trees.push(RawTree { name: name.to_string(), file, ports, root }),
+                Some(root) => self.trees.push(RawTree {
+                    name: name.to_string(),
+                    file,
+                    ports,
+                    root,
+                }),
                 None => diag.error(label, key.mark, format!("tree '{name}' has no `root:`")),
             }
         }
@@ -165,7 +199,11 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
         return ports;
     }
     let Some(entries) = value.as_map() else {
-        diag.error(label, value.mark, "`ports` maps port names to defaults or to {type, default, description}");
+        diag.error(
+            label,
+            value.mark,
+            "`ports` maps port names to defaults or to {type, default, description}",
+        );
         return ports;
     };
     for (key, spec) in entries {
@@ -174,10 +212,16 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
             continue;
         };
         let full_form = spec.as_map().is_some_and(|m| {
-            !m.is_empty() && m.iter().all(|(k, _)| k.as_str().is_some_and(|k| PORT_KEYS.contains(&k)))
+            !m.is_empty()
+                && m.iter()
+                    .all(|(k, _)| k.as_str().is_some_and(|k| PORT_KEYS.contains(&k)))
         });
         let port = if full_form {
-            let ty = spec.get("type").and_then(|t| t.as_str()).map(PortType::parse).unwrap_or_default();
+            let ty = spec
+                .get("type")
+                .and_then(|t| t.as_str())
+                .map(PortType::parse)
+                .unwrap_or_default();
             let default = match spec.get("default") {
                 Some(d) if !d.is_null() => match ty.literal(d) {
                     Ok(v) => Some(v),
@@ -188,8 +232,18 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
                 },
                 _ => None,
             };
-            let description = spec.get("description").and_then(|d| d.as_str()).unwrap_or_default().to_string();
-            TreePort { name: name.to_string(), ty, default, description, mark: key.mark }
+            let description = spec
+                .get("description")
+                .and_then(|d| d.as_str())
+                .unwrap_or_default()
+                .to_string();
+            TreePort {
+                name: name.to_string(),
+                ty,
+                default,
+                description,
+                mark: key.mark,
+            }
         } else {
             let default = (!spec.is_null()).then(|| spec.to_value());
             let ty = match &default {
@@ -199,7 +253,13 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
                 Some(serde_json::Value::String(_)) => PortType::String,
                 _ => PortType::Any,
             };
-            TreePort { name: name.to_string(), ty, default, description: String::new(), mark: key.mark }
+            TreePort {
+                name: name.to_string(),
+                ty,
+                default,
+                description: String::new(),
+                mark: key.mark,
+            }
         };
         ports.push(port);
     }

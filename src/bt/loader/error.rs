@@ -17,7 +17,11 @@ impl fmt::Display for LoadError {
         if self.mark.line == 0 {
             write!(f, "{}: {}", self.file, self.message)
         } else {
-            write!(f, "{}:{}:{}: {}", self.file, self.mark.line, self.mark.col, self.message)
+            write!(
+                f,
+                "{}:{}:{}: {}",
+                self.file, self.mark.line, self.mark.col, self.message
+            )
         }
     }
 }
@@ -77,8 +81,13 @@ pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .filter_map(|c| {
             let other = c.to_lowercase();
             let similarity = strsim::jaro_winkler(&lower, &other);
-            let few_edits = strsim::damerau_levenshtein(&lower, &other) <= (other.chars().count() / 3).max(2);
-            let prefix = lower.chars().zip(other.chars()).take_while(|(a, b)| a == b).count();
+            let few_edits =
+                strsim::damerau_levenshtein(&lower, &other) <= (other.chars().count() / 3).max(2);
+            let prefix = lower
+                .chars()
+                .zip(other.chars())
+                .take_while(|(a, b)| a == b)
+                .count();
             let eligible = few_edits || prefix >= 4 || similarity >= 0.8;
             eligible.then_some((similarity + if few_edits { 1.0 } else { 0.0 }, c))
         })

@@ -55,7 +55,11 @@ pub struct BuildOptions<'a> {
 impl TreeSet {
     /// Loads and validates a tree file and its includes. `main` overrides the
     /// file's `main:`.
-    pub fn load_file(path: &Path, registry: &Registry, main: Option<&str>) -> Result<TreeSet, LoadErrors> {
+    pub fn load_file(
+        path: &Path,
+        registry: &Registry,
+        main: Option<&str>,
+    ) -> Result<TreeSet, LoadErrors> {
         let mut diag = Diagnostics::default();
         let mut raw = RawSet::default();
         raw.read_file(path, true, &mut diag);
@@ -78,17 +82,35 @@ impl TreeSet {
     }
 
     /// Loads a tree document from text.
-    pub fn load_str(text: &str, label: &str, registry: &Registry, main: Option<&str>) -> Result<TreeSet, LoadErrors> {
+    pub fn load_str(
+        text: &str,
+        label: &str,
+        registry: &Registry,
+        main: Option<&str>,
+    ) -> Result<TreeSet, LoadErrors> {
         match super::yaml::parse_documents(text) {
             Ok(docs) => match docs.first() {
                 Some(doc) => Self::load_document(doc, label, Path::new("."), registry, main),
-                None => Err(LoadErrors(vec![LoadError { file: label.into(), mark: Mark::default(), message: "the document is empty".into() }])),
+                None => Err(LoadErrors(vec![LoadError {
+                    file: label.into(),
+                    mark: Mark::default(),
+                    message: "the document is empty".into(),
+                }])),
             },
-            Err(e) => Err(LoadErrors(vec![LoadError { file: label.into(), mark: e.mark, message: format!("YAML syntax error: {}", e.message) }])),
+            Err(e) => Err(LoadErrors(vec![LoadError {
+                file: label.into(),
+                mark: e.mark,
+                message: format!("YAML syntax error: {}", e.message),
+            }])),
         }
     }
 
-    fn finish(raw: RawSet, registry: &Registry, main: Option<&str>, mut diag: Diagnostics) -> Result<TreeSet, LoadErrors> {
+    fn finish(
+        raw: RawSet,
+        registry: &Registry,
+        main: Option<&str>,
+        mut diag: Diagnostics,
+    ) -> Result<TreeSet, LoadErrors> {
         let tree_names: Vec<&str> = raw.trees.iter().map(|t| t.name.as_str()).collect();
         let mut all_names: Vec<&str> = registry.specs().map(|s| s.kind.as_str()).collect();
         all_names.extend(tree_names.iter().copied());
@@ -96,16 +118,26 @@ impl TreeSet {
         // (a mock's open declaration does not count).
         let category = |kind: &str| -> Option<Category> {
             match registry.spec(kind) {
-                Some(spec) if !(spec.open_ports && tree_names.contains(&kind)) => Some(spec.category),
+                Some(spec) if !(spec.open_ports && tree_names.contains(&kind)) => {
+                    Some(spec.category)
+                }
                 _ if tree_names.contains(&kind) => Some(Category::SubTree),
                 _ => None,
             }
         };
-        let has_port = |kind: &str, port: &str| registry.spec(kind).is_some_and(|s| s.find_port(port).is_some());
+        let has_port = |kind: &str, port: &str| {
+            registry
+                .spec(kind)
+                .is_some_and(|s| s.find_port(port).is_some())
+        };
         let mut defs: BTreeMap<String, TreeDef> = BTreeMap::new();
         for t in &raw.trees {
             let parser = NodeParser {
-                kinds: Kinds { category: &category, has_port: &has_port, names: &all_names },
+                kinds: Kinds {
+                    category: &category,
+                    has_port: &has_port,
+                    names: &all_names,
+                },
                 label: &raw.files[t.file],
                 file: t.file,
                 tree: &t.name,
@@ -113,11 +145,20 @@ impl TreeSet {
             if let Some(root) = parser.parse(&t.root, &mut diag) {
                 defs.insert(
                     t.name.clone(),
-                    TreeDef { name: t.name.clone(), file: t.file, ports: t.ports.clone(), root },
+                    TreeDef {
+                        name: t.name.clone(),
+                        file: t.file,
+                        ports: t.ports.clone(),
+                        root,
+                    },
                 );
             }
         }
-        let validator = Validator { registry, trees: &defs, files: &raw.files };
+        let validator = Validator {
+            registry,
+            trees: &defs,
+            files: &raw.files,
+        };
         let mut trees = BTreeMap::new();
         for def in defs.values() {
             if let Some(t) = validator.tree(def, &mut diag) {
@@ -134,7 +175,14 @@ impl TreeSet {
         let main = match chosen {
             Some((name, file, mark)) => {
                 if !tree_names.contains(&name.as_str()) {
-                    diag.error(&file, mark, format!("main tree '{name}' is not defined{}", did_you_mean(&name, tree_names.iter().copied())));
+                    diag.error(
+                        &file,
+                        mark,
+                        format!(
+                            "main tree '{name}' is not defined{}",
+                            did_you_mean(&name, tree_names.iter().copied())
+                        ),
+                    );
                 }
                 name
             }
@@ -144,11 +192,24 @@ impl TreeSet {
                 String::new()
             }
             None => {
-                diag.error(&entry, Mark::default(), format!("missing `main:`: the file defines {} trees ({}); say which one runs", tree_names.len(), tree_names.join(", ")));
+                diag.error(
+                    &entry,
+                    Mark::default(),
+                    format!(
+                        "missing `main:`: the file defines {} trees ({}); say which one runs",
+                        tree_names.len(),
+                        tree_names.join(", ")
+                    ),
+                );
                 String::new()
             }
         };
-        diag.into_result(TreeSet { files: raw.files, trees, main, registry: registry.clone() })
+        diag.into_result(TreeSet {
+            files: raw.files,
+            trees,
+            main,
+            registry: registry.clone(),
+        })
     }
 
     pub fn registry(&self) -> &Registry {
@@ -161,8 +222,15 @@ impl TreeSet {
 
     /// Checks parameters for a tree's ports and converts text values (from a
     /// command line) to the ports' types. Unknown names are errors.
-    pub fn check_params(&self, tree: &str, params: &[(String, Value)]) -> Result<Vec<(String, Value)>, String> {
-        let t = self.trees.get(tree).ok_or_else(|| format!("unknown tree '{tree}'"))?;
+    pub fn check_params(
+        &self,
+        tree: &str,
+        params: &[(String, Value)],
+    ) -> Result<Vec<(String, Value)>, String> {
+        let t = self
+            .trees
+            .get(tree)
+            .ok_or_else(|| format!("unknown tree '{tree}'"))?;
         let mut out = Vec::new();
         for (name, value) in params {
             let Some(port) = t.ports.iter().find(|p| &p.name == name) else {
@@ -170,16 +238,33 @@ impl TreeSet {
                 return Err(format!(
                     "tree '{tree}' has no port '{name}'{}; its ports are: {}",
                     did_you_mean(name, names.iter().copied()),
-                    if names.is_empty() { "(none)".to_string() } else { names.join(", ") }
+                    if names.is_empty() {
+                        "(none)".to_string()
+                    } else {
+                        names.join(", ")
+                    }
                 ));
             };
             let converted = match value {
                 Value::String(text) => {
-                    let node = YamlNode { kind: super::yaml::YamlKind::Scalar { text: text.clone(), plain: true }, mark: Mark::default() };
-                    port.ty.literal(&node).map_err(|e| format!("parameter '{name}': {e}"))?
+                    let node = YamlNode {
+                        kind: super::yaml::YamlKind::Scalar {
+                            text: text.clone(),
+                            plain: true,
+                        },
+                        mark: Mark::default(),
+                    };
+                    port.ty
+                        .literal(&node)
+                        .map_err(|e| format!("parameter '{name}': {e}"))?
                 }
                 other if port.ty.accepts(other) => other.clone(),
-                other => return Err(format!("parameter '{name}' expects {}, got {other}", port.ty)),
+                other => {
+                    return Err(format!(
+                        "parameter '{name}' expects {}, got {other}",
+                        port.ty
+                    ))
+                }
             };
             out.push((name.clone(), converted));
         }
@@ -189,7 +274,9 @@ impl TreeSet {
     /// Builds a runnable instance of a tree (usually [`TreeSet::main`]).
     pub fn instantiate(&self, tree: &str, options: BuildOptions<'_>) -> Result<Tree, BuildError> {
         let blackboard = options.blackboard.unwrap_or_else(Blackboard::new);
-        let clock = options.clock.unwrap_or_else(|| Arc::new(SystemClock::new()));
+        let clock = options
+            .clock
+            .unwrap_or_else(|| Arc::new(SystemClock::new()));
         let mut builder = build::Builder {
             registry: &self.registry,
             trees: &self.trees,

@@ -58,7 +58,14 @@ impl NodeParser<'_> {
                 return None;
             }
             _ => {
-                diag.error(self.label, yaml.mark, format!("expected a node (`Kind: body` or `Kind`), found {}", yaml.shape()));
+                diag.error(
+                    self.label,
+                    yaml.mark,
+                    format!(
+                        "expected a node (`Kind: body` or `Kind`), found {}",
+                        yaml.shape()
+                    ),
+                );
                 return None;
             }
         };
@@ -75,7 +82,13 @@ impl NodeParser<'_> {
             diag.error(
                 self.label,
                 kind_mark,
-                format!("unknown node kind '{kind}'{}", did_you_mean(kind, self.kinds.names.iter().copied().filter(|n| *n != self.tree))),
+                format!(
+                    "unknown node kind '{kind}'{}",
+                    did_you_mean(
+                        kind,
+                        self.kinds.names.iter().copied().filter(|n| *n != self.tree)
+                    )
+                ),
             );
             return None;
         };
@@ -98,23 +111,40 @@ impl NodeParser<'_> {
                             saw_children = true;
                             match v.as_seq() {
                                 Some(items) => self.parse_children(node, items, diag),
-                                None => diag.error(self.label, v.mark, "`children` is a list of nodes"),
+                                None => {
+                                    diag.error(self.label, v.mark, "`children` is a list of nodes")
+                                }
                             }
                         }
                         _ => self.arg(node, k, v, diag),
                     }
                 }
                 if !saw_children {
-                    diag.error(self.label, node.mark, format!("{} needs `children: [...]`", node.kind));
+                    diag.error(
+                        self.label,
+                        node.mark,
+                        format!("{} needs `children: [...]`", node.kind),
+                    );
                 }
             }
-            _ => diag.error(self.label, node.mark, format!("{} is a control node: give it a list of children", node.kind)),
+            _ => diag.error(
+                self.label,
+                node.mark,
+                format!(
+                    "{} is a control node: give it a list of children",
+                    node.kind
+                ),
+            ),
         }
     }
 
     fn decorator_body(&self, node: &mut NodeDef, body: Option<&YamlNode>, diag: &mut Diagnostics) {
         let Some(body) = body.filter(|b| !b.is_null()) else {
-            diag.error(self.label, node.mark, format!("{} is a decorator: it needs a child", node.kind));
+            diag.error(
+                self.label,
+                node.mark,
+                format!("{} is a decorator: it needs a child", node.kind),
+            );
             return;
         };
         // `{child: ..., params}` unless the body is one key that is neither
@@ -145,7 +175,11 @@ impl NodeParser<'_> {
             }
         }
         if !saw_child {
-            diag.error(self.label, node.mark, format!("{} is a decorator: it needs `child:`", node.kind));
+            diag.error(
+                self.label,
+                node.mark,
+                format!("{} is a decorator: it needs `child:`", node.kind),
+            );
         }
     }
 
@@ -159,15 +193,29 @@ impl NodeParser<'_> {
                         self.arg(node, k, v, diag);
                     }
                 }
-                YamlKind::Seq(_) => diag.error(self.label, b.mark, format!("{} is a leaf: it takes ports, not children", node.kind)),
-                YamlKind::Scalar { .. } => diag.error(self.label, b.mark, format!("{} takes a mapping of ports, e.g. `{}: {{port: value}}`", node.kind, node.kind)),
+                YamlKind::Seq(_) => diag.error(
+                    self.label,
+                    b.mark,
+                    format!("{} is a leaf: it takes ports, not children", node.kind),
+                ),
+                YamlKind::Scalar { .. } => diag.error(
+                    self.label,
+                    b.mark,
+                    format!(
+                        "{} takes a mapping of ports, e.g. `{}: {{port: value}}`",
+                        node.kind, node.kind
+                    ),
+                ),
             },
         }
     }
 
     fn parse_children(&self, node: &mut NodeDef, items: &[YamlNode], diag: &mut Diagnostics) {
         node.written_children += items.len();
-        node.children = items.iter().filter_map(|item| self.parse(item, diag)).collect();
+        node.children = items
+            .iter()
+            .filter_map(|item| self.parse(item, diag))
+            .collect();
     }
 
     fn arg(&self, node: &mut NodeDef, key: &YamlNode, value: &YamlNode, diag: &mut Diagnostics) {
@@ -183,7 +231,11 @@ impl NodeParser<'_> {
             return;
         }
         if node.args.iter().any(|a| a.name == name) {
-            diag.error(self.label, key.mark, format!("port '{name}' is given twice"));
+            diag.error(
+                self.label,
+                key.mark,
+                format!("port '{name}' is given twice"),
+            );
             return;
         }
         node.args.push(Arg {

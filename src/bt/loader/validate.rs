@@ -88,7 +88,11 @@ impl Validator<'_> {
                     Some(m) => format!("{min} to {m}"),
                     None => format!("at least {min}"),
                 };
-                diag.error(label, def.mark, format!("{} needs {expected} children, has {n}", def.kind));
+                diag.error(
+                    label,
+                    def.mark,
+                    format!("{} needs {expected} children, has {n}", def.kind),
+                );
             }
         }
         let mut ports = PortBindings::default();
@@ -113,7 +117,12 @@ impl Validator<'_> {
                 diag.error(
                     label,
                     arg.mark,
-                    format!("unknown port '{}' of '{}'{}{known}", arg.name, def.kind, did_you_mean(&arg.name, names.iter().copied())),
+                    format!(
+                        "unknown port '{}' of '{}'{}{known}",
+                        arg.name,
+                        def.kind,
+                        did_you_mean(&arg.name, names.iter().copied())
+                    ),
                 );
                 continue;
             };
@@ -121,7 +130,10 @@ impl Validator<'_> {
                 Ok(PortValue::Literal(_)) if port.direction == PortDirection::Output => diag.error(
                     label,
                     arg.value.mark,
-                    format!("output port '{}' of '{}' must name a blackboard entry, like \"{{{}}}\"", port.name, def.kind, port.name),
+                    format!(
+                        "output port '{}' of '{}' must name a blackboard entry, like \"{{{}}}\"",
+                        port.name, def.kind, port.name
+                    ),
                 ),
                 Ok(value) => {
                     if let PortValue::Entry(key) = &value {
@@ -134,7 +146,11 @@ impl Validator<'_> {
                     }
                     ports.values.insert(port.name.clone(), value);
                 }
-                Err(e) => diag.error(label, arg.value.mark, format!("port '{}' of '{}': {e}", port.name, def.kind)),
+                Err(e) => diag.error(
+                    label,
+                    arg.value.mark,
+                    format!("port '{}' of '{}': {e}", port.name, def.kind),
+                ),
             }
         }
         for port in &spec.ports {
@@ -143,17 +159,26 @@ impl Validator<'_> {
             }
             match &port.default {
                 Some(v) => {
-                    ports.values.insert(port.name.clone(), PortValue::Literal(v.clone()));
+                    ports
+                        .values
+                        .insert(port.name.clone(), PortValue::Literal(v.clone()));
                 }
                 None if port.is_required() => diag.error(
                     label,
                     def.mark,
-                    format!("'{}' is missing its required port '{}' ({})", def.kind, port.name, port.ty),
+                    format!(
+                        "'{}' is missing its required port '{}' ({})",
+                        def.kind, port.name, port.ty
+                    ),
                 ),
                 None => {}
             }
         }
-        ports.specs = spec.ports.iter().map(|p: &PortSpec| (p.name.clone(), p.clone())).collect();
+        ports.specs = spec
+            .ports
+            .iter()
+            .map(|p: &PortSpec| (p.name.clone(), p.clone()))
+            .collect();
         Some(ResolvedNode {
             kind: def.kind.clone(),
             name: def.name.clone(),
@@ -176,7 +201,11 @@ impl Validator<'_> {
         let label = &self.files[def.file];
         let Some(target) = self.trees.get(id) else {
             let names: Vec<&str> = self.trees.keys().map(String::as_str).collect();
-            diag.error(label, def.mark, format!("unknown tree '{id}'{}", did_you_mean(id, names)));
+            diag.error(
+                label,
+                def.mark,
+                format!("unknown tree '{id}'{}", did_you_mean(id, names)),
+            );
             return None;
         };
         let mut ports = PortBindings::default();
@@ -218,7 +247,11 @@ impl Validator<'_> {
                     }
                     ports.values.insert(port.name.clone(), value);
                 }
-                Err(e) => diag.error(label, arg.value.mark, format!("port '{}' of tree '{id}': {e}", port.name)),
+                Err(e) => diag.error(
+                    label,
+                    arg.value.mark,
+                    format!("port '{}' of tree '{id}': {e}", port.name),
+                ),
             }
         }
         Some(ResolvedNode {
@@ -247,7 +280,12 @@ impl Validator<'_> {
                         other.mark,
                         format!(
                             "blackboard entry '{key}' is {} for {}, but {} for {} at {}:{}",
-                            other.ty, other.what, first.ty, first.what, self.files[first.file], first.mark
+                            other.ty,
+                            other.what,
+                            first.ty,
+                            first.what,
+                            self.files[first.file],
+                            first.mark
                         ),
                     );
                 }
@@ -263,7 +301,9 @@ fn bind(value: &crate::bt::yaml::YamlNode, port: &str, ty: &PortType) -> Result<
             return Ok(PortValue::Entry(key.to_string()));
         }
         if text.trim_start().starts_with('{') && text.trim_end().ends_with('}') {
-            return Err(format!("'{text}' is not a valid entry reference (write {{key}} with a plain name)"));
+            return Err(format!(
+                "'{text}' is not a valid entry reference (write {{key}} with a plain name)"
+            ));
         }
     }
     ty.literal(value).map(PortValue::Literal)
@@ -302,7 +342,10 @@ pub fn check_cycles(trees: &BTreeMap<String, ResolvedTree>, diag: &mut Diagnosti
         for (next, location) in edges.get(name).map(Vec::as_slice).unwrap_or_default() {
             match state.get(next.as_str()).copied().unwrap_or(0) {
                 0 if edges.contains_key(next.as_str()) => {
-                    let key = edges.get_key_value(next.as_str()).map(|(k, _)| *k).unwrap_or(name);
+                    let key = edges
+                        .get_key_value(next.as_str())
+                        .map(|(k, _)| *k)
+                        .unwrap_or(name);
                     dfs(key, edges, state, stack, diag);
                 }
                 1 => {
@@ -310,7 +353,11 @@ pub fn check_cycles(trees: &BTreeMap<String, ResolvedTree>, diag: &mut Diagnosti
                     let mut cycle: Vec<&str> = stack[start..].to_vec();
                     cycle.push(next);
                     let (file, mark) = split_location(location);
-                    diag.error(&file, mark, format!("trees use each other in a cycle: {}", cycle.join(" -> ")));
+                    diag.error(
+                        &file,
+                        mark,
+                        format!("trees use each other in a cycle: {}", cycle.join(" -> ")),
+                    );
                 }
                 _ => {}
             }

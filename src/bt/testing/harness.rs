@@ -75,7 +75,10 @@ impl TreeTestBuilder {
             if !registry.contains(key) {
                 let mut spec = NodeSpec::new(key, Category::Leaf, "mocked leaf");
                 spec.open_ports = true;
-                registry.register(spec, Arc::new(|_| Err("a mock is built by its test".to_string())));
+                registry.register(
+                    spec,
+                    Arc::new(|_| Err("a mock is built by its test".to_string())),
+                );
             }
         }
         registry
@@ -83,19 +86,27 @@ impl TreeTestBuilder {
 
     pub fn load_file(self, path: &Path) -> Result<TreeTest, String> {
         let registry = self.registry_with_mocks();
-        let set = TreeSet::load_file(path, &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
+        let set =
+            TreeSet::load_file(path, &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
         self.build(&set)
     }
 
     pub fn load_str(self, yaml: &str) -> Result<TreeTest, String> {
         let registry = self.registry_with_mocks();
-        let set = TreeSet::load_str(yaml, "<inline>", &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
+        let set = TreeSet::load_str(yaml, "<inline>", &registry, self.main.as_deref())
+            .map_err(|e| e.to_string())?;
         self.build(&set)
     }
 
-    pub fn load_document(self, doc: &YamlNode, label: &str, dir: &Path) -> Result<TreeTest, String> {
+    pub fn load_document(
+        self,
+        doc: &YamlNode,
+        label: &str,
+        dir: &Path,
+    ) -> Result<TreeTest, String> {
         let registry = self.registry_with_mocks();
-        let set = TreeSet::load_document(doc, label, dir, &registry, self.main.as_deref()).map_err(|e| e.to_string())?;
+        let set = TreeSet::load_document(doc, label, dir, &registry, self.main.as_deref())
+            .map_err(|e| e.to_string())?;
         self.build(&set)
     }
 
@@ -107,8 +118,14 @@ impl TreeTestBuilder {
             .map(|(k, outcomes)| (k, MockScript::new(outcomes)))
             .collect();
         let override_fn = move |args: OverrideArgs<'_>| -> Option<Box<dyn Behavior>> {
-            let script = scripts.get(&args.info.name).or_else(|| scripts.get(&args.info.kind))?;
-            Some(Box::new(MockLeaf::new(script.clone(), args.ports.clone(), args.blackboard.clone())))
+            let script = scripts
+                .get(&args.info.name)
+                .or_else(|| scripts.get(&args.info.kind))?;
+            Some(Box::new(MockLeaf::new(
+                script.clone(),
+                args.ports.clone(),
+                args.blackboard.clone(),
+            )))
         };
         let clock = Arc::new(VirtualClock::new());
         let blackboard = Blackboard::new();
@@ -127,7 +144,12 @@ impl TreeTestBuilder {
             )
             .map_err(|e| e.to_string())?;
         tree.add_observer(Box::new(stats.clone()));
-        Ok(TreeTest { tree, clock, stats, tick: self.tick })
+        Ok(TreeTest {
+            tree,
+            clock,
+            stats,
+            tick: self.tick,
+        })
     }
 }
 

@@ -17,7 +17,10 @@ pub enum MockOutcome {
     Failure(Failure),
     Skipped,
     /// `Running` for `ticks` ticks (forever when `None`), then `then`.
-    Running { ticks: Option<u32>, then: Box<MockOutcome> },
+    Running {
+        ticks: Option<u32>,
+        then: Box<MockOutcome>,
+    },
 }
 
 impl MockOutcome {
@@ -30,7 +33,10 @@ impl MockOutcome {
     }
 
     pub fn running_then(ticks: u32, then: MockOutcome) -> Self {
-        MockOutcome::Running { ticks: Some(ticks), then: Box::new(then) }
+        MockOutcome::Running {
+            ticks: Some(ticks),
+            then: Box::new(then),
+        }
     }
 
     /// Reads the scenario forms: `success`, `failure`, `skipped`, `running`,
@@ -47,7 +53,10 @@ impl MockOutcome {
             };
         }
         let Some(entries) = node.as_map() else {
-            return Err(format!("a mock outcome is a word or a mapping, found {}", node.shape()));
+            return Err(format!(
+                "a mock outcome is a word or a mapping, found {}",
+                node.shape()
+            ));
         };
         let key = |k: &str| node.get(k);
         if let Some(ticks) = key("running") {
@@ -66,7 +75,9 @@ impl MockOutcome {
                 (Some(code), _) => Failure::new(code, "mocked failure"),
                 (None, Some(code)) => Failure::new(
                     code.as_str().unwrap_or("MockFailure"),
-                    f.get("message").and_then(|m| m.as_str()).unwrap_or("mocked failure"),
+                    f.get("message")
+                        .and_then(|m| m.as_str())
+                        .unwrap_or("mocked failure"),
                 ),
                 _ => return Err("`failure:` takes a reason code or {code:, message:}".into()),
             };
@@ -85,7 +96,10 @@ impl MockOutcome {
             return Ok(MockOutcome::Success(outputs));
         }
         let keys: Vec<&str> = entries.iter().filter_map(|(k, _)| k.as_str()).collect();
-        Err(format!("unknown mock outcome with keys {} (expected success, failure or running)", keys.join(", ")))
+        Err(format!(
+            "unknown mock outcome with keys {} (expected success, failure or running)",
+            keys.join(", ")
+        ))
     }
 }
 
@@ -105,7 +119,10 @@ impl MockScript {
     fn take(&mut self) -> MockOutcome {
         let i = self.next.min(self.outcomes.len().saturating_sub(1));
         self.next += 1;
-        self.outcomes.get(i).cloned().unwrap_or_else(MockOutcome::success)
+        self.outcomes
+            .get(i)
+            .cloned()
+            .unwrap_or_else(MockOutcome::success)
     }
 }
 
@@ -119,8 +136,17 @@ pub struct MockLeaf {
 }
 
 impl MockLeaf {
-    pub fn new(script: Arc<Mutex<MockScript>>, ports: PortBindings, blackboard: Arc<Blackboard>) -> Self {
-        MockLeaf { script, ports, blackboard, running: None }
+    pub fn new(
+        script: Arc<Mutex<MockScript>>,
+        ports: PortBindings,
+        blackboard: Arc<Blackboard>,
+    ) -> Self {
+        MockLeaf {
+            script,
+            ports,
+            blackboard,
+            running: None,
+        }
     }
 
     fn finish(&mut self, outcome: MockOutcome, cx: &mut TickContext<'_>) -> Status {
@@ -181,18 +207,30 @@ pub fn parse_outcome_list(text: &str) -> Result<Vec<MockOutcome>, String> {
         match (parts.next(), parts.next(), parts.next()) {
             (Some("success"), None, _) => Ok(MockOutcome::success()),
             (Some("skipped"), None, _) => Ok(MockOutcome::Skipped),
-            (Some("failure"), None, _) => Ok(MockOutcome::Failure(Failure::new("MockFailure", "mocked failure"))),
-            (Some("failure"), Some(code), None) if !code.is_empty() => Ok(MockOutcome::failure(code)),
-            (Some("running"), None, _) => Ok(MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }),
+            (Some("failure"), None, _) => Ok(MockOutcome::Failure(Failure::new(
+                "MockFailure",
+                "mocked failure",
+            ))),
+            (Some("failure"), Some(code), None) if !code.is_empty() => {
+                Ok(MockOutcome::failure(code))
+            }
+            (Some("running"), None, _) => Ok(MockOutcome::Running {
+                ticks: None,
+                then: Box::new(MockOutcome::success()),
+            }),
             (Some("running"), Some(n), rest) => {
-                let ticks = n.parse::<u32>().map_err(|_| format!("'{item}': running:N needs a number of ticks"))?;
+                let ticks = n
+                    .parse::<u32>()
+                    .map_err(|_| format!("'{item}': running:N needs a number of ticks"))?;
                 let then = match rest {
                     Some(r) => one(r)?,
                     None => MockOutcome::success(),
                 };
                 Ok(MockOutcome::running_then(ticks, then))
             }
-            _ => Err(format!("'{item}' is not an outcome (success, failure[:Code], skipped, running[:N[:then]])")),
+            _ => Err(format!(
+                "'{item}' is not an outcome (success, failure[:Code], skipped, running[:N[:then]])"
+            )),
         }
     }
     let items: Vec<&str> = text.split(',').filter(|s| !s.trim().is_empty()).collect();
@@ -210,7 +248,10 @@ mod tests {
     fn command_line_outcomes() {
         let list = parse_outcome_list("failure:GripperSlipped,running:2:success,success").unwrap();
         assert_eq!(list[0], MockOutcome::failure("GripperSlipped"));
-        assert_eq!(list[1], MockOutcome::running_then(2, MockOutcome::success()));
+        assert_eq!(
+            list[1],
+            MockOutcome::running_then(2, MockOutcome::success())
+        );
         assert!(parse_outcome_list("sucess").is_err());
         assert!(parse_outcome_list("running:x").is_err());
     }

@@ -22,8 +22,27 @@ pub struct ScenarioReport {
     pub trace: Vec<String>,
 }
 
-const KEYS: [&str; 9] = ["tree", "inline", "main", "tick_ms", "blackboard", "mocks", "max_ticks", "expect", "description"];
-const EXPECT_KEYS: [&str; 8] = ["status", "statuses", "ticks", "calls", "ticked", "halted", "order", "blackboard"];
+const KEYS: [&str; 9] = [
+    "tree",
+    "inline",
+    "main",
+    "tick_ms",
+    "blackboard",
+    "mocks",
+    "max_ticks",
+    "expect",
+    "description",
+];
+const EXPECT_KEYS: [&str; 8] = [
+    "status",
+    "statuses",
+    "ticks",
+    "calls",
+    "ticked",
+    "halted",
+    "order",
+    "blackboard",
+];
 
 /// Every `*.yaml`/`*.yml` file under the paths (files are taken as given).
 pub fn scenario_files(paths: &[PathBuf]) -> Vec<PathBuf> {
@@ -54,11 +73,19 @@ pub fn scenario_files(paths: &[PathBuf]) -> Vec<PathBuf> {
 
 /// Runs every scenario file under the paths.
 pub fn run_scenarios(paths: &[PathBuf], registry: &Registry) -> Vec<ScenarioReport> {
-    scenario_files(paths).iter().map(|f| run_scenario_file(f, registry)).collect()
+    scenario_files(paths)
+        .iter()
+        .map(|f| run_scenario_file(f, registry))
+        .collect()
 }
 
 fn fail(file: &str, problem: String) -> ScenarioReport {
-    ScenarioReport { file: file.to_string(), passed: false, problems: vec![problem], trace: Vec::new() }
+    ScenarioReport {
+        file: file.to_string(),
+        passed: false,
+        problems: vec![problem],
+        trace: Vec::new(),
+    }
 }
 
 /// Runs one scenario file.
@@ -97,11 +124,20 @@ fn number(label: &str, node: &YamlNode, what: &str) -> Result<u64, String> {
 
 impl<'a> Scenario<'a> {
     fn read(doc: &'a YamlNode, label: &str) -> Result<Self, String> {
-        let entries = doc.as_map().ok_or_else(|| at(label, doc, "a scenario is a mapping"))?;
+        let entries = doc
+            .as_map()
+            .ok_or_else(|| at(label, doc, "a scenario is a mapping"))?;
         for (k, _) in entries {
             let key = k.as_str().unwrap_or_default();
             if !KEYS.contains(&key) {
-                return Err(at(label, k, format!("unknown scenario key '{key}'{}", crate::bt::loader::did_you_mean(key, KEYS))));
+                return Err(at(
+                    label,
+                    k,
+                    format!(
+                        "unknown scenario key '{key}'{}",
+                        crate::bt::loader::did_you_mean(key, KEYS)
+                    ),
+                ));
             }
         }
         let tick_ms = match doc.get("tick_ms") {
@@ -112,7 +148,11 @@ impl<'a> Scenario<'a> {
             Some(n) => number(label, n, "max_ticks")?,
             None => 1000,
         };
-        Ok(Scenario { doc, tick_ms, max_ticks })
+        Ok(Scenario {
+            doc,
+            tick_ms,
+            max_ticks,
+        })
     }
 
     fn run(&self, path: &Path, label: &str, registry: &Registry) -> ScenarioReport {
@@ -122,28 +162,51 @@ impl<'a> Scenario<'a> {
         }
     }
 
-    fn try_run(&self, path: &Path, label: &str, registry: &Registry) -> Result<ScenarioReport, String> {
+    fn try_run(
+        &self,
+        path: &Path,
+        label: &str,
+        registry: &Registry,
+    ) -> Result<ScenarioReport, String> {
         let dir = path.parent().unwrap_or(Path::new("."));
-        let mut builder = TreeTest::builder(registry.clone()).tick_duration(std::time::Duration::from_millis(self.tick_ms));
+        let mut builder = TreeTest::builder(registry.clone())
+            .tick_duration(std::time::Duration::from_millis(self.tick_ms));
         if let Some(main) = self.doc.get("main") {
-            builder = builder.main(main.as_str().ok_or_else(|| at(label, main, "`main` is a tree name"))?);
+            builder = builder.main(
+                main.as_str()
+                    .ok_or_else(|| at(label, main, "`main` is a tree name"))?,
+            );
         }
         if let Some(bb) = self.doc.get("blackboard") {
-            let entries = bb.as_map().ok_or_else(|| at(label, bb, "`blackboard` maps entry names to values"))?;
+            let entries = bb
+                .as_map()
+                .ok_or_else(|| at(label, bb, "`blackboard` maps entry names to values"))?;
             for (k, v) in entries {
                 builder = builder.entry(k.as_str().unwrap_or_default(), v.to_value());
             }
         }
         if let Some(mocks) = self.doc.get("mocks") {
-            let entries = mocks.as_map().ok_or_else(|| at(label, mocks, "`mocks` maps leaf names or kinds to outcome lists"))?;
+            let entries = mocks.as_map().ok_or_else(|| {
+                at(
+                    label,
+                    mocks,
+                    "`mocks` maps leaf names or kinds to outcome lists",
+                )
+            })?;
             for (k, v) in entries {
-                let key = k.as_str().ok_or_else(|| at(label, k, "a mock key is a name"))?;
+                let key = k
+                    .as_str()
+                    .ok_or_else(|| at(label, k, "a mock key is a name"))?;
                 let items: Vec<&YamlNode> = match v.as_seq() {
                     Some(items) => items.iter().collect(),
                     None => vec![v],
                 };
                 if items.is_empty() {
-                    return Err(at(label, v, format!("mock '{key}' needs at least one outcome")));
+                    return Err(at(
+                        label,
+                        v,
+                        format!("mock '{key}' needs at least one outcome"),
+                    ));
                 }
                 let outcomes = items
                     .iter()
@@ -158,7 +221,11 @@ impl<'a> Scenario<'a> {
                 builder.load_file(&dir.join(rel))?
             }
             (None, Some(doc)) => builder.load_document(doc, &format!("{label} (inline)"), dir)?,
-            _ => return Err(format!("{label}: give exactly one of `tree:` (a path) or `inline:` (a tree document)")),
+            _ => {
+                return Err(format!(
+                    "{label}: give exactly one of `tree:` (a path) or `inline:` (a tree document)"
+                ))
+            }
         };
         let status = test.run(self.max_ticks);
         let problems = match self.doc.get("expect") {
@@ -166,20 +233,38 @@ impl<'a> Scenario<'a> {
             None => Vec::new(),
         };
         let trace = test.trace_lines();
-        Ok(ScenarioReport { file: label.to_string(), passed: problems.is_empty(), problems, trace })
+        Ok(ScenarioReport {
+            file: label.to_string(),
+            passed: problems.is_empty(),
+            problems,
+            trace,
+        })
     }
 
-    fn check(&self, expect: &YamlNode, test: &TreeTest, status: Status, label: &str) -> Result<Vec<String>, String> {
+    fn check(
+        &self,
+        expect: &YamlNode,
+        test: &TreeTest,
+        status: Status,
+        label: &str,
+    ) -> Result<Vec<String>, String> {
         let mut problems = Vec::new();
-        let entries = expect.as_map().ok_or_else(|| at(label, expect, "`expect` is a mapping"))?;
+        let entries = expect
+            .as_map()
+            .ok_or_else(|| at(label, expect, "`expect` is a mapping"))?;
         let stats = test.stats();
         for (k, v) in entries {
             let key = k.as_str().unwrap_or_default();
             match key {
                 "status" => {
-                    let want = v.as_str().and_then(Status::parse).ok_or_else(|| at(label, v, "a status: success, failure, running, skipped"))?;
+                    let want = v.as_str().and_then(Status::parse).ok_or_else(|| {
+                        at(label, v, "a status: success, failure, running, skipped")
+                    })?;
                     if want != status {
-                        problems.push(format!("status: expected {want}, got {status}{}", reason_suffix(test)));
+                        problems.push(format!(
+                            "status: expected {want}, got {status}{}",
+                            reason_suffix(test)
+                        ));
                     }
                 }
                 "statuses" => {
@@ -187,11 +272,21 @@ impl<'a> Scenario<'a> {
                         .as_seq()
                         .ok_or_else(|| at(label, v, "`statuses` is a list"))?
                         .iter()
-                        .map(|s| s.as_str().and_then(Status::parse).ok_or_else(|| at(label, s, "not a status")))
+                        .map(|s| {
+                            s.as_str()
+                                .and_then(Status::parse)
+                                .ok_or_else(|| at(label, s, "not a status"))
+                        })
                         .collect::<Result<Vec<_>, _>>()?;
                     if want != stats.root_statuses {
-                        let fmt = |l: &[Status]| l.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ");
-                        problems.push(format!("statuses: expected [{}], got [{}]", fmt(&want), fmt(&stats.root_statuses)));
+                        let fmt = |l: &[Status]| {
+                            l.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                        };
+                        problems.push(format!(
+                            "statuses: expected [{}], got [{}]",
+                            fmt(&want),
+                            fmt(&stats.root_statuses)
+                        ));
                     }
                 }
                 "ticks" => {
@@ -202,17 +297,27 @@ impl<'a> Scenario<'a> {
                             (n, n)
                         }
                         (None, min, max) => (
-                            min.map(|m| number(label, m, "min")).transpose()?.unwrap_or(0),
-                            max.map(|m| number(label, m, "max")).transpose()?.unwrap_or(u64::MAX),
+                            min.map(|m| number(label, m, "min"))
+                                .transpose()?
+                                .unwrap_or(0),
+                            max.map(|m| number(label, m, "max"))
+                                .transpose()?
+                                .unwrap_or(u64::MAX),
                         ),
                     };
                     if got < min || got > max {
-                        let want = if min == max { format!("{min}") } else { format!("{min}..{max}") };
+                        let want = if min == max {
+                            format!("{min}")
+                        } else {
+                            format!("{min}..{max}")
+                        };
                         problems.push(format!("ticks: expected {want}, got {got}"));
                     }
                 }
                 "calls" | "ticked" | "halted" => {
-                    let counts = v.as_map().ok_or_else(|| at(label, v, format!("`{key}` maps names to counts")))?;
+                    let counts = v
+                        .as_map()
+                        .ok_or_else(|| at(label, v, format!("`{key}` maps names to counts")))?;
                     for (name, count) in counts {
                         let name = name.as_str().unwrap_or_default();
                         let want = number(label, count, key)? as usize;
@@ -242,19 +347,32 @@ impl<'a> Scenario<'a> {
                     }
                 }
                 "blackboard" => {
-                    let want = v.as_map().ok_or_else(|| at(label, v, "`blackboard` maps entries to values"))?;
+                    let want = v
+                        .as_map()
+                        .ok_or_else(|| at(label, v, "`blackboard` maps entries to values"))?;
                     for (name, value) in want {
                         let name = name.as_str().unwrap_or_default();
                         let want_value = value.to_value();
                         let got = test.blackboard().get(name);
                         if !values_equal(got.as_ref(), &want_value) {
-                            let got = got.map(|g| g.to_string()).unwrap_or_else(|| "nothing".into());
-                            problems.push(format!("blackboard.{name}: expected {want_value}, got {got}"));
+                            let got = got
+                                .map(|g| g.to_string())
+                                .unwrap_or_else(|| "nothing".into());
+                            problems.push(format!(
+                                "blackboard.{name}: expected {want_value}, got {got}"
+                            ));
                         }
                     }
                 }
                 other => {
-                    return Err(at(label, k, format!("unknown expectation '{other}'{}", crate::bt::loader::did_you_mean(other, EXPECT_KEYS))));
+                    return Err(at(
+                        label,
+                        k,
+                        format!(
+                            "unknown expectation '{other}'{}",
+                            crate::bt::loader::did_you_mean(other, EXPECT_KEYS)
+                        ),
+                    ));
                 }
             }
         }
@@ -263,7 +381,10 @@ impl<'a> Scenario<'a> {
 }
 
 fn reason_suffix(test: &TreeTest) -> String {
-    test.tree().failure().map(|f| format!(" ({f})")).unwrap_or_default()
+    test.tree()
+        .failure()
+        .map(|f| format!(" ({f})"))
+        .unwrap_or_default()
 }
 
 /// Numbers compare by value (1 equals 1.0); everything else structurally.

@@ -71,16 +71,24 @@ fn registry() -> (Registry, Counters) {
             Box::pin(async { panic!("sensor exploded") })
         }))
     });
-    r.register_skill(NodeSpec::new("BoomAtStart", Category::Leaf, "panics when started"), || {
-        Box::new(FnSkill(|_ctx: LeafContext| -> LeafFuture { panic!("bad start") }))
-    });
+    r.register_skill(
+        NodeSpec::new("BoomAtStart", Category::Leaf, "panics when started"),
+        || {
+            Box::new(FnSkill(|_ctx: LeafContext| -> LeafFuture {
+                panic!("bad start")
+            }))
+        },
+    );
     (r, c)
 }
 
 #[tokio::test]
 async fn run_waits_for_the_future_without_busy_looping() {
     let (r, c) = registry();
-    let set = load("trees: { M: { root: { Wait: { ms: 120, done: \"{done}\" } } } }", &r);
+    let set = load(
+        "trees: { M: { root: { Wait: { ms: 120, done: \"{done}\" } } } }",
+        &r,
+    );
     let mut tree = set.instantiate("M", BuildOptions::default()).unwrap();
     tree.set_period(Duration::from_millis(50));
     let started = std::time::Instant::now();
@@ -96,14 +104,21 @@ async fn run_waits_for_the_future_without_busy_looping() {
 #[tokio::test]
 async fn halting_drops_the_future_then_runs_the_hook() {
     let (r, c) = registry();
-    let set = load("trees: { M: { root: { Timeout: { msec: 30, child: { Wait: { ms: 10000 } } } } } }", &r);
+    let set = load(
+        "trees: { M: { root: { Timeout: { msec: 30, child: { Wait: { ms: 10000 } } } } } }",
+        &r,
+    );
     let mut tree = set.instantiate("M", BuildOptions::default()).unwrap();
     let started = std::time::Instant::now();
     assert_eq!(tree.run().await, Status::Failure);
     assert!(started.elapsed() < Duration::from_secs(2));
     assert_eq!(tree.failure().map(|f| f.code.as_str()), Some("Timeout"));
     assert_eq!(c.halts.load(Ordering::SeqCst), 1);
-    assert_eq!(c.dropped.load(Ordering::SeqCst), 1, "the future was dropped");
+    assert_eq!(
+        c.dropped.load(Ordering::SeqCst),
+        1,
+        "the future was dropped"
+    );
 }
 
 #[tokio::test]

@@ -16,18 +16,38 @@ trees:
 #[test]
 fn halting_goes_deepest_first() {
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock("A", vec![MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }])
-        .mock("B", vec![MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }])
+        .mock(
+            "A",
+            vec![MockOutcome::Running {
+                ticks: None,
+                then: Box::new(MockOutcome::success()),
+            }],
+        )
+        .mock(
+            "B",
+            vec![MockOutcome::Running {
+                ticks: None,
+                then: Box::new(MockOutcome::success()),
+            }],
+        )
         .load_str(TREE)
         .unwrap();
     assert_eq!(test.tick(), Status::Running);
     test.halt();
     let stats = test.stats();
-    let halts: Vec<&str> = stats.events.iter().filter(|e| e.halted).map(|e| e.node.path.as_str()).collect();
+    let halts: Vec<&str> = stats
+        .events
+        .iter()
+        .filter(|e| e.halted)
+        .map(|e| e.node.path.as_str())
+        .collect();
     assert_eq!(halts.len(), 5, "{halts:?}");
     for (i, outer) in halts.iter().enumerate() {
         for inner in &halts[i + 1..] {
-            assert!(!inner.starts_with(&format!("{outer}/")), "{inner} halted after its ancestor {outer}");
+            assert!(
+                !inner.starts_with(&format!("{outer}/")),
+                "{inner} halted after its ancestor {outer}"
+            );
         }
     }
     assert_eq!(stats.halted("A"), 1);
@@ -37,7 +57,13 @@ fn halting_goes_deepest_first() {
 #[test]
 fn a_finished_control_node_leaves_no_child_running() {
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock("A", vec![MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }])
+        .mock(
+            "A",
+            vec![MockOutcome::Running {
+                ticks: None,
+                then: Box::new(MockOutcome::success()),
+            }],
+        )
         .mock("B", vec![MockOutcome::failure("Latched")])
         .load_str("trees: { M: { root: { Parallel: [A, B] } } }")
         .unwrap();

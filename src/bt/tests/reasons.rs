@@ -15,7 +15,10 @@ fn run(yaml: &str, mocks: &[(&str, Vec<MockOutcome>)]) -> (Status, Option<String
 fn the_deepest_failure_reason_reaches_the_root() {
     let (s, r) = run(
         "trees: { M: { root: { Sequence: [ { Fallback: [A, B] } ] } } }",
-        &[("A", vec![MockOutcome::failure("NoDoorFound")]), ("B", vec![MockOutcome::failure("NoHandleFound")])],
+        &[
+            ("A", vec![MockOutcome::failure("NoDoorFound")]),
+            ("B", vec![MockOutcome::failure("NoHandleFound")]),
+        ],
     );
     assert_eq!((s, r.as_deref()), (Status::Failure, Some("NoHandleFound")));
 }
@@ -24,7 +27,13 @@ fn the_deepest_failure_reason_reaches_the_root() {
 fn an_exhausted_retry_keeps_the_last_reason() {
     let (s, r) = run(
         "trees: { M: { root: { RetryUntilSuccessful: { num_attempts: 2, child: A } } } }",
-        &[("A", vec![MockOutcome::failure("GraspMissed"), MockOutcome::failure("GripperSlipped")])],
+        &[(
+            "A",
+            vec![
+                MockOutcome::failure("GraspMissed"),
+                MockOutcome::failure("GripperSlipped"),
+            ],
+        )],
     );
     assert_eq!((s, r.as_deref()), (Status::Failure, Some("GripperSlipped")));
 }
@@ -33,7 +42,10 @@ fn an_exhausted_retry_keeps_the_last_reason() {
 fn a_recovered_failure_does_not_leak_into_a_later_one() {
     let (s, r) = run(
         "trees: { M: { root: { Sequence: [ { ForceSuccess: A }, { Inverter: B } ] } } }",
-        &[("A", vec![MockOutcome::failure("GraspMissed")]), ("B", vec![MockOutcome::success()])],
+        &[
+            ("A", vec![MockOutcome::failure("GraspMissed")]),
+            ("B", vec![MockOutcome::success()]),
+        ],
     );
     assert_eq!((s, r.as_deref()), (Status::Failure, Some("Inverted")));
 }
@@ -46,7 +58,11 @@ fn leaf_failures_are_traced_with_their_reason() {
         .unwrap();
     test.run(10);
     let stats = test.stats();
-    let event = stats.events.iter().find(|e| e.node.kind == "Unlatch" && e.to == Status::Failure).unwrap();
+    let event = stats
+        .events
+        .iter()
+        .find(|e| e.node.kind == "Unlatch" && e.to == Status::Failure)
+        .unwrap();
     assert_eq!(event.reason.as_ref().unwrap().code, "Latched");
     let json = serde_json::to_value(event.record()).unwrap();
     assert_eq!(json["reason"], "Latched");

@@ -20,7 +20,10 @@ impl fmt::Display for Mark {
 pub enum YamlKind {
     /// A scalar's text; `plain` is false for quoted and block scalars, which
     /// are always strings (`"3"` is text, `3` is a number).
-    Scalar { text: String, plain: bool },
+    Scalar {
+        text: String,
+        plain: bool,
+    },
     Seq(Vec<YamlNode>),
     Map(Vec<(YamlNode, YamlNode)>),
 }

@@ -164,7 +164,13 @@ mod tests {
         assert_eq!(a.mark, Mark { line: 2, col: 3 });
         let b = a.get("b").unwrap().as_seq().unwrap();
         assert_eq!(b[1].mark, Mark { line: 2, col: 10 });
-        assert_eq!(b[1].kind, YamlKind::Scalar { text: "x".into(), plain: false });
+        assert_eq!(
+            b[1].kind,
+            YamlKind::Scalar {
+                text: "x".into(),
+                plain: false
+            }
+        );
     }
 
     #[test]
@@ -176,6 +182,9 @@ mod tests {
     #[test]
     fn aliases_are_expanded() {
         let docs = parse_documents("a: &x {k: 1}\nb: *x\n").unwrap();
-        assert_eq!(docs[0].get("b").unwrap().get("k").unwrap().as_str(), Some("1"));
+        assert_eq!(
+            docs[0].get("b").unwrap().get("k").unwrap().as_str(),
+            Some("1")
+        );
     }
 }

@@ -1,0 +1,23 @@
+# One latched lever door 1.2 m in front of the head camera, for tests and benchmarks.
+name: single_door
+seed: 7
+room:
+  min: [-1.5, -2.0]
+  max: [2.5, 2.0]
+  height: 2.5
+robot:
+  base: [0.0, 0.0, 0.0]
+  joints:
+    wrist_flex_joint: -1.57
+doors:
+  - name: door
+    kind: revolute
+    pose: { xyz: [1.25, 0.0, 1.0], yaw_deg: 180 }
+    panel: { width: 0.9, height: 2.0, thickness: 0.04 }
+    hinge: right
+    opens: pull
+    limit_deg: 100
+    handle: { type: lever, orientation: horizontal, position: [-0.37, -0.05], length: 0.12 }
+    latch: { turn_deg: 40, direction: clockwise }
+    friction: 0.8
+    spring: 0.5

@@ -1,0 +1,3 @@
+//! Robot backends: implementations of the robot interface.
+
+pub mod sim;

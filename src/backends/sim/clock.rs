@@ -1,0 +1,103 @@
+//! Simulated time as a discrete-event clock. Every waiting future registers its deadline;
+//! the waiter with the earliest deadline advances the world to it, then wakes the next one.
+//! Time therefore moves exactly as fast as the code awaiting it allows (a door opening takes
+//! milliseconds of wall time), and concurrent waiters see one consistent timeline.
+//!
+//! A waiter first yields once before advancing, so that other futures polled in the same
+//! round (a parallel branch starting a motion) can register earlier deadlines first.
+
+use std::future::Future;
+use std::pin::Pin;
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::task::{Context, Poll};
+
+use super::state::SimState;
+
+/// The simulator state shared by the backend, its clock and its futures.
+pub type Shared = Arc<Mutex<SimState>>;
+
+/// Locks the state; a poisoned lock (a panic elsewhere) still yields the data.
+pub fn lock(shared: &Shared) -> MutexGuard<'_, SimState> {
+    shared.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Resolves when simulated time reaches `deadline_us`, advancing it if this is the earliest
+/// pending deadline.
+pub struct WaitUntil {
+    shared: Shared,
+    deadline_us: u64,
+    id: u64,
+    yielded: bool,
+}
+
+impl WaitUntil {
+    pub fn new(shared: Shared, deadline_us: u64) -> Self {
+        let id = lock(&shared).next_id();
+        WaitUntil {
+            shared,
+            deadline_us,
+            id,
+            yielded: false,
+        }
+    }
+}
+
+fn wake_first(state: &SimState) {
+    if let Some((_, w)) = state.waiters.first_key_value() {
+        w.wake_by_ref();
+    }
+}
+
+impl Future for WaitUntil {
+    type Output = ();
+
+    fn poll(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<()> {
+        let key = (self.deadline_us, self.id);
+        let shared = self.shared.clone();
+        let mut state = lock(&shared);
+        if state.time_us >= self.deadline_us {
+            state.waiters.remove(&key);
+            return Poll::Ready(());
+        }
+        state.waiters.insert(key, cx.waker().clone());
+        if !self.yielded {
+            self.yielded = true;
+            cx.waker().wake_by_ref();
+            return Poll::Pending;
+        }
+        let first = *state
+            .waiters
+            .keys()
+            .next()
+            .expect("this waiter is registered");
+        if first == key {
+            state.waiters.remove(&key);
+            state.advance_to(self.deadline_us);
+            wake_first(&state);
+            Poll::Ready(())
+        } else {
+            wake_first(&state);
+            Poll::Pending
+        }
+    }
+}
+
+impl Drop for WaitUntil {
+    fn drop(&mut self) {
+        let mut state = lock(&self.shared);
+        if state.waiters.remove(&(self.deadline_us, self.id)).is_some() {
+            wake_first(&state);
+        }
+    }
+}
+
+/// Waits `seconds` of simulated time (negative or NaN waits nothing).
+pub fn sleep(shared: &Shared, seconds: f64) -> WaitUntil {
+    let now = lock(shared).time_us;
+    let us = if seconds.is_finite() && seconds > 0.0 {
+        (seconds * 1e6).round() as u64
+    } else {
+        0
+    };
+    WaitUntil::new(shared.clone(), now + us)
+}

@@ -1,0 +1,276 @@
+//! Ray casting of a [`Scene`] into an organized cloud and an RGB image.
+//!
+//! Pixel `(u, v)` casts the ray `o + t·R·((u − cx)/fx, (v − cy)/fy, 1)` from the optical
+//! centre `o`; with the ray's optical z fixed at 1 the time of impact *is* the depth. Each
+//! primitive is culled by its projected screen rectangle and its world AABB before parry3d's
+//! exact local ray cast. Colours are the surface colour shaded by the incidence cosine.
+//!
+//! Depth noise: `z' = z + σ₁·z²·N(0, 1)`; a fraction of returns become outliers at a
+//! uniform depth in front of the surface; returns more oblique than the grazing limit and
+//! outside `[min_range, max_range]` are dropped (NaN), while the RGB pixel still shows them.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::{Ray, RayCast};
+use parry3d_f64::shape::Shape as _;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::scene::{Label, Scene, Shape};
+use crate::geometry::glam_convert::{to_parry_pose, to_parry_vector};
+use crate::robot_interface::{CameraIntrinsics, OrganizedCloud};
+
+/// The depth camera's imperfections.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepthNoise {
+    /// σ of the depth noise at 1 m (m); σ(z) = σ₁ z².
+    pub sigma_at_1m: f64,
+    pub outlier_rate: f64,
+    /// Cosine of the grazing limit: returns with `|n · d̂|` below it are dropped.
+    pub min_incidence_cos: f64,
+    pub min_range: f64,
+    pub max_range: f64,
+}
+
+impl DepthNoise {
+    /// A perfect sensor with the given range (ground-truth renders).
+    pub fn none(min_range: f64, max_range: f64) -> Self {
+        DepthNoise {
+            sigma_at_1m: 0.0,
+            outlier_rate: 0.0,
+            min_incidence_cos: 0.0,
+            min_range,
+            max_range,
+        }
+    }
+}
+
+/// A rendered frame with the per-pixel ground-truth labels.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    pub cloud: OrganizedCloud,
+    pub labels: Vec<Label>,
+}
+
+/// Per-primitive data precomputed once per frame.
+struct Prepared {
+    /// Index of the primitive in the scene.
+    index: usize,
+    shape: Shape,
+    world_to_local: Pose,
+    local_to_world: Pose,
+    mins: [f64; 3],
+    maxs: [f64; 3],
+    /// Pixel rectangle `[u0, u1] × [v0, v1]` the primitive may cover.
+    rect: [u32; 4],
+}
+
+/// Entry distance of a ray into an AABB (slab test), `None` if it misses before `t_max`.
+#[inline]
+fn slab_entry(
+    o: &[f64; 3],
+    inv_d: &[f64; 3],
+    mins: &[f64; 3],
+    maxs: &[f64; 3],
+    t_max: f64,
+) -> Option<f64> {
+    let mut t0 = 0.0f64;
+    let mut t1 = t_max;
+    for k in 0..3 {
+        let a = (mins[k] - o[k]) * inv_d[k];
+        let b = (maxs[k] - o[k]) * inv_d[k];
+        let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+        t0 = t0.max(lo);
+        t1 = t1.min(hi);
+        if t0 > t1 {
+            return None;
+        }
+    }
+    Some(t0)
+}
+
+/// The pixel rectangle an AABB can cover; the whole image when a corner is behind the camera.
+fn screen_rect(
+    mins: &[f64; 3],
+    maxs: &[f64; 3],
+    world_to_camera: &Isometry3<f64>,
+    k: &CameraIntrinsics,
+) -> Option<[u32; 4]> {
+    let (mut u0, mut u1, mut v0, mut v1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    let mut behind = 0;
+    for i in 0..8 {
+        let c = Point3::new(
+            if i & 1 == 0 { mins[0] } else { maxs[0] },
+            if i & 2 == 0 { mins[1] } else { maxs[1] },
+            if i & 4 == 0 { mins[2] } else { maxs[2] },
+        );
+        let p = world_to_camera * c;
+        if p.z <= 1e-3 {
+            behind += 1;
+            continue;
+        }
+        let u = k.fx * p.x / p.z + k.cx;
+        let v = k.fy * p.y / p.z + k.cy;
+        u0 = u0.min(u);
+        u1 = u1.max(u);
+        v0 = v0.min(v);
+        v1 = v1.max(v);
+    }
+    let (w, h) = (k.width as f64 - 1.0, k.height as f64 - 1.0);
+    if behind == 8 {
+        return None;
+    }
+    if behind > 0 {
+        return Some([0, k.width - 1, 0, k.height - 1]);
+    }
+    if u1 < 0.0 || v1 < 0.0 || u0 > w || v0 > h {
+        return None;
+    }
+    Some([
+        (u0.floor().max(0.0)) as u32,
+        (u1.ceil().min(w)) as u32,
+        (v0.floor().max(0.0)) as u32,
+        (v1.ceil().min(h)) as u32,
+    ])
+}
+
+fn cast(shape: &Shape, ray: &Ray, max_toi: f64) -> Option<(f64, Vector)> {
+    let hit = match shape {
+        Shape::Cuboid(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
+        Shape::Cylinder(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
+        Shape::Ball(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
+    }?;
+    Some((hit.time_of_impact, hit.normal))
+}
+
+/// Renders `scene` from the optical frame `camera_pose` (in `odom`). The same `seed` gives the
+/// same noise; [`DepthNoise::none`] renders exact depths.
+pub fn render(
+    scene: &Scene,
+    k: &CameraIntrinsics,
+    camera_pose: &Isometry3<f64>,
+    noise: &DepthNoise,
+    seed: u64,
+) -> Rendered {
+    let world_to_camera = camera_pose.inverse();
+    let prepared: Vec<Prepared> = scene
+        .primitives
+        .iter()
+        .enumerate()
+        .filter_map(|(index, p)| {
+            let pose = to_parry_pose(&p.pose);
+            let aabb = match &p.shape {
+                Shape::Cuboid(s) => s.compute_aabb(&pose),
+                Shape::Cylinder(s) => s.compute_aabb(&pose),
+                Shape::Ball(s) => s.compute_aabb(&pose),
+            };
+            let mins = [aabb.mins.x, aabb.mins.y, aabb.mins.z];
+            let maxs = [aabb.maxs.x, aabb.maxs.y, aabb.maxs.z];
+            let rect = screen_rect(&mins, &maxs, &world_to_camera, k)?;
+            Some(Prepared {
+                index,
+                shape: p.shape,
+                world_to_local: pose.inverse(),
+                local_to_world: pose,
+                mins,
+                maxs,
+                rect,
+            })
+        })
+        .collect();
+    let n = k.pixel_count();
+    let mut points = vec![[f32::NAN; 3]; n];
+    let mut colours = vec![[0u8; 3]; n];
+    let mut labels = vec![Label::None; n];
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let origin = camera_pose.translation.vector;
+    let o = [origin.x, origin.y, origin.z];
+    let parry_origin = to_parry_vector(&origin);
+    let rot = camera_pose.rotation.to_rotation_matrix();
+    let mut active: Vec<usize> = Vec::with_capacity(prepared.len());
+    let t_max = noise.max_range * 1.5 + 1.0;
+
+    for v in 0..k.height {
+        active.clear();
+        active.extend((0..prepared.len()).filter(|&i| {
+            let r = prepared[i].rect;
+            v >= r[2] && v <= r[3]
+        }));
+        let yc = (v as f64 - k.cy) / k.fy;
+        for u in 0..k.width {
+            let xc = (u as f64 - k.cx) / k.fx;
+            let dc = Vector3::new(xc, yc, 1.0);
+            let dw = rot * dc;
+            let inv_d = [1.0 / dw.x, 1.0 / dw.y, 1.0 / dw.z];
+            let ray = Ray::new(parry_origin, to_parry_vector(&dw));
+            let mut best = t_max;
+            let mut hit: Option<(usize, Vector)> = None;
+            for &i in &active {
+                let p = &prepared[i];
+                if u < p.rect[0] || u > p.rect[1] {
+                    continue;
+                }
+                let Some(entry) = slab_entry(&o, &inv_d, &p.mins, &p.maxs, best) else {
+                    continue;
+                };
+                if entry >= best {
+                    continue;
+                }
+                let local = ray.transform_by(&p.world_to_local);
+                if let Some((toi, normal)) = cast(&p.shape, &local, best) {
+                    if toi < best && toi > 0.0 {
+                        best = toi;
+                        hit = Some((i, normal));
+                    }
+                }
+            }
+            let idx = (v * k.width + u) as usize;
+            let Some((i, local_normal)) = hit else {
+                continue;
+            };
+            let prim = &scene.primitives[prepared[i].index];
+            let normal = prepared[i].local_to_world.rotation * local_normal;
+            let dnorm = dw.norm();
+            let cos = ((normal.x * dw.x + normal.y * dw.y + normal.z * dw.z) / dnorm).abs();
+            let shade = 0.3 + 0.7 * cos;
+            colours[idx] = [
+                (prim.colour[0] as f64 * shade) as u8,
+                (prim.colour[1] as f64 * shade) as u8,
+                (prim.colour[2] as f64 * shade) as u8,
+            ];
+            labels[idx] = prim.label;
+
+            let z = best;
+            let outlier_draw: f32 = rng.random();
+            let mut depth = z + noise.sigma_at_1m * z * z * fast_gaussian(&mut rng);
+            if (outlier_draw as f64) < noise.outlier_rate {
+                let s: f64 = rng.random();
+                depth = noise.min_range + s * (z - noise.min_range).max(0.0);
+            }
+            if cos < noise.min_incidence_cos || depth < noise.min_range || depth > noise.max_range {
+                continue;
+            }
+            points[idx] = [(xc * depth) as f32, (yc * depth) as f32, depth as f32];
+        }
+    }
+    Rendered {
+        cloud: OrganizedCloud {
+            width: k.width,
+            height: k.height,
+            points,
+            colours,
+            intrinsics: *k,
+            camera_pose: *camera_pose,
+        },
+        labels,
+    }
+}
+
+/// A standard normal draw from two uniforms (Box–Muller, cosine branch).
+#[inline]
+fn fast_gaussian<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+    let u1: f32 = rng.random();
+    let u2: f32 = rng.random();
+    let u1 = (u1 as f64).max(1e-12);
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2 as f64).cos()
+}
