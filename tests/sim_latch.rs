@@ -1,0 +1,113 @@
+//! A latch releases only when the handle is turned the right way; the wrong way meets a stop,
+//! and a lever without a latch resists both ways.
+
+mod sim_support;
+
+use futures::executor::block_on;
+use jamb::backends::sim::SimBackend;
+use jamb::robot_interface::{frames, Compliance, JointTrajectory, TrajectoryPoint};
+use nalgebra::Vector3;
+use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
+
+/// Which way is a positive wrist roll, as seen from the door's front: +1 clockwise.
+fn wrist_roll_clockwise_sign(sim: &SimBackend) -> f64 {
+    let robot = sim.robot();
+    let hand = robot
+        .frames
+        .pose_of(frames::HAND_PALM, frames::ODOM)
+        .unwrap();
+    let normal = sim.ground_truth().door("door").unwrap().front_plane.normal;
+    // Clockwise seen from the front is a rotation about −normal; the wrist rolls about palm z.
+    (hand * Vector3::z()).dot(&-normal.into_inner()).signum()
+}
+
+/// Grasps the lever, turns the wrist by `clockwise_deg` (negative: counterclockwise) seen from
+/// the front, and returns (latched afterwards, handle turn in degrees, slip reasons).
+fn turn_handle(world: &str, clockwise_deg: f64) -> (bool, f64, Vec<String>) {
+    let sim = sim(world);
+    let truth = sim.ground_truth();
+    let robot = sim.robot();
+    let mut mover = HandMover::new();
+    block_on(async {
+        let door = truth.door("door").unwrap();
+        let target = grasp_pose(&door, 0.05);
+        mover
+            .move_hand(&robot, &backed_off(&target, 0.12), 3.0)
+            .await
+            .unwrap();
+        mover.move_hand(&robot, &target, 2.0).await.unwrap();
+        assert!(robot.gripper.grasp(30.0).await.unwrap());
+        robot
+            .arm
+            .set_compliance(Some(Compliance {
+                linear: Vector3::repeat(150.0),
+                angular: Vector3::repeat(30.0),
+            }))
+            .await
+            .unwrap();
+        let roll = robot
+            .arm
+            .joint_state()
+            .await
+            .unwrap()
+            .position("wrist_roll_joint")
+            .unwrap();
+        let sign = wrist_roll_clockwise_sign(&sim);
+        let goal = roll + sign * clockwise_deg.to_radians();
+        let _ = robot
+            .arm
+            .follow_trajectory(JointTrajectory {
+                joint_names: vec!["wrist_roll_joint".into()],
+                points: vec![TrajectoryPoint {
+                    positions: vec![goal],
+                    time_from_start: 1.5,
+                }],
+            })
+            .await;
+        let door = truth.door("door").unwrap();
+        (
+            door.latched,
+            door.handle_turn.to_degrees(),
+            truth.slips().into_iter().map(|s| s.reason).collect(),
+        )
+    })
+}
+
+const LATCH: &str = "{ turn_deg: 40, direction: clockwise }";
+
+#[test]
+fn the_right_turn_releases_the_latch() {
+    let (latched, turn, slips) = turn_handle(&lever_door_world(Some(LATCH), 2), 44.0);
+    assert!(!latched, "turned {turn:.1}°, slips {slips:?}");
+    // The compliant wrist lets the lever settle a little below the release angle afterwards.
+    assert!(turn < -30.0, "the lever stays turned clockwise: {turn:.1}°");
+    assert!(slips.is_empty(), "{slips:?}");
+}
+
+#[test]
+fn too_small_a_turn_keeps_the_latch() {
+    let (latched, turn, _) = turn_handle(&lever_door_world(Some(LATCH), 2), 25.0);
+    assert!(latched, "a 25° turn is not enough (handle at {turn:.1}°)");
+}
+
+#[test]
+fn the_wrong_turn_meets_a_stop() {
+    let (latched, turn, slips) = turn_handle(&lever_door_world(Some(LATCH), 2), -48.0);
+    assert!(latched);
+    assert!(
+        turn.abs() < 1e-9,
+        "the lever does not turn the wrong way: {turn}°"
+    );
+    assert_eq!(slips.len(), 1, "the torque at the stop breaks the grip");
+    assert!(slips[0].contains("torque"), "{}", slips[0]);
+}
+
+#[test]
+fn a_lever_without_latch_resists_both_ways() {
+    for deg in [48.0, -48.0] {
+        let (latched, turn, slips) = turn_handle(&lever_door_world(None, 2), deg);
+        assert!(!latched);
+        assert!(turn.abs() < 1e-9, "turn {turn}°");
+        assert!(slips.iter().any(|s| s.contains("torque")), "{slips:?}");
+    }
+}

@@ -1,0 +1,106 @@
+//! Shared helpers of the simulator tests: worlds, whole-body IK moves, grasp poses.
+#![allow(dead_code)]
+
+use jamb::backends::sim::robot_model::SimRobotModel;
+use jamb::backends::sim::{DoorTruth, SimBackend, WorldSpec};
+use jamb::robot::hsr;
+use jamb::robot::ik::{IkOptions, IkSolver, PoseTarget};
+use jamb::robot::KinematicChain;
+use jamb::robot_interface::{JointTrajectory, Robot, RobotError, TrajectoryPoint};
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+
+/// A world that is the test's own YAML.
+pub fn sim(yaml: &str) -> SimBackend {
+    SimBackend::new(WorldSpec::from_yaml(yaml, "test world").expect("valid test world"))
+        .expect("simulator builds")
+}
+
+/// A room with one unlatched (or latched, when `latch` is set) lever door 1.25 m ahead.
+pub fn lever_door_world(latch: Option<&str>, seed: u64) -> String {
+    let latch = latch
+        .map(|l| format!("    latch: {l}\n"))
+        .unwrap_or_default();
+    format!(
+        "name: lever\nseed: {seed}\nroom: {{ min: [-1.5, -2.0], max: [2.5, 2.0], height: 2.5 }}\n\
+         robot:\n  joints: {{ wrist_flex_joint: -1.57 }}\n\
+         doors:\n  - name: door\n    kind: revolute\n    pose: {{ xyz: [1.25, 0.0, 1.0], yaw_deg: 180 }}\n\
+         \x20   panel: {{ width: 0.9, height: 2.0, thickness: 0.04 }}\n    hinge: right\n    opens: pull\n\
+         \x20   limit_deg: 100\n\
+         \x20   handle: {{ type: lever, orientation: horizontal, position: [-0.37, -0.05], length: 0.12 }}\n\
+         {latch}    friction: 0.8\n    spring: 0.5\n"
+    )
+}
+
+/// Whole-body IK from `odom` to the palm, the base moving only when the arm cannot reach.
+pub struct HandMover {
+    pub solver: IkSolver,
+}
+
+impl HandMover {
+    pub fn new() -> Self {
+        let model = SimRobotModel::hsr().unwrap().model;
+        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+        let options = IkOptions::whole_body(&chain, &hsr::BASE_JOINTS, 0.25, 2);
+        HandMover {
+            solver: IkSolver::new(chain, options).unwrap(),
+        }
+    }
+
+    /// The chain configuration reaching `target`, seeded with the robot's current joints.
+    pub async fn solve(&mut self, robot: &Robot, target: &Isometry3<f64>) -> Vec<f64> {
+        let state = robot.arm.joint_state().await.unwrap();
+        let names = self.solver.chain().names.clone();
+        let seed: Vec<f64> = names.iter().map(|n| state.position(n).unwrap()).collect();
+        self.solver
+            .solve(&PoseTarget { target: *target }, Some(&seed))
+            .expect("IK reaches the target")
+            .q
+    }
+
+    /// A trajectory through the given chain configurations, `dt` seconds apart.
+    pub fn trajectory(&self, configurations: &[Vec<f64>], dt: f64) -> JointTrajectory {
+        JointTrajectory {
+            joint_names: self.solver.chain().names.clone(),
+            points: configurations
+                .iter()
+                .enumerate()
+                .map(|(i, q)| TrajectoryPoint {
+                    positions: q.clone(),
+                    time_from_start: dt * (i + 1) as f64,
+                })
+                .collect(),
+        }
+    }
+
+    /// Moves the palm to `target` in `seconds`.
+    pub async fn move_hand(
+        &mut self,
+        robot: &Robot,
+        target: &Isometry3<f64>,
+        seconds: f64,
+    ) -> Result<(), RobotError> {
+        let q = self.solve(robot, target).await;
+        robot
+            .arm
+            .follow_trajectory(self.trajectory(&[q], seconds))
+            .await
+    }
+}
+
+/// The palm pose that grasps a door's grip centre: palm z against the outward normal, the
+/// centre `grasp_depth` ahead of the palm, palm x up.
+pub fn grasp_pose(door: &DoorTruth, grasp_depth: f64) -> Isometry3<f64> {
+    let z = -door.front_plane.normal.into_inner();
+    let x = Vector3::z();
+    let y = z.cross(&x);
+    let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+        Matrix3::from_columns(&[x, y, z]),
+    ));
+    let position = door.grip_centre.coords - z * grasp_depth;
+    Isometry3::from_parts(Translation3::from(position), rotation)
+}
+
+/// The same pose moved back along the palm's z axis by `distance`.
+pub fn backed_off(pose: &Isometry3<f64>, distance: f64) -> Isometry3<f64> {
+    pose * Translation3::new(0.0, 0.0, -distance)
+}
