@@ -60,7 +60,7 @@ fn a_trajectory_is_followed() {
         };
         result.unwrap();
         let end = robot.clock.now();
-        assert!(end >= 4.0 && end < 4.5, "finished at {end}");
+        assert!((4.0..4.5).contains(&end), "finished at {end}");
         let last = positions(&robot).await;
         for k in 0..3 {
             assert!(

@@ -12,7 +12,7 @@ robot:
 doors:
   - name: door
     kind: revolute
-    pose: { xyz: [1.25, 0.0, 1.0], yaw_deg: 180 }
+    pose: { xyz: [1.14, 0.0, 1.0], yaw_deg: 180 }
     panel: { width: 0.9, height: 2.0, thickness: 0.04 }
     hinge: right
     opens: pull

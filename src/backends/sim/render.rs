@@ -274,3 +274,152 @@ fn fast_gaussian<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     let u1 = (u1 as f64).max(1e-12);
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2 as f64).cos()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backends::sim::scene::{Label, Primitive};
+    use nalgebra::{Translation3, UnitQuaternion};
+    use parry3d_f64::shape::Cuboid;
+
+    fn small_camera() -> CameraIntrinsics {
+        CameraIntrinsics {
+            width: 64,
+            height: 48,
+            fx: 53.74,
+            fy: 53.74,
+            cx: 31.5,
+            cy: 23.5,
+        }
+    }
+
+    /// A large wall 1.5 m ahead along the optical axis, turned by `deg` about the image's
+    /// vertical axis.
+    fn wall_scene(deg: f64) -> Scene {
+        Scene {
+            primitives: vec![Primitive {
+                shape: Shape::Cuboid(Cuboid::new(Vector::new(5.0, 5.0, 0.01))),
+                pose: Isometry3::from_parts(
+                    Translation3::new(0.0, 0.0, 1.5),
+                    UnitQuaternion::from_axis_angle(&Vector3::y_axis(), deg.to_radians()),
+                ),
+                colour: [200, 100, 50],
+                label: Label::Wall,
+            }],
+        }
+    }
+
+    fn noise() -> DepthNoise {
+        DepthNoise {
+            sigma_at_1m: 0.0,
+            outlier_rate: 0.0,
+            min_incidence_cos: 80f64.to_radians().cos(),
+            min_range: 0.3,
+            max_range: 6.0,
+        }
+    }
+
+    #[test]
+    fn exact_depths_lie_on_the_surface() {
+        let r = render(
+            &wall_scene(0.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &noise(),
+            1,
+        );
+        assert_eq!(r.cloud.valid_count(), 64 * 48);
+        for p in &r.cloud.points {
+            assert!((p[2] - 1.49).abs() < 1e-5, "front face at 1.49 m: {p:?}");
+        }
+        assert!(r.labels.iter().all(|l| *l == Label::Wall));
+    }
+
+    #[test]
+    fn grazing_surfaces_drop_out_but_stay_visible_in_rgb() {
+        let r = render(
+            &wall_scene(86.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &noise(),
+            1,
+        );
+        let hits = r.labels.iter().filter(|l| **l == Label::Wall).count();
+        assert!(hits > 0);
+        // Only pixels whose rays meet the surface within 80° of its normal keep their depth.
+        assert!(
+            r.cloud.valid_count() < hits / 2,
+            "{} of {hits}",
+            r.cloud.valid_count()
+        );
+        let seen: usize = r.cloud.colours.iter().filter(|c| c[0] > 0).count();
+        assert_eq!(seen, hits);
+        let r = render(
+            &wall_scene(40.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &noise(),
+            1,
+        );
+        let hits = r.labels.iter().filter(|l| **l == Label::Wall).count();
+        assert_eq!(
+            r.cloud.valid_count(),
+            hits,
+            "at most 40° + 31° incidence every return stays"
+        );
+    }
+
+    #[test]
+    fn out_of_range_returns_are_missing() {
+        let mut n = noise();
+        n.max_range = 1.0;
+        let r = render(
+            &wall_scene(0.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &n,
+            1,
+        );
+        assert_eq!(r.cloud.valid_count(), 0);
+    }
+
+    #[test]
+    fn same_seed_same_noise() {
+        let n = DepthNoise {
+            sigma_at_1m: 0.0015,
+            outlier_rate: 0.01,
+            ..noise()
+        };
+        let a = render(
+            &wall_scene(20.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &n,
+            9,
+        );
+        let b = render(
+            &wall_scene(20.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &n,
+            9,
+        );
+        let c = render(
+            &wall_scene(20.0),
+            &small_camera(),
+            &Isometry3::identity(),
+            &n,
+            10,
+        );
+        let bits = |r: &Rendered| {
+            r.cloud
+                .points
+                .iter()
+                .flatten()
+                .map(|v| v.to_bits())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_ne!(bits(&a), bits(&c));
+    }
+}
