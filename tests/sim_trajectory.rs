@@ -48,9 +48,8 @@ fn a_trajectory_is_followed() {
         let monitor = async {
             loop {
                 robot.clock.sleep(0.1).await.unwrap();
-                samples
-                    .borrow_mut()
-                    .push((robot.clock.now(), positions(&robot).await));
+                let q = positions(&robot).await;
+                samples.borrow_mut().push((robot.clock.now(), q));
             }
         };
         let run = robot.arm.follow_trajectory(traj);
