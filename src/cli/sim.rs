@@ -31,10 +31,10 @@ pub struct RenderArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Point the head first: pan angle (rad).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub pan: Option<f64>,
-    /// Point the head first: tilt angle (rad).
-    #[arg(long)]
+    /// Point the head first: tilt angle (rad; negative looks down).
+    #[arg(long, allow_hyphen_values = true)]
     pub tilt: Option<f64>,
     /// Open a door before rendering, as NAME=OPENING (rad or m); repeatable.
     #[arg(long = "open", value_name = "NAME=OPENING")]
@@ -83,7 +83,7 @@ fn render(args: RenderArgs) -> anyhow::Result<ExitCode> {
         std::fs::create_dir_all(&args.out)
             .with_context(|| format!("cannot create {}", args.out.display()))?;
         output::write_png(&frame, &args.out.join("rgb.png"))?;
-        output::write_depth_png(&frame, 6.0, &args.out.join("depth.png"))?;
+        output::write_depth_png(&frame, &args.out.join("depth.png"))?;
         output::write_pcd(&frame, &args.out.join("cloud.pcd"))?;
         output::write_camera_json(&frame, &name, &args.out.join("camera.json"))?;
         println!(

@@ -19,9 +19,14 @@ pub fn write_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the depth as an 8-bit grey PNG (near bright, far dark, no return black).
-pub fn write_depth_png(frame: &CameraFrame, max_range: f32, path: &Path) -> anyhow::Result<()> {
+/// Writes the depth as an 8-bit grey PNG scaled to the frame's own depth range (near bright,
+/// far dark, no return black).
+pub fn write_depth_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
     let c = &frame.cloud;
+    let finite = || c.points.iter().map(|p| p[2]).filter(|z| z.is_finite());
+    let near = finite().fold(f32::INFINITY, f32::min);
+    let far = finite().fold(0.0f32, f32::max);
+    let span = (far - near).max(1e-3);
     let file = std::io::BufWriter::new(std::fs::File::create(path)?);
     let mut encoder = png::Encoder::new(file, c.width, c.height);
     encoder.set_color(png::ColorType::Grayscale);
@@ -32,7 +37,7 @@ pub fn write_depth_png(frame: &CameraFrame, max_range: f32, path: &Path) -> anyh
         .iter()
         .map(|p| {
             if p[2].is_finite() {
-                (255.0 * (1.0 - (p[2] / max_range).clamp(0.0, 1.0)) + 0.5).max(1.0) as u8
+                (255.0 * (1.0 - ((p[2] - near) / span).clamp(0.0, 1.0)) + 0.5).max(1.0) as u8
             } else {
                 0
             }

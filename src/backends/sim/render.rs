@@ -5,6 +5,9 @@
 //! primitive is culled by its projected screen rectangle and its world AABB before parry3d's
 //! exact local ray cast. Colours are the surface colour shaded by the incidence cosine.
 //!
+//! Axis-aligned cuboids (walls, floor, most furniture) fill their AABB, so the slab test is
+//! their exact cast and parry3d is called only for the other shapes.
+//!
 //! Depth noise: `z' = z + σ₁·z²·N(0, 1)`; a fraction of returns become outliers at a
 //! uniform depth in front of the surface; returns more oblique than the grazing limit and
 //! outside `[min_range, max_range]` are dropped (NaN), while the RGB pixel still shows them.
@@ -63,9 +66,12 @@ struct Prepared {
     maxs: [f64; 3],
     /// Pixel rectangle `[u0, u1] × [v0, v1]` the primitive may cover.
     rect: [u32; 4],
+    /// A cuboid that fills its AABB: the slab test is its exact ray cast.
+    exact_aabb: bool,
 }
 
-/// Entry distance of a ray into an AABB (slab test), `None` if it misses before `t_max`.
+/// Entry of a ray into an AABB (slab test): the entry distance and the axis whose slab it
+/// enters last (the face hit), `None` if it misses before `t_max`.
 #[inline]
 fn slab_entry(
     o: &[f64; 3],
@@ -73,20 +79,95 @@ fn slab_entry(
     mins: &[f64; 3],
     maxs: &[f64; 3],
     t_max: f64,
-) -> Option<f64> {
+) -> Option<(f64, usize)> {
     let mut t0 = 0.0f64;
     let mut t1 = t_max;
+    let mut axis = 0;
     for k in 0..3 {
         let a = (mins[k] - o[k]) * inv_d[k];
         let b = (maxs[k] - o[k]) * inv_d[k];
         let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-        t0 = t0.max(lo);
+        if lo > t0 {
+            t0 = lo;
+            axis = k;
+        }
         t1 = t1.min(hi);
         if t0 > t1 {
             return None;
         }
     }
-    Some(t0)
+    Some((t0, axis))
+}
+
+/// Whether a pose only permutes and flips the axes, so a cuboid fills its AABB exactly and
+/// the slab test is its exact ray cast.
+fn is_axis_aligned(pose: &Isometry3<f64>) -> bool {
+    let m = pose.rotation.to_rotation_matrix();
+    m.matrix()
+        .iter()
+        .all(|v| v.abs() < 1e-12 || (v.abs() - 1.0).abs() < 1e-12)
+}
+
+/// `N(0, 1)` quantiles at `(i + ½)/NORMAL_TABLE_SIZE`: a random index gives a normal draw
+/// (discretised to 4096 levels) for the price of one integer.
+const NORMAL_TABLE_SIZE: usize = 4096;
+
+fn normal_table() -> &'static [f64; NORMAL_TABLE_SIZE] {
+    static TABLE: std::sync::OnceLock<[f64; NORMAL_TABLE_SIZE]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t = [0.0; NORMAL_TABLE_SIZE];
+        for (i, v) in t.iter_mut().enumerate() {
+            *v = inverse_normal_cdf((i as f64 + 0.5) / NORMAL_TABLE_SIZE as f64);
+        }
+        t
+    })
+}
+
+/// The standard normal quantile function (Acklam's rational approximation, |ε| < 1.2e-9).
+fn inverse_normal_cdf(p: f64) -> f64 {
+    const A: [f64; 6] = [
+        -3.969683028665376e1,
+        2.209460984245205e2,
+        -2.759285104469687e2,
+        1.383577518672690e2,
+        -3.066479806614716e1,
+        2.506628277459239,
+    ];
+    const B: [f64; 5] = [
+        -5.447609879822406e1,
+        1.615858368580409e2,
+        -1.556989798598866e2,
+        6.680131188771972e1,
+        -1.328068155288572e1,
+    ];
+    const C: [f64; 6] = [
+        -7.784894002430293e-3,
+        -3.223964580411365e-1,
+        -2.400758277161838,
+        -2.549732539343734,
+        4.374664141464968,
+        2.938163982698783,
+    ];
+    const D: [f64; 4] = [
+        7.784695709041462e-3,
+        3.224671290700398e-1,
+        2.445134137142996,
+        3.754408661907416,
+    ];
+    let tail = |q: f64| {
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
+            / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
+    if p < 0.02425 {
+        tail((-2.0 * p.ln()).sqrt())
+    } else if p > 1.0 - 0.02425 {
+        -tail((-2.0 * (1.0 - p).ln()).sqrt())
+    } else {
+        let q = p - 0.5;
+        let r = q * q;
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+    }
 }
 
 /// The pixel rectangle an AABB can cover; the whole image when a corner is behind the camera.
@@ -169,6 +250,7 @@ pub fn render(
             let rect = screen_rect(&mins, &maxs, &world_to_camera, k)?;
             Some(Prepared {
                 index,
+                exact_aabb: matches!(p.shape, Shape::Cuboid(_)) && is_axis_aligned(&p.pose),
                 shape: p.shape,
                 world_to_local: pose.inverse(),
                 local_to_world: pose,
@@ -189,6 +271,7 @@ pub fn render(
     let rot = camera_pose.rotation.to_rotation_matrix();
     let mut active: Vec<usize> = Vec::with_capacity(prepared.len());
     let t_max = noise.max_range * 1.5 + 1.0;
+    let table = normal_table();
 
     for v in 0..k.height {
         active.clear();
@@ -204,32 +287,48 @@ pub fn render(
             let inv_d = [1.0 / dw.x, 1.0 / dw.y, 1.0 / dw.z];
             let ray = Ray::new(parry_origin, to_parry_vector(&dw));
             let mut best = t_max;
-            let mut hit: Option<(usize, Vector)> = None;
+            // (primitive, normal, whether the normal is already in the world frame)
+            let mut hit: Option<(usize, Vector, bool)> = None;
             for &i in &active {
                 let p = &prepared[i];
                 if u < p.rect[0] || u > p.rect[1] {
                     continue;
                 }
-                let Some(entry) = slab_entry(&o, &inv_d, &p.mins, &p.maxs, best) else {
+                let Some((entry, axis)) = slab_entry(&o, &inv_d, &p.mins, &p.maxs, best) else {
                     continue;
                 };
                 if entry >= best {
+                    continue;
+                }
+                if p.exact_aabb {
+                    if entry <= 0.0 {
+                        // The camera is inside this box: it hides nothing.
+                        continue;
+                    }
+                    best = entry;
+                    let mut normal = [0.0; 3];
+                    normal[axis] = -dw[axis].signum();
+                    hit = Some((i, Vector::new(normal[0], normal[1], normal[2]), true));
                     continue;
                 }
                 let local = ray.transform_by(&p.world_to_local);
                 if let Some((toi, normal)) = cast(&p.shape, &local, best) {
                     if toi < best && toi > 0.0 {
                         best = toi;
-                        hit = Some((i, normal));
+                        hit = Some((i, normal, false));
                     }
                 }
             }
             let idx = (v * k.width + u) as usize;
-            let Some((i, local_normal)) = hit else {
+            let Some((i, normal, in_world)) = hit else {
                 continue;
             };
             let prim = &scene.primitives[prepared[i].index];
-            let normal = prepared[i].local_to_world.rotation * local_normal;
+            let normal = if in_world {
+                normal
+            } else {
+                prepared[i].local_to_world.rotation * normal
+            };
             let dnorm = dw.norm();
             let cos = ((normal.x * dw.x + normal.y * dw.y + normal.z * dw.z) / dnorm).abs();
             let shade = 0.3 + 0.7 * cos;
@@ -241,10 +340,14 @@ pub fn render(
             labels[idx] = prim.label;
 
             let z = best;
-            let outlier_draw: f32 = rng.random();
-            let mut depth = z + noise.sigma_at_1m * z * z * fast_gaussian(&mut rng);
-            if (outlier_draw as f64) < noise.outlier_rate {
-                let s: f64 = rng.random();
+            // One draw per pixel: 32 bits decide an outlier, 12 bits pick the normal quantile.
+            let bits: u64 = rng.random();
+            let outlier_draw = (bits as u32) as f64 / 4_294_967_296.0;
+            let gauss = table[((bits >> 32) as usize) & (NORMAL_TABLE_SIZE - 1)];
+            let mut depth = z + noise.sigma_at_1m * z * z * gauss;
+            if outlier_draw < noise.outlier_rate {
+                // Spread over the ray in front of the surface, from the same draw.
+                let s = outlier_draw / noise.outlier_rate;
                 depth = noise.min_range + s * (z - noise.min_range).max(0.0);
             }
             if cos < noise.min_incidence_cos || depth < noise.min_range || depth > noise.max_range {
@@ -264,15 +367,6 @@ pub fn render(
         },
         labels,
     }
-}
-
-/// A standard normal draw from two uniforms (Box–Muller, cosine branch).
-#[inline]
-fn fast_gaussian<R: Rng + ?Sized>(rng: &mut R) -> f64 {
-    let u1: f32 = rng.random();
-    let u2: f32 = rng.random();
-    let u1 = (u1 as f64).max(1e-12);
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2 as f64).cos()
 }
 
 #[cfg(test)]
@@ -366,6 +460,21 @@ mod tests {
             r.cloud.valid_count(),
             hits,
             "at most 40° + 31° incidence every return stays"
+        );
+    }
+
+    #[test]
+    fn the_normal_table_is_standard_normal() {
+        assert!((inverse_normal_cdf(0.975) - 1.959964).abs() < 1e-5);
+        assert!((inverse_normal_cdf(0.001) + 3.090232).abs() < 1e-5);
+        assert!(inverse_normal_cdf(0.5).abs() < 1e-12);
+        let t = normal_table();
+        let n = t.len() as f64;
+        let mean = t.iter().sum::<f64>() / n;
+        let var = t.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n;
+        assert!(
+            mean.abs() < 1e-9 && (var - 1.0).abs() < 0.01,
+            "mean {mean}, var {var}"
         );
     }
 
