@@ -6,7 +6,7 @@ mod sim_support;
 use futures::executor::block_on;
 use jamb::backends::sim::SimBackend;
 use jamb::robot_interface::{frames, Compliance, JointTrajectory, TrajectoryPoint};
-use nalgebra::Vector3;
+use nalgebra::{Translation3, Unit, UnitQuaternion, Vector3};
 use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 
 /// Which way is a positive wrist roll, as seen from the door's front: +1 clockwise.
@@ -25,9 +25,17 @@ fn wrist_roll_clockwise_sign(sim: &SimBackend) -> f64 {
 /// the front, and returns (latched afterwards, handle turn in degrees, slip reasons).
 fn turn_handle(world: &str, clockwise_deg: f64) -> (bool, f64, Vec<String>) {
     let sim = sim(world);
+    let mut mover = HandMover::new();
+    turn_handle_in(&sim, &mut mover, clockwise_deg)
+}
+
+fn turn_handle_in(
+    sim: &SimBackend,
+    mover: &mut HandMover,
+    clockwise_deg: f64,
+) -> (bool, f64, Vec<String>) {
     let truth = sim.ground_truth();
     let robot = sim.robot();
-    let mut mover = HandMover::new();
     block_on(async {
         let door = truth.door("door").unwrap();
         let target = grasp_pose(&door, 0.05);
@@ -52,7 +60,7 @@ fn turn_handle(world: &str, clockwise_deg: f64) -> (bool, f64, Vec<String>) {
             .unwrap()
             .position("wrist_roll_joint")
             .unwrap();
-        let sign = wrist_roll_clockwise_sign(&sim);
+        let sign = wrist_roll_clockwise_sign(sim);
         let goal = roll + sign * clockwise_deg.to_radians();
         let _ = robot
             .arm
@@ -110,4 +118,56 @@ fn a_lever_without_latch_resists_both_ways() {
         assert!(turn.abs() < 1e-9, "turn {turn}°");
         assert!(slips.iter().any(|s| s.contains("torque")), "{slips:?}");
     }
+}
+
+/// Pulls the held hand 30° along the door's true arc in 1° steps; returns the door's opening
+/// (deg) and whether the grasp held.
+fn pull_along_arc(sim: &SimBackend, mover: &mut HandMover) -> (f64, bool) {
+    let truth = sim.ground_truth();
+    let robot = sim.robot();
+    block_on(async {
+        let door = truth.door("door").unwrap();
+        let axis = Unit::new_normalize(door.axis_direction);
+        let hinge = door.axis_point;
+        let hand = robot
+            .frames
+            .pose_of(frames::HAND_PALM, frames::ODOM)
+            .unwrap();
+        for deg in 1..=30 {
+            let r = UnitQuaternion::from_axis_angle(&axis, (deg as f64).to_radians());
+            let pose =
+                Translation3::from(hinge.coords) * r * Translation3::from(-hinge.coords) * hand;
+            if mover.move_hand(&robot, &pose, 0.1).await.is_err() {
+                break;
+            }
+        }
+        let held = robot.gripper.state().await.unwrap().holding;
+        (truth.door("door").unwrap().position.to_degrees(), held)
+    })
+}
+
+#[test]
+fn a_released_latch_lets_the_door_open_and_a_held_one_does_not() {
+    let world = lever_door_world(Some(LATCH), 2);
+    let sim_released = sim(&world);
+    let mut mover = HandMover::new();
+    let (latched, _, _) = turn_handle_in(&sim_released, &mut mover, 44.0);
+    assert!(!latched);
+    let (opening, held) = pull_along_arc(&sim_released, &mut mover);
+    assert!(held, "the grasp holds while the unlatched door swings");
+    assert!((opening - 30.0).abs() < 2.0, "opened to {opening:.1}°");
+
+    let sim_latched = sim(&world);
+    let mut mover = HandMover::new();
+    let (latched, _, _) = turn_handle_in(&sim_latched, &mut mover, 25.0);
+    assert!(latched);
+    let (opening, held) = pull_along_arc(&sim_latched, &mut mover);
+    assert!(!held, "pulling a latched door breaks the grip");
+    assert_eq!(opening, 0.0);
+    // The hand turning with the arc against a door that stays put: force and torque build.
+    let slips = sim_latched.ground_truth().slips();
+    assert!(
+        slips.iter().any(|s| s.reason.contains("exceeds")),
+        "{slips:?}"
+    );
 }
