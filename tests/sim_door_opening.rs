@@ -161,3 +161,45 @@ fn drawer_opens_along_its_axis() {
         assert!(max_force < 0.5 * FORCE_CAPACITY, "{max_force:.1} N");
     });
 }
+
+#[test]
+fn a_sliding_door_moves_along_its_axis_and_a_knob_turns_in_place() {
+    let world = "name: slide\nroom: { min: [-1.5, -2.0], max: [2.5, 2.0], height: 2.5 }\n\
+        robot:\n  joints: { wrist_flex_joint: -1.57 }\n\
+        doors:\n  - name: door\n    kind: prismatic\n    pose: { xyz: [1.0, 0.0, 0.9], yaw_deg: 180 }\n\
+        \x20   panel: { width: 0.6, height: 1.0, thickness: 0.03 }\n    travel: 0.3\n    axis: [0, 1, 0]\n\
+        \x20   handle: { type: knob, orientation: horizontal, position: [0.0, 0.0], length: 0.05 }\n\
+        \x20   friction: 1.0\n";
+    let sim = sim(world);
+    let truth = sim.ground_truth();
+    let robot = sim.robot();
+    let mut mover = HandMover::new();
+    block_on(async {
+        let door = truth.door("door").unwrap();
+        let target = grasp_pose(&door, 0.05);
+        mover
+            .move_hand(&robot, &backed_off(&target, 0.12), 3.0)
+            .await
+            .unwrap();
+        mover.move_hand(&robot, &target, 2.0).await.unwrap();
+        assert!(
+            robot.gripper.grasp(GRIP_FORCE).await.unwrap(),
+            "the knob is grasped around its centre"
+        );
+        robot.arm.set_compliance(Some(compliance())).await.unwrap();
+        let axis = door.axis_direction;
+        let slide: Vec<Isometry3<f64>> = (1..=20)
+            .map(|i| Translation3::from(axis * (0.01 * i as f64)) * target)
+            .collect();
+        let (max_force, error) = follow(&robot, &truth, &mut mover, &slide).await;
+        assert!(error.is_none(), "{error:?}");
+        let d = truth.door("door").unwrap();
+        assert!((d.position - 0.2).abs() < 0.02, "slid {:.3} m", d.position);
+        let moved = d.panel_pose.translation.vector - door.panel_pose.translation.vector;
+        assert!(
+            (moved - axis * d.position).norm() < 1e-9,
+            "moves along its axis: {moved:?}"
+        );
+        assert!(max_force < 0.5 * FORCE_CAPACITY, "{max_force:.1} N");
+    });
+}

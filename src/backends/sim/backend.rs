@@ -79,6 +79,11 @@ impl SimBackend {
         })
     }
 
+    /// A simulator of the built-in default home (room door, cabinet, drawer, fridge).
+    pub fn default_home() -> Result<Self, SimError> {
+        Self::new(WorldSpec::default_world())
+    }
+
     /// A simulator of a world file.
     pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<Self, SimError> {
         Self::new(WorldSpec::from_file(path)?)

@@ -3,7 +3,7 @@
 //!
 //! Revolute: `T_panel(x) = T₀ · Trans(h) · R_z(s·x) · Trans(−h)` with `h` the hinge point on the
 //! front face and `s = ±1` from the hinge side and swing direction. Prismatic:
-//! `T_panel(x) = T₀ · Trans(x · e_x)`. The handle frame is `T_panel · Trans(pivot) · R_x(φ)`.
+//! `T_panel(x) = T₀ · Trans(x · a)` with `a` its slide axis (the outward normal by default). The handle frame is `T_panel · Trans(pivot) · R_x(φ)`.
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
@@ -22,6 +22,8 @@ pub struct DoorModel {
     pub hinge_point: Vector3<f64>,
     /// `+1` or `−1`: the rotation sign about z that opens a revolute door.
     pub swing_sign: f64,
+    /// Unit direction a prismatic door slides along, in the door frame.
+    pub slide_axis: Vector3<f64>,
     /// Opening limit (rad or m).
     pub limit: f64,
     pub width: f64,
@@ -110,6 +112,11 @@ impl DoorModel {
             closed_pose,
             hinge_point,
             swing_sign,
+            slide_axis: spec
+                .axis
+                .map(Vector3::from)
+                .and_then(|a| a.try_normalize(1e-9))
+                .unwrap_or_else(Vector3::x),
             limit,
             width: w,
             height: spec.panel.height,
@@ -139,7 +146,7 @@ impl DoorModel {
                     * Isometry3::from_parts(Translation3::identity(), r)
                     * Isometry3::from_parts(h.inverse(), UnitQuaternion::identity())
             }
-            DoorKind::Prismatic => self.closed_pose * Translation3::from(Vector3::new(x, 0.0, 0.0)),
+            DoorKind::Prismatic => self.closed_pose * Translation3::from(self.slide_axis * x),
         }
     }
 
@@ -173,15 +180,6 @@ impl DoorModel {
     /// The outward normal of the panel in `odom` at opening `x` (a grasp approaches against it).
     pub fn outward_normal(&self, x: f64) -> Vector3<f64> {
         self.panel_pose(x) * Vector3::x()
-    }
-
-    /// The ideal approach distance: a knob is gripped at its surface, a bar or lever at its axis.
-    pub fn grip_surface_offset(&self) -> f64 {
-        if self.handle_kind == HandleType::Knob {
-            self.grip_radius
-        } else {
-            0.0
-        }
     }
 }
 

@@ -37,6 +37,20 @@ pub struct DoorTruth {
     pub axis_direction: nalgebra::Vector3<f64>,
 }
 
+impl DoorTruth {
+    /// Distance from the grip centre to the hinge axis (revolute doors; 0 for prismatic).
+    pub fn radius(&self) -> f64 {
+        match self.kind {
+            DoorKind::Revolute => {
+                let d = self.grip_centre - self.axis_point;
+                let a = self.axis_direction.normalize();
+                (d - a * d.dot(&a)).norm()
+            }
+            DoorKind::Prismatic => 0.0,
+        }
+    }
+}
+
 /// Read access to the simulator's truth.
 #[derive(Debug, Clone)]
 pub struct GroundTruth {
@@ -85,7 +99,7 @@ impl GroundTruth {
             ),
             DoorKind::Prismatic => (
                 d.grip_centre(st.position, st.handle_turn),
-                d.closed_pose * nalgebra::Vector3::x(),
+                d.closed_pose * d.slide_axis,
             ),
         };
         Some(DoorTruth {

@@ -495,9 +495,7 @@ impl SimState {
             if width <= 2.0 * d.grip_radius {
                 continue;
             }
-            let dist = (d.distance_to_grip(st.position, st.handle_turn, &centre)
-                - d.grip_surface_offset())
-            .abs();
+            let dist = d.distance_to_grip(st.position, st.handle_turn, &centre);
             let aligned = approach.dot(&(-d.outward_normal(st.position))) >= cos_tol;
             if dist <= grip.position_tolerance && aligned && best.is_none_or(|b| dist < b.1) {
                 best = Some((i, dist));

@@ -330,9 +330,13 @@ pub struct DoorSpec {
     /// Revolute doors: opening limit (deg).
     #[serde(default)]
     pub limit_deg: Option<f64>,
-    /// Prismatic doors: travel along the outward normal (m).
+    /// Prismatic doors: travel (m) along `axis`.
     #[serde(default)]
     pub travel: Option<f64>,
+    /// Prismatic doors: the slide direction in the door frame (default `[1, 0, 0]`, straight
+    /// out; `[0, 1, 0]` slides to the viewer's right).
+    #[serde(default)]
+    pub axis: Option<[f64; 3]>,
     pub handle: HandleSpec,
     #[serde(default)]
     pub latch: Option<LatchSpec>,
@@ -515,14 +519,20 @@ impl WorldSpec {
                     Some(l) if l > 0.0 && l <= 180.0 => {}
                     _ => return Err(err("a revolute door needs `limit_deg` in (0, 180]")),
                 }
-                if d.travel.is_some() {
-                    return Err(err("`travel` is for prismatic doors"));
+                if d.travel.is_some() || d.axis.is_some() {
+                    return Err(err("`travel` and `axis` are for prismatic doors"));
                 }
             }
             DoorKind::Prismatic => {
                 match d.travel {
                     Some(t) if t > 0.0 && t.is_finite() => {}
                     _ => return Err(err("a prismatic door needs a positive `travel`")),
+                }
+                if let Some(a) = d.axis {
+                    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+                    if !(n.is_finite() && n > 1e-9) {
+                        return Err(err("`axis` must be a finite non-zero direction"));
+                    }
                 }
                 if d.hinge.is_some() || d.opens.is_some() || d.limit_deg.is_some() {
                     return Err(err(

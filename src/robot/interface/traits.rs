@@ -36,7 +36,9 @@ pub trait Base: Send + Sync {
 pub trait Arm: Send + Sync {
     /// Positions and velocities of every joint.
     fn joint_state(&self) -> RobotFuture<'_, JointState>;
-    /// Follows a joint trajectory; resolves when its last point is reached.
+    /// Follows a joint trajectory; resolves when its last point is reached. Fails with
+    /// [`RobotError::GraspLost`] (and stops) if a held object slips during the motion, and
+    /// with [`RobotError::Rejected`] if a newer command preempts it.
     fn follow_trajectory(&self, trajectory: JointTrajectory) -> RobotFuture<'_, ()>;
     /// Stops at the current position.
     fn stop(&self) -> RobotFuture<'_, ()>;
