@@ -64,6 +64,21 @@ fn inconsistent_doors_are_invalid() {
 }
 
 #[test]
+fn doors_in_walls_must_sit_on_a_wall() {
+    // single_door's panel stands in the middle of the room.
+    let floating = GOOD.replace(
+        "    friction: 0.8\n",
+        "    friction: 0.8\n    in_wall: true\n",
+    );
+    assert!(invalid_reason(&floating).contains("in_wall"));
+    // Moved so its back face is on the wall at x = 2.5, it is fine.
+    let on_wall = floating.replace("xyz: [1.14, 0.0, 1.0]", "xyz: [2.46, 0.0, 1.0]");
+    load(&on_wall).unwrap();
+    let skewed = on_wall.replace("yaw_deg: 180", "yaw_deg: 170");
+    assert!(invalid_reason(&skewed).contains("in_wall"));
+}
+
+#[test]
 fn unknown_robot_joints_are_rejected() {
     let spec = load(&GOOD.replace("wrist_flex_joint: -1.57", "elbow_joint: 0.1")).unwrap();
     let e = SimBackend::new(spec).unwrap_err();

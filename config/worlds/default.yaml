@@ -1,4 +1,4 @@
-# The built-in home: a room with a latched room door ahead of the robot, a cabinet and a
+# The built-in home: a room with a latched room door (set in the wall, a corridor behind) ahead of the robot, a cabinet and a
 # drawer on its left, a fridge on its right. Door frames: x is the outward normal of the
 # closed panel's front face, y to the viewer's right, z up (see src/backends/sim/world.rs).
 name: default
@@ -17,6 +17,7 @@ doors:
   - name: room_door
     kind: revolute
     pose: { xyz: [3.96, 0.0, 1.0], yaw_deg: 180 }
+    in_wall: true
     panel: { width: 0.9, height: 2.0, thickness: 0.04 }
     hinge: right
     opens: pull

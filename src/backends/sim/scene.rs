@@ -129,30 +129,29 @@ pub fn build_scene(state: &SimState) -> Scene {
         [240, 240, 240],
         Label::Ceiling,
     );
-    scene.cuboid(
-        Isometry3::translation(x0 - SLAB / 2.0, cy, h / 2.0),
-        Vector3::new(SLAB, sy, h),
-        wall,
-        Label::Wall,
-    );
-    scene.cuboid(
-        Isometry3::translation(x1 + SLAB / 2.0, cy, h / 2.0),
-        Vector3::new(SLAB, sy, h),
-        wall,
-        Label::Wall,
-    );
-    scene.cuboid(
-        Isometry3::translation(cx, y0 - SLAB / 2.0, h / 2.0),
-        Vector3::new(sx, SLAB, h),
-        wall,
-        Label::Wall,
-    );
-    scene.cuboid(
-        Isometry3::translation(cx, y1 + SLAB / 2.0, h / 2.0),
-        Vector3::new(sx, SLAB, h),
-        wall,
-        Label::Wall,
-    );
+    // The four walls as boxes, with a doorway cut for every door set in a wall.
+    let mut walls = vec![
+        Aabb3::new([x0 - SLAB, y0 - SLAB, 0.0], [x0, y1 + SLAB, h]),
+        Aabb3::new([x1, y0 - SLAB, 0.0], [x1 + SLAB, y1 + SLAB, h]),
+        Aabb3::new([x0 - SLAB, y0 - SLAB, 0.0], [x1 + SLAB, y0, h]),
+        Aabb3::new([x0 - SLAB, y1, 0.0], [x1 + SLAB, y1 + SLAB, h]),
+    ];
+    for (i, door) in state.doors.iter().enumerate() {
+        if !state.spec.doors[i].in_wall {
+            continue;
+        }
+        let doorway = doorway_box(door);
+        walls = walls.iter().flat_map(|w| w.subtract(&doorway)).collect();
+        add_space_beyond(&mut scene, door, room.floor_colour, wall);
+    }
+    for w in &walls {
+        scene.cuboid(
+            Isometry3::translation(w.centre()[0], w.centre()[1], w.centre()[2]),
+            Vector3::from(w.size()),
+            wall,
+            Label::Wall,
+        );
+    }
     for (i, b) in state.spec.boxes.iter().enumerate() {
         let pose = Isometry3::from_parts(
             Translation3::new(b.pose.xyz[0], b.pose.xyz[1], b.pose.xyz[2]),
@@ -287,5 +286,153 @@ fn add_door(
                 scene.cuboid(side, Vector3::new(inner, CARCASS, h * 0.6), c, bl);
             }
         }
+    }
+}
+
+/// An axis-aligned box `[min, max]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aabb3 {
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+}
+
+impl Aabb3 {
+    pub fn new(min: [f64; 3], max: [f64; 3]) -> Self {
+        Aabb3 { min, max }
+    }
+
+    fn centre(&self) -> [f64; 3] {
+        [0, 1, 2].map(|k| (self.min[k] + self.max[k]) / 2.0)
+    }
+
+    fn size(&self) -> [f64; 3] {
+        [0, 1, 2].map(|k| self.max[k] - self.min[k])
+    }
+
+    /// `self − hole` as at most six disjoint boxes: slabs below and above the hole along x,
+    /// then along y within the hole's x range, then along z within both.
+    pub fn subtract(&self, hole: &Aabb3) -> Vec<Aabb3> {
+        if (0..3).any(|k| hole.max[k] <= self.min[k] || hole.min[k] >= self.max[k]) {
+            return vec![*self];
+        }
+        let mut pieces = Vec::new();
+        let mut core = *self;
+        for k in 0..3 {
+            if hole.min[k] > core.min[k] {
+                let mut below = core;
+                below.max[k] = hole.min[k];
+                pieces.push(below);
+                core.min[k] = hole.min[k];
+            }
+            if hole.max[k] < core.max[k] {
+                let mut above = core;
+                above.min[k] = hole.max[k];
+                pieces.push(above);
+                core.max[k] = hole.max[k];
+            }
+        }
+        pieces
+    }
+}
+
+/// The doorway a door in a wall needs: its closed panel's footprint, through any wall depth.
+fn doorway_box(door: &DoorModel) -> Aabb3 {
+    let (w, h) = (door.width, door.height);
+    let mut min = [f64::INFINITY; 3];
+    let mut max = [f64::NEG_INFINITY; 3];
+    for (y, z) in [(-w / 2.0, -h / 2.0), (w / 2.0, h / 2.0)] {
+        for x in [-2.0 * SLAB - door.thickness, 2.0 * SLAB] {
+            let p = door.closed_pose * Point3::new(x, y, z);
+            for k in 0..3 {
+                min[k] = min[k].min(p[k]);
+                max[k] = max[k].max(p[k]);
+            }
+        }
+    }
+    Aabb3::new(min, max)
+}
+
+/// Depth of the corridor behind a doorway (m).
+const BEYOND_DEPTH: f64 = 1.5;
+
+/// A short corridor behind a doorway (floor, ceiling, side walls and an end wall), so an open
+/// door shows depth behind it rather than a void.
+fn add_space_beyond(scene: &mut Scene, door: &DoorModel, floor: [u8; 3], wall: [u8; 3]) {
+    let half_w = door.width / 2.0 + 0.6;
+    let back = -door.thickness - SLAB;
+    let z_floor = door.closed_pose.translation.z - door.height / 2.0;
+    let height = door.height + 0.4;
+    let frame = door.closed_pose;
+    let mid = back - BEYOND_DEPTH / 2.0;
+    let colour = wall.map(|c| (c as f64 * 0.9) as u8);
+    let piece =
+        |scene: &mut Scene, centre: [f64; 3], size: [f64; 3], colour: [u8; 3], label: Label| {
+            scene.cuboid(
+                frame * Isometry3::translation(centre[0], centre[1], centre[2]),
+                Vector3::from(size),
+                colour,
+                label,
+            );
+        };
+    let zc = z_floor - frame.translation.z;
+    piece(
+        scene,
+        [mid, 0.0, zc - SLAB / 2.0],
+        [BEYOND_DEPTH, 2.0 * half_w, SLAB],
+        floor,
+        Label::Floor,
+    );
+    piece(
+        scene,
+        [mid, 0.0, zc + height + SLAB / 2.0],
+        [BEYOND_DEPTH, 2.0 * half_w, SLAB],
+        [240, 240, 240],
+        Label::Ceiling,
+    );
+    for side in [-1.0, 1.0] {
+        piece(
+            scene,
+            [mid, side * (half_w + SLAB / 2.0), zc + height / 2.0],
+            [BEYOND_DEPTH, SLAB, height],
+            colour,
+            Label::Wall,
+        );
+    }
+    piece(
+        scene,
+        [back - BEYOND_DEPTH - SLAB / 2.0, 0.0, zc + height / 2.0],
+        [SLAB, 2.0 * half_w + 2.0 * SLAB, height],
+        colour,
+        Label::Wall,
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn volume(b: &Aabb3) -> f64 {
+        b.size().iter().product()
+    }
+
+    #[test]
+    fn subtracting_a_hole_keeps_the_rest() {
+        let wall = Aabb3::new([0.0, 0.0, 0.0], [0.1, 4.0, 2.5]);
+        let hole = Aabb3::new([-1.0, 1.5, 0.0], [1.0, 2.4, 2.0]);
+        let pieces = wall.subtract(&hole);
+        assert_eq!(
+            pieces.len(),
+            3,
+            "left, right and above the doorway: {pieces:?}"
+        );
+        let expected = volume(&wall) - 0.1 * 0.9 * 2.0;
+        let total: f64 = pieces.iter().map(volume).sum();
+        assert!((total - expected).abs() < 1e-12);
+        // No piece overlaps the hole.
+        for p in &pieces {
+            assert_eq!(p.subtract(&hole), vec![*p]);
+        }
+        let apart = Aabb3::new([5.0, 5.0, 5.0], [6.0, 6.0, 6.0]);
+        assert_eq!(wall.subtract(&apart), vec![wall]);
     }
 }

@@ -354,6 +354,10 @@ pub struct DoorSpec {
     pub initial: f64,
     #[serde(default)]
     pub body: Option<BodySpec>,
+    /// The door is set in a room wall: a doorway is cut behind it and a short corridor lies
+    /// beyond. Its back face must lie on a wall and its yaw be a multiple of 90°.
+    #[serde(default)]
+    pub in_wall: bool,
 }
 
 fn default_panel_colour() -> [u8; 3] {
@@ -579,7 +583,34 @@ impl WorldSpec {
                 return Err(err("body depth must be positive"));
             }
         }
+        if d.in_wall && !self.lies_on_a_wall(d) {
+            return Err(err(
+                "an in_wall door needs a yaw that is a multiple of 90° and its back face on a room wall, facing into the room",
+            ));
+        }
         Ok(())
+    }
+
+    /// Whether a door's closed back face lies (within 5 cm) on one of the room's walls, its
+    /// outward normal pointing into the room.
+    fn lies_on_a_wall(&self, d: &DoorSpec) -> bool {
+        let yaw = d.pose.yaw_deg.rem_euclid(360.0);
+        let quarter = (yaw / 90.0).round();
+        if (yaw - quarter * 90.0).abs() > 1e-6 {
+            return false;
+        }
+        let (s, c) = d.pose.yaw_deg.to_radians().sin_cos();
+        let (nx, ny) = (c.round(), s.round());
+        let back = [
+            d.pose.xyz[0] - nx * d.panel.thickness,
+            d.pose.xyz[1] - ny * d.panel.thickness,
+        ];
+        let r = &self.room;
+        let near = |a: f64, b: f64| (a - b).abs() < 0.05;
+        (nx > 0.5 && near(back[0], r.min[0]))
+            || (nx < -0.5 && near(back[0], r.max[0]))
+            || (ny > 0.5 && near(back[1], r.min[1]))
+            || (ny < -0.5 && near(back[1], r.max[1]))
     }
 
     /// Opening limit of a door in its own unit (rad or m).
