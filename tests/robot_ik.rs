@@ -13,9 +13,8 @@ const ARM7: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/arm7.urdf");
 
 fn hsr_solver() -> (RobotModel, IkSolver) {
     let model = RobotModel::from_urdf_file(HSR).unwrap();
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
-    let options = IkOptions::whole_body(&chain, &hsr::BASE_JOINTS, 0.25, 2);
-    (model, IkSolver::new(chain, options).unwrap())
+    let solver = hsr::whole_body_ik(&model).unwrap();
+    (model, solver)
 }
 
 fn random_targets(
@@ -29,8 +28,8 @@ fn random_targets(
     (0..n)
         .map(|_| {
             let q = model.random_configuration(&mut rng);
-            chain.extract(&q, &mut qc);
-            chain.forward(&qc)
+            chain.extract(&q, &mut qc).unwrap();
+            chain.forward(&qc).unwrap()
         })
         .collect()
 }
@@ -44,7 +43,7 @@ fn arm7_reaches_random_targets_within_limits() {
     let mut solved = 0;
     for target in &targets {
         if let Ok(sol) = solver.solve(&PoseTarget { target: *target }, None) {
-            let pose = chain.forward(&sol.q);
+            let pose = chain.forward(&sol.q).unwrap();
             assert!((pose.translation.vector - target.translation.vector).norm() < 1e-4);
             assert!(pose.rotation.angle_to(&target.rotation) < 1e-3);
             assert!(
@@ -67,7 +66,7 @@ fn hsr_base_stays_when_the_arm_reaches() {
     q[chain.variable_index("arm_lift_joint").unwrap()] = 0.3;
     q[chain.variable_index("arm_flex_joint").unwrap()] = -1.2;
     q[chain.variable_index("wrist_flex_joint").unwrap()] = -0.4;
-    let target = chain.forward(&q);
+    let target = chain.forward(&q).unwrap();
     let seed = vec![0.0; chain.dof()];
     let sol = solver.solve(&PoseTarget { target }, Some(&seed)).unwrap();
     for name in hsr::BASE_JOINTS {
@@ -91,7 +90,7 @@ fn hsr_base_moves_when_the_arm_cannot_reach() {
     let sol = solver.solve(&PoseTarget { target }, None).unwrap();
     let x = sol.q[chain.variable_index("odom_x").unwrap()];
     assert!(x > 1.0, "base did not move: {:?}", sol.q);
-    let pose = chain.forward(&sol.q);
+    let pose = chain.forward(&sol.q).unwrap();
     assert!((pose.translation.vector - target.translation.vector).norm() < 1e-4);
 }
 
@@ -119,7 +118,7 @@ fn position_only_and_free_axis_tasks() {
     let mut solver = IkSolver::new(chain.clone(), IkOptions::default()).unwrap();
     let p = Vector3::new(0.4, 0.2, 0.5);
     let sol = solver.solve(&PositionTarget { target: p }, None).unwrap();
-    assert!((chain.forward(&sol.q).translation.vector - p).norm() < 1e-4);
+    assert!((chain.forward(&sol.q).unwrap().translation.vector - p).norm() < 1e-4);
 
     // Free rotation about the tool's z axis: only the z axis direction must match.
     let target = Isometry3::from_parts(
@@ -131,7 +130,7 @@ fn position_only_and_free_axis_tasks() {
         axis: Vector3::z_axis(),
     };
     let sol = solver.solve(&task, None).unwrap();
-    let pose = chain.forward(&sol.q);
+    let pose = chain.forward(&sol.q).unwrap();
     let z = pose.rotation * Vector3::z();
     let z_star = target.rotation * Vector3::z();
     assert!(
@@ -178,4 +177,72 @@ fn solves_are_deterministic_and_inputs_checked() {
         solver.solve(&PoseTarget { target: nan_target }, None),
         Err(IkError::NonFiniteObjective)
     ));
+}
+
+#[test]
+fn collision_filter_rejects_solutions_in_collision() {
+    use jamb::robot::collision::WorldObject;
+    let (model, mut solver) = hsr_solver();
+    let chain = solver.chain().clone();
+    let mut collision = hsr::collision_model(&model).unwrap();
+    // A table top at 0.70 m in front; reach just above it with the palm facing down.
+    let table = [WorldObject::cuboid(
+        "table",
+        Isometry3::translation(0.9, 0.0, 0.675),
+        Vector3::new(0.6, 1.0, 0.05),
+    )
+    .unwrap()];
+    let target = Isometry3::from_parts(
+        Translation3::new(0.75, 0.05, 0.82),
+        UnitQuaternion::from_euler_angles(0.0, std::f64::consts::PI, 0.0),
+    );
+    let mut q_full = model.neutral_configuration();
+    let mut calls = 0;
+    let sol = solver
+        .solve_filtered(&PoseTarget { target }, None, |q| {
+            calls += 1;
+            chain.insert(q, &mut q_full).unwrap();
+            collision.is_free(&model, &q_full, &table, 0.005).unwrap()
+        })
+        .unwrap();
+    assert!(calls >= 1);
+    chain.insert(&sol.q, &mut q_full).unwrap();
+    assert!(collision.is_free(&model, &q_full, &table, 0.005).unwrap());
+    let refused = solver.solve_filtered(&PoseTarget { target }, None, |_| false);
+    assert!(
+        matches!(refused, Err(IkError::AllRejected { .. })),
+        "{refused:?}"
+    );
+}
+
+/// A user-defined task: keep the tool origin on the plane z = height (any x, y, orientation),
+/// the way Task Space Region bounds will plug in.
+struct OnPlane {
+    height: f64,
+}
+
+impl jamb::robot::ik::IkObjective for OnPlane {
+    fn residual(&self, tip: &Isometry3<f64>) -> jamb::robot::ik::Residual {
+        let mut projector = nalgebra::Matrix6::zeros();
+        projector[(2, 2)] = 1.0;
+        jamb::robot::ik::Residual {
+            error: nalgebra::Vector6::new(0.0, 0.0, self.height - tip.translation.z, 0.0, 0.0, 0.0),
+            projector: Some(projector),
+        }
+    }
+}
+
+#[test]
+fn custom_objectives_plug_in() {
+    let model = RobotModel::from_urdf_file(ARM7).unwrap();
+    let chain = KinematicChain::new(&model, "arm7_link0", "arm7_hand_tcp").unwrap();
+    let mut solver = IkSolver::new(chain.clone(), IkOptions::default()).unwrap();
+    let seed = [0.3, -0.2, 0.1, -1.5, 0.2, 1.4, 0.5];
+    let sol = solver
+        .solve(&OnPlane { height: 0.25 }, Some(&seed))
+        .unwrap();
+    assert!((chain.forward(&sol.q).unwrap().translation.z - 0.25).abs() < 1e-5);
+    // Directions the task leaves free barely move: the solution stays near the seed.
+    let moved: f64 = sol.q.iter().zip(&seed).map(|(a, b)| (a - b).abs()).sum();
+    assert!(moved < 2.0, "moved {moved}");
 }

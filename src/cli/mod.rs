@@ -14,6 +14,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod fk;
+pub mod ik;
+
 /// jamb — a behaviour-tree task executive for home service robots.
 #[derive(Debug, Parser)]
 #[command(name = "jamb", version, about, long_about = None)]
@@ -38,6 +41,10 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// The built-in door world (render what the robot sees).
     Sim(sim::SimArgs),
+    /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
+    Ik(ik::IkArgs),
+    /// Print the forward-kinematics pose of a link for given joint values.
+    Fk(fk::FkArgs),
 }
 
 /// Runs one parsed command line.
@@ -50,5 +57,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Nodes(args) => nodes::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Sim(args) => sim::run(args),
+        Command::Ik(args) => ik::run(args),
+        Command::Fk(args) => fk::run(args),
     }
 }

@@ -16,14 +16,16 @@
 //!
 //! Secondary joints (the HSR's virtual base joints) are held at their seed values for the
 //! first `primary_attempts` attempts and only unlocked, with their weights, when the
-//! primary joints alone cannot reach.
+//! primary joints alone cannot reach. A solution that moved them gets one more arm-only
+//! attempt from its own primary joints with the secondary joints back at the seed, which
+//! wins if it converges.
 
 use nalgebra::{Isometry3, Matrix6, Matrix6xX, Vector6};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::objective::IkObjective;
-use crate::robot::chain::KinematicChain;
+use crate::robot::chain::{joint_motion, KinematicChain};
 use crate::robot::jacobian::chain_jacobian_unchecked;
 
 /// Solver settings. [`IkOptions::default`] suits arms; [`IkOptions::whole_body`] adds base
@@ -119,6 +121,9 @@ pub enum IkError {
         rotation_error: f64,
         iterations: usize,
     },
+    /// Solutions were found but the caller's filter (e.g. collision check) refused them all.
+    #[error("IkUnreachable: all {rejected} solutions found were rejected (e.g. in collision) after {iterations} iterations")]
+    AllRejected { rejected: usize, iterations: usize },
     /// The seed has the wrong length or non-finite values.
     #[error("bad IK seed: {0}")]
     BadSeed(String),
@@ -166,6 +171,9 @@ pub struct IkSolver {
     mobility: Vec<f64>,
     current: Evaluation,
     trial: Evaluation,
+    /// Where the primary joints begin and how far their sub-chain can reach, when every
+    /// secondary joint precedes every primary one (see [`primary_reach`]).
+    primary_reach: Option<(usize, f64)>,
 }
 
 impl IkSolver {
@@ -203,6 +211,7 @@ impl IkSolver {
                 "tolerances must be positive and iteration/attempt counts non-zero".into(),
             ));
         }
+        let primary_reach = primary_reach(&chain, &secondary);
         Ok(Self {
             weights,
             secondary,
@@ -214,6 +223,7 @@ impl IkSolver {
             mobility: vec![0.0; n],
             current: Evaluation::new(n),
             trial: Evaluation::new(n),
+            primary_reach,
             chain,
             options,
         })
@@ -236,6 +246,18 @@ impl IkSolver {
         objective: &O,
         seed: Option<&[f64]>,
     ) -> Result<IkSolution, IkError> {
+        self.solve_filtered(objective, seed, |_| true)
+    }
+
+    /// Like [`Self::solve`], but a converged configuration is kept only if `accept` returns
+    /// true for it (e.g. a collision check); otherwise the solver restarts and looks for
+    /// another. Fails with [`IkError::AllRejected`] when solutions were found but refused.
+    pub fn solve_filtered<O: IkObjective + ?Sized>(
+        &mut self,
+        objective: &O,
+        seed: Option<&[f64]>,
+        mut accept: impl FnMut(&[f64]) -> bool,
+    ) -> Result<IkSolution, IkError> {
         let n = self.chain.dof();
         let mut seed_q = vec![0.0; n];
         match seed {
@@ -257,7 +279,8 @@ impl IkSolver {
 
         let mut rng = ChaCha8Rng::seed_from_u64(self.options.random_seed);
         let has_secondary = self.secondary.iter().any(|&s| s);
-        let primary_attempts = if has_secondary {
+        let primary_attempts = if has_secondary && self.primary_joints_may_reach(objective, &seed_q)
+        {
             self.options.primary_attempts
         } else {
             0
@@ -265,6 +288,7 @@ impl IkSolver {
         let mut best_cost = f64::INFINITY;
         let mut best_errors = (f64::INFINITY, f64::INFINITY);
         let mut iterations = 0;
+        let mut rejected = 0;
         for attempt in 0..self.options.max_attempts {
             let lock_secondary = attempt < primary_attempts;
             for i in 0..n {
@@ -286,7 +310,14 @@ impl IkSolver {
             }
             let (converged, used) = self.attempt(objective)?;
             iterations += used;
+            if converged && !accept(&self.q) {
+                rejected += 1;
+                continue;
+            }
             if converged {
+                if !lock_secondary && has_secondary && primary_attempts > 0 {
+                    iterations += self.pull_back_secondary(objective, &seed_q, &mut accept)?;
+                }
                 let (position_error, rotation_error) = split_norms(&self.current.error);
                 return Ok(IkSolution {
                     q: self.q.clone(),
@@ -303,6 +334,12 @@ impl IkSolver {
                 self.q_best.copy_from_slice(&self.q);
             }
         }
+        if rejected > 0 {
+            return Err(IkError::AllRejected {
+                rejected,
+                iterations,
+            });
+        }
         Err(IkError::Unreachable {
             best_q: self.q_best.clone(),
             position_error: best_errors.0,
@@ -311,13 +348,67 @@ impl IkSolver {
         })
     }
 
+    /// False when the task's required position is farther from the first primary joint (with
+    /// the secondary joints at the seed) than the primary sub-chain can reach, so arm-only
+    /// attempts are hopeless.
+    fn primary_joints_may_reach<O: IkObjective + ?Sized>(
+        &self,
+        objective: &O,
+        seed_q: &[f64],
+    ) -> bool {
+        let (Some((start, reach)), Some(target)) =
+            (self.primary_reach, objective.required_position())
+        else {
+            return true;
+        };
+        let mut pose = Isometry3::identity();
+        for joint in &self.chain.joints[..start] {
+            pose *= joint.origin * joint_motion(joint, seed_q);
+        }
+        pose *= self.chain.joints[start].origin;
+        (target - pose.translation.vector).norm() <= reach + self.options.position_tolerance
+    }
+
+    /// After a solution that moved the secondary joints, tries once more with them back at
+    /// their seed values and the primary joints starting from the solution: if the primary
+    /// joints alone now converge (and the filter accepts), that solution replaces it.
+    /// Returns the iterations used; `self.q` / `self.current` hold the kept solution.
+    fn pull_back_secondary<O: IkObjective + ?Sized>(
+        &mut self,
+        objective: &O,
+        seed_q: &[f64],
+        accept: &mut impl FnMut(&[f64]) -> bool,
+    ) -> Result<usize, IkError> {
+        let n = self.q.len();
+        if (0..n).all(|i| !self.secondary[i] || self.q[i] == seed_q[i]) {
+            return Ok(0);
+        }
+        self.q_best.copy_from_slice(&self.q);
+        let (pose, error, cost) = (self.current.pose, self.current.error, self.current.cost);
+        for (i, &seed_value) in seed_q.iter().enumerate() {
+            if self.secondary[i] {
+                self.q[i] = seed_value;
+                self.mobility[i] = 0.0;
+            }
+        }
+        let (converged, used) = self.attempt(objective)?;
+        if !(converged && accept(&self.q)) {
+            self.q.copy_from_slice(&self.q_best);
+            // Only pose, error and cost of the evaluation are read after a solve.
+            self.current.pose = pose;
+            self.current.error = error;
+            self.current.cost = cost;
+        }
+        Ok(used)
+    }
+
     /// One Levenberg–Marquardt run from `self.q`; returns (converged, iterations used).
     fn attempt<O: IkObjective + ?Sized>(
         &mut self,
         objective: &O,
     ) -> Result<(bool, usize), IkError> {
-        const STALL_RATIO: f64 = 0.98;
-        const MAX_STALLS: usize = 8;
+        const STALL_RATIO: f64 = 0.95;
+        const MAX_STALLS: usize = 5;
         const LAMBDA_MAX: f64 = 1e5;
         let mut lambda = 1e-2;
         let mut stalls = 0;
@@ -426,6 +517,31 @@ impl IkSolver {
     }
 }
 
+/// `(k, R)`: chain joint `k` is the first primary one and no secondary joint follows it, and
+/// every tip position the joints from `k` on can produce lies within `R` of joint `k`'s frame.
+///
+/// By the triangle inequality `R = Σ_{j>k} |tⱼ| + Σ_{prismatic j≥k} maxᵢ|travelⱼ| + |t_tip|`,
+/// with `tⱼ` the translation of joint `j`'s (folded) origin: rotations keep lengths.
+fn primary_reach(chain: &KinematicChain, secondary: &[bool]) -> Option<(usize, f64)> {
+    let start = chain.joints.iter().position(|j| !secondary[j.variable])?;
+    if chain.joints[start..].iter().any(|j| secondary[j.variable]) {
+        return None;
+    }
+    let mut reach = chain.tip_offset.translation.vector.norm();
+    for (k, joint) in chain.joints.iter().enumerate().skip(start) {
+        if k > start {
+            reach += joint.origin.translation.vector.norm();
+        }
+        if joint.prismatic {
+            let v = joint.variable;
+            let ends = [chain.lower[v], chain.upper[v]]
+                .map(|x| (joint.multiplier * x + joint.offset).abs());
+            reach += ends[0].max(ends[1]);
+        }
+    }
+    reach.is_finite().then_some((start, reach))
+}
+
 /// FK + Jacobian + residual at `q`, with the task's projector applied to both.
 fn evaluate<O: IkObjective + ?Sized>(
     chain: &KinematicChain,
@@ -461,4 +577,43 @@ fn split_norms(e: &Vector6<f64>) -> (f64, f64) {
 fn wrap_angle(v: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
     v - TAU * ((v + PI) / TAU).floor()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{hsr, RobotModel};
+    use rand::SeedableRng;
+
+    #[test]
+    fn primary_reach_bounds_every_reachable_tip() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/hsrb.urdf");
+        let model = RobotModel::from_urdf_file(path).unwrap();
+        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+        let secondary: Vec<bool> = chain.names.iter().map(|n| n.starts_with("odom_")).collect();
+        let (start, reach) = primary_reach(&chain, &secondary).unwrap();
+        assert_eq!(chain.names[chain.joints[start].variable], "arm_lift_joint");
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut q = vec![0.0; chain.dof()];
+        let mut farthest: f64 = 0.0;
+        for _ in 0..2000 {
+            let full = model.random_configuration(&mut rng);
+            chain.extract(&full, &mut q).unwrap();
+            let mut frame = Isometry3::identity();
+            for joint in &chain.joints[..start] {
+                frame *= joint.origin * joint_motion(joint, &q);
+            }
+            frame *= chain.joints[start].origin;
+            let tip = chain.forward(&q).unwrap();
+            let d = (tip.translation.vector - frame.translation.vector).norm();
+            assert!(d <= reach + 1e-12, "{d} > {reach}");
+            farthest = farthest.max(d);
+        }
+        // The bound is not wildly loose: sampled reach gets within 20% of it.
+        assert!(farthest > 0.8 * reach, "{farthest} vs {reach}");
+        // Secondary joints after a primary one disable the screen.
+        let mut mixed = secondary.clone();
+        mixed[chain.dof() - 1] = true;
+        assert!(primary_reach(&chain, &mixed).is_none());
+    }
 }
