@@ -154,3 +154,19 @@ fn frames_differ_by_noise_but_not_by_geometry() {
         "the RGB image of a still scene is the same"
     );
 }
+
+#[test]
+fn the_robots_own_hand_shows_when_the_head_looks_down() {
+    let sim = sim(WORLD);
+    let truth = sim.ground_truth();
+    let robot = sim.robot();
+    let count = |labels: &[Label]| labels.iter().filter(|l| **l == Label::Robot).count();
+    assert_eq!(
+        count(&truth.render_labelled(false, 0).labels),
+        0,
+        "looking ahead, the hand is out of view"
+    );
+    block_on(robot.camera.point_head(0.0, -0.9)).unwrap();
+    let seen = count(&truth.render_labelled(false, 0).labels);
+    assert!(seen > 10_000, "the hand occludes the floor: {seen} pixels");
+}

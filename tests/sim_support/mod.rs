@@ -4,8 +4,7 @@
 use jamb::backends::sim::robot_model::SimRobotModel;
 use jamb::backends::sim::{DoorTruth, SimBackend, WorldSpec};
 use jamb::robot::hsr;
-use jamb::robot::ik::{IkOptions, IkSolver, PoseTarget};
-use jamb::robot::KinematicChain;
+use jamb::robot::ik::{IkSolver, PoseTarget};
 use jamb::robot_interface::{JointTrajectory, Robot, RobotError, TrajectoryPoint};
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -39,10 +38,8 @@ pub struct HandMover {
 impl HandMover {
     pub fn new() -> Self {
         let model = SimRobotModel::hsr().unwrap().model;
-        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
-        let options = IkOptions::whole_body(&chain, &hsr::BASE_JOINTS, 0.25, 2);
         HandMover {
-            solver: IkSolver::new(chain, options).unwrap(),
+            solver: hsr::whole_body_ik(&model).unwrap(),
         }
     }
 

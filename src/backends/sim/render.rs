@@ -219,6 +219,7 @@ fn cast(shape: &Shape, ray: &Ray, max_toi: f64) -> Option<(f64, Vector)> {
     let hit = match shape {
         Shape::Cuboid(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
         Shape::Cylinder(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
+        Shape::Capsule(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
         Shape::Ball(s) => s.cast_local_ray_and_get_normal(ray, max_toi, true),
     }?;
     Some((hit.time_of_impact, hit.normal))
@@ -243,6 +244,7 @@ pub fn render(
             let aabb = match &p.shape {
                 Shape::Cuboid(s) => s.compute_aabb(&pose),
                 Shape::Cylinder(s) => s.compute_aabb(&pose),
+                Shape::Capsule(s) => s.compute_aabb(&pose),
                 Shape::Ball(s) => s.compute_aabb(&pose),
             };
             let mins = [aabb.mins.x, aabb.mins.y, aabb.mins.z];

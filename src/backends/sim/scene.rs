@@ -2,7 +2,7 @@
 //! panel, handle and carcass as parry3d primitives posed in `odom`.
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use parry3d_f64::shape::{Ball, Cuboid, Cylinder};
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder};
 
 use super::door::DoorModel;
 use super::state::SimState;
@@ -25,6 +25,8 @@ pub enum Label {
     Handle(u16),
     /// A door's carcass (or a drawer's box).
     Body(u16),
+    /// The robot itself (its arm and hand can occlude what the camera sees).
+    Robot,
 }
 
 /// A primitive shape in its local frame (parry conventions: cylinders along local y).
@@ -32,6 +34,7 @@ pub enum Label {
 pub enum Shape {
     Cuboid(Cuboid),
     Cylinder(Cylinder),
+    Capsule(Capsule),
     Ball(Ball),
 }
 
@@ -164,6 +167,7 @@ pub fn build_scene(state: &SimState) -> Scene {
             Label::Furniture(i as u16),
         );
     }
+    add_robot(&mut scene, state);
     for (i, door) in state.doors.iter().enumerate() {
         let st = state.door_states[i];
         add_door(
@@ -285,6 +289,48 @@ fn add_door(
                 let side = panel * Isometry3::translation(-t - inner / 2.0, s * w * 0.45, -h * 0.1);
                 scene.cuboid(side, Vector3::new(inner, CARCASS, h * 0.6), c, bl);
             }
+        }
+    }
+}
+
+/// Colour of the robot's shells.
+const ROBOT_COLOUR: [u8; 3] = [70, 72, 78];
+
+/// The robot's collision primitives at its current joints, except the head's own (the camera
+/// sits inside them).
+fn add_robot(scene: &mut Scene, state: &SimState) {
+    use crate::robot::Geometry;
+    let model = &state.robot.model;
+    // URDF cylinders and capsules run along z, parry's along y: turn y onto z.
+    let y_to_z = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    for (link, pose) in model.links.iter().zip(&state.link_poses) {
+        if link.name.starts_with("head_") {
+            continue;
+        }
+        for g in &link.collisions {
+            let at = pose * g.origin;
+            let (shape, at) = match &g.geometry {
+                Geometry::Box { size } => (
+                    Shape::Cuboid(Cuboid::new(to_parry_vector(&(size / 2.0)))),
+                    at,
+                ),
+                Geometry::Cylinder { radius, length } => (
+                    Shape::Cylinder(Cylinder::new(length / 2.0, *radius)),
+                    at * y_to_z,
+                ),
+                Geometry::Capsule { radius, length } => (
+                    Shape::Capsule(Capsule::new_y(length / 2.0, *radius)),
+                    at * y_to_z,
+                ),
+                Geometry::Sphere { radius } => (Shape::Ball(Ball::new(*radius)), at),
+                Geometry::Mesh { .. } => continue,
+            };
+            scene.primitives.push(Primitive {
+                shape,
+                pose: at,
+                colour: ROBOT_COLOUR,
+                label: Label::Robot,
+            });
         }
     }
 }
