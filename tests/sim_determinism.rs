@@ -11,7 +11,7 @@ use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 fn run(seed: u64) -> Vec<u64> {
     // A high random slip rate so the slip draw matters.
     let world = lever_door_world(None, seed)
-        .replace("robot:", "gripper: { slip_rate_per_metre: 4.0 }\nrobot:");
+        .replace("slip_rate_per_metre: 0.0", "slip_rate_per_metre: 4.0");
     let sim = sim(&world);
     let truth = sim.ground_truth();
     let robot = sim.robot();

@@ -133,7 +133,11 @@ fn pulling_straight_back_slips_at_the_force_limit() {
 
 #[test]
 fn drawer_opens_along_its_axis() {
-    let sim = sim(include_str!("../config/worlds/drawer.yaml"));
+    let world = format!(
+        "{}gripper: {{ slip_rate_per_metre: 0.0 }}\n",
+        include_str!("../config/worlds/drawer.yaml")
+    );
+    let sim = sim(&world);
     let truth = sim.ground_truth();
     let robot = sim.robot();
     let mut mover = HandMover::new();
@@ -169,7 +173,8 @@ fn a_sliding_door_moves_along_its_axis_and_a_knob_turns_in_place() {
         doors:\n  - name: door\n    kind: prismatic\n    pose: { xyz: [1.0, 0.0, 0.9], yaw_deg: 180 }\n\
         \x20   panel: { width: 0.6, height: 1.0, thickness: 0.03 }\n    travel: 0.3\n    axis: [0, 1, 0]\n\
         \x20   handle: { type: knob, orientation: horizontal, position: [0.0, 0.0], length: 0.05 }\n\
-        \x20   friction: 1.0\n";
+        \x20   friction: 1.0\n\
+        gripper: { slip_rate_per_metre: 0.0 }\n";
     let sim = sim(world);
     let truth = sim.ground_truth();
     let robot = sim.robot();

@@ -15,12 +15,14 @@ pub fn sim(yaml: &str) -> SimBackend {
 }
 
 /// A room with one unlatched (or latched, when `latch` is set) lever door 1.25 m ahead.
+/// Random slips are off (`slip_rate_per_metre: 0.0`) so tests see only the force model.
 pub fn lever_door_world(latch: Option<&str>, seed: u64) -> String {
     let latch = latch
         .map(|l| format!("    latch: {l}\n"))
         .unwrap_or_default();
     format!(
         "name: lever\nseed: {seed}\nroom: {{ min: [-1.5, -2.0], max: [2.5, 2.0], height: 2.5 }}\n\
+         gripper: {{ slip_rate_per_metre: 0.0 }}\n\
          robot:\n  joints: {{ wrist_flex_joint: -1.57 }}\n\
          doors:\n  - name: door\n    kind: revolute\n    pose: {{ xyz: [1.25, 0.0, 1.0], yaw_deg: 180 }}\n\
          \x20   panel: {{ width: 0.9, height: 2.0, thickness: 0.04 }}\n    hinge: right\n    opens: pull\n\

@@ -275,9 +275,8 @@ impl Base for SimBackend {
             }
             let vars = {
                 let mut s = lock(&self.shared);
-                let id = s.next_id();
                 let end = s.time_us + (seconds * 1e6).round() as u64;
-                s.base_velocity = Some((id, velocity, end));
+                s.base_velocity = Some((velocity, end));
                 s.robot.base_variables.to_vec()
             };
             let guard = HoldOnDrop::new(&self.shared, vars, None);
@@ -463,8 +462,7 @@ impl Gripper for SimBackend {
                     Some(d) => hand_angle_for_width(2.0 * s.doors[d].grip_radius).max(HAND_CLOSED),
                     None => HAND_CLOSED,
                 };
-                let id = s.next_id();
-                s.closing = Some(Closing { id, door, force });
+                s.closing = Some(Closing { door, force });
                 v
             };
             let mut guard = HoldOnDrop::new(&self.shared, vec![v], None);

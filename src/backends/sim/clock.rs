@@ -5,6 +5,8 @@
 //!
 //! A waiter first yields once before advancing, so that other futures polled in the same
 //! round (a parallel branch starting a motion) can register earlier deadlines first.
+//! Runs are reproducible on a single-threaded executor (`block_on`, tokio's current-thread
+//! runtime), where the order of polls is itself deterministic.
 
 use std::future::Future;
 use std::pin::Pin;

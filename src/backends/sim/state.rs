@@ -74,7 +74,6 @@ pub struct Grasp {
 /// A closing gripper: where the fingers will stop and whether they stop on a handle.
 #[derive(Debug, Clone, Copy)]
 pub struct Closing {
-    pub id: u64,
     pub door: Option<usize>,
     pub force: f64,
 }
@@ -110,7 +109,8 @@ pub struct SimState {
     pub reference: Vec<f64>,
     pub link_poses: Vec<Isometry3<f64>>,
     pub arm_motion: Option<ArmMotion>,
-    pub base_velocity: Option<(u64, BaseVelocity, u64)>,
+    /// A velocity command and the time (µs) it ends.
+    pub base_velocity: Option<(BaseVelocity, u64)>,
     pub compliance: Option<Compliance>,
     pub doors: Vec<DoorModel>,
     pub door_states: Vec<DoorState>,
@@ -263,7 +263,7 @@ impl SimState {
                 self.reference[v] = value;
             }
         }
-        if let Some((_, vel, end)) = self.base_velocity {
+        if let Some((vel, end)) = self.base_velocity {
             if t > end {
                 self.base_velocity = None;
             } else {
@@ -328,7 +328,7 @@ impl SimState {
             self.relax_door(i, dt);
         }
         if let Some(g) = self.grasp {
-            self.solve_grasped_door(g, dt);
+            self.solve_grasped_door(g);
         } else {
             self.hand_wrench = Wrench::zero();
             self.true_hand = None;
@@ -374,7 +374,7 @@ impl SimState {
     /// Quasi-static solve of the held door: Gauss–Seidel Newton steps on the opening `x` (with
     /// Coulomb friction and the latch) and the handle turn `φ` (within its stops), then the
     /// constraint wrench, the grip capacity check and the random slip draw.
-    fn solve_grasped_door(&mut self, g: Grasp, _dt: f64) {
+    fn solve_grasped_door(&mut self, g: Grasp) {
         let commanded = self.hand_pose();
         let d = self.doors[g.door].clone();
         let mut st = self.door_states[g.door];

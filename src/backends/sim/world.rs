@@ -147,7 +147,8 @@ pub struct GripperSpec {
     pub friction: f64,
     /// Lever arm turning the grip capacity into a torque capacity (m).
     pub torque_arm: f64,
-    /// Random slips per metre of hand travel while holding a handle.
+    /// Random slips per metre of hand travel while holding a handle. The default 0.1 matches
+    /// the thesis's 4 slips in 30 openings of about 1.2 m of hand travel each.
     pub slip_rate_per_metre: f64,
 }
 
@@ -159,7 +160,7 @@ impl Default for GripperSpec {
             approach_tolerance_deg: 25.0,
             friction: 0.8,
             torque_arm: 0.05,
-            slip_rate_per_metre: 0.05,
+            slip_rate_per_metre: 0.1,
         }
     }
 }
