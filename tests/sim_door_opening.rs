@@ -208,3 +208,47 @@ fn a_sliding_door_moves_along_its_axis_and_a_knob_turns_in_place() {
         assert!(max_force < 0.5 * FORCE_CAPACITY, "{max_force:.1} N");
     });
 }
+
+#[test]
+fn random_slips_follow_the_rate_per_metre() {
+    // λ = 1 slip per metre; the grip centre travels r·60° along the arc.
+    let runs = 24;
+    let mut slipped = 0;
+    let mut travel = 0.0;
+    for seed in 0..runs {
+        let world = lever_door_world(None, 100 + seed)
+            .replace("slip_rate_per_metre: 0.0", "slip_rate_per_metre: 1.0");
+        let sim = sim(&world);
+        let truth = sim.ground_truth();
+        let robot = sim.robot();
+        let mut mover = HandMover::new();
+        block_on(async {
+            let grasp = grasp_handle(&sim, &robot, &mut mover).await;
+            let door = truth.door("door").unwrap();
+            travel = door.radius() * 60f64.to_radians();
+            let axis = Unit::new_normalize(door.axis_direction);
+            let hinge = door.axis_point;
+            let arc: Vec<Isometry3<f64>> = (1..=60)
+                .map(|deg| {
+                    let r = UnitQuaternion::from_axis_angle(&axis, (deg as f64).to_radians());
+                    Translation3::from(hinge.coords) * r * Translation3::from(-hinge.coords) * grasp
+                })
+                .collect();
+            let (_, error) = follow(&robot, &truth, &mut mover, &arc).await;
+            if let Some(e) = error {
+                assert!(
+                    matches!(e, RobotError::GraspLost(ref r) if r == "random slip"),
+                    "{e}"
+                );
+                slipped += 1;
+            }
+        });
+    }
+    let expected = 1.0 - (-travel).exp();
+    let observed = slipped as f64 / runs as f64;
+    let sd = (expected * (1.0 - expected) / runs as f64).sqrt();
+    assert!(
+        (observed - expected).abs() < 3.0 * sd,
+        "{slipped}/{runs} slipped over {travel:.2} m, expected {expected:.2}"
+    );
+}
