@@ -221,3 +221,21 @@ fn simulated_time_runs_faster_than_real_time() {
         "{simulated:.1} simulated s took {wall:.3} wall s"
     );
 }
+
+#[test]
+fn an_unreachable_base_goal_times_out_and_stops() {
+    let sim = sim(WORLD);
+    let robot = sim.robot();
+    block_on(async {
+        // odom_x is limited to ±10 m, so the base can never arrive.
+        let result = robot.base.move_to(planar_pose(12.0, 0.0, 0.0)).await;
+        assert!(
+            matches!(result, Err(RobotError::Timeout { .. })),
+            "{result:?}"
+        );
+        let stopped = robot.base.pose().await.unwrap();
+        robot.clock.sleep(1.0).await.unwrap();
+        let later = robot.base.pose().await.unwrap();
+        assert!((later.translation.vector - stopped.translation.vector).norm() < 1e-9);
+    });
+}

@@ -66,3 +66,33 @@ impl OrganizedCloud {
         self.points.iter().filter(|p| p[0].is_finite()).count()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_by_pixel_with_nan_for_no_return() {
+        let k = CameraIntrinsics {
+            width: 2,
+            height: 1,
+            fx: 1.0,
+            fy: 1.0,
+            cx: 0.5,
+            cy: 0.0,
+        };
+        let cloud = OrganizedCloud {
+            width: 2,
+            height: 1,
+            points: vec![[0.1, 0.2, 1.0], [f32::NAN; 3]],
+            colours: vec![[0; 3]; 2],
+            intrinsics: k,
+            camera_pose: Isometry3::identity(),
+        };
+        assert_eq!(cloud.valid_count(), 1);
+        assert!(cloud.point(0, 0).is_some());
+        assert!(cloud.point(1, 0).is_none());
+        assert!(cloud.point(2, 0).is_none());
+        assert_eq!(CameraIntrinsics::hsr_head().pixel_count(), 640 * 480);
+    }
+}

@@ -153,3 +153,69 @@ impl CameraFrame {
         self.cloud.camera_pose
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn trajectory(times: &[f64]) -> JointTrajectory {
+        JointTrajectory {
+            joint_names: vec!["a".into(), "b".into()],
+            points: times
+                .iter()
+                .map(|&t| TrajectoryPoint {
+                    positions: vec![0.0, 1.0],
+                    time_from_start: t,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn trajectory_shape_is_checked() {
+        assert!(trajectory(&[0.5, 1.0]).validate().is_ok());
+        assert!(
+            trajectory(&[0.0, 1.0]).validate().is_ok(),
+            "a start point at t = 0 is allowed"
+        );
+        assert!(trajectory(&[]).validate().is_err());
+        assert!(trajectory(&[1.0, 1.0]).validate().is_err());
+        assert!(trajectory(&[-1.0]).validate().is_err());
+        let mut t = trajectory(&[1.0]);
+        t.points[0].positions.pop();
+        assert!(t
+            .validate()
+            .unwrap_err()
+            .contains("1 positions for 2 joints"));
+        let mut t = trajectory(&[1.0]);
+        t.joint_names[1] = "a".into();
+        assert!(t.validate().unwrap_err().contains("twice"));
+        assert_eq!(trajectory(&[0.5, 2.0]).duration(), 2.0);
+    }
+
+    #[test]
+    fn stiffness_must_be_positive() {
+        let ok = Compliance {
+            linear: Vector3::repeat(300.0),
+            angular: Vector3::repeat(10.0),
+        };
+        assert!(ok.validate().is_ok());
+        let mut bad = ok;
+        bad.angular.z = 0.0;
+        assert!(bad.validate().is_err());
+        bad.angular.z = f64::NAN;
+        assert!(bad.validate().is_err());
+    }
+
+    #[test]
+    fn joint_state_lookup_by_name() {
+        let s = JointState {
+            stamp: 0.0,
+            names: vec!["x".into(), "y".into()],
+            positions: vec![1.0, 2.0],
+            velocities: vec![0.0, 0.0],
+        };
+        assert_eq!(s.position("y"), Some(2.0));
+        assert_eq!(s.position("z"), None);
+    }
+}
