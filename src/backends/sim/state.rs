@@ -481,7 +481,10 @@ impl SimState {
     }
 
     /// The door whose handle is between the open fingers, if the palm is within the
-    /// position and approach tolerances of one.
+    /// position and approach tolerances of one: the point `grasp_depth` ahead of the palm lies
+    /// within `position_tolerance` of the grip axis, and the palm's z axis is within
+    /// `approach_tolerance_deg` of the door's inward normal. The palm's roll about z is not
+    /// checked.
     pub fn handle_in_reach(&self) -> Option<usize> {
         let grip = &self.spec.gripper;
         let hand = self.hand_pose();
