@@ -239,3 +239,31 @@ fn an_unreachable_base_goal_times_out_and_stops() {
         assert!((later.translation.vector - stopped.translation.vector).norm() < 1e-9);
     });
 }
+
+/// Spawned tasks on tokio's current-thread runtime share the simulated timeline. (On a
+/// multi-threaded runtime a task busy on another thread is not waited for; see `clock.rs`.)
+#[test]
+fn the_clock_works_under_tokio_with_spawned_tasks() {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .build()
+        .unwrap();
+    let sim = sim(WORLD);
+    let robot = sim.robot();
+    runtime.block_on(async {
+        let r = robot.clone();
+        let watcher = tokio::spawn(async move {
+            let mut ticks = 0;
+            while r.clock.now() < 2.0 {
+                r.clock.sleep(0.25).await.unwrap();
+                ticks += 1;
+            }
+            ticks
+        });
+        let traj = trajectory(&[(2.0, [0.2, -0.5, -1.0])]);
+        robot.arm.follow_trajectory(traj).await.unwrap();
+        let end = robot.clock.now();
+        let ticks = watcher.await.unwrap();
+        assert_eq!(ticks, 8, "the watcher woke every 0.25 s up to 2 s");
+        assert!((2.0..2.6).contains(&end), "{end}");
+    });
+}

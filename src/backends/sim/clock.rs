@@ -5,8 +5,11 @@
 //!
 //! A waiter first yields once before advancing, so that other futures polled in the same
 //! round (a parallel branch starting a motion) can register earlier deadlines first.
-//! Runs are reproducible on a single-threaded executor (`block_on`, tokio's current-thread
-//! runtime), where the order of polls is itself deterministic.
+//! Run the simulator on a single-threaded executor (`block_on`, tokio's current-thread
+//! runtime): there the order of polls is deterministic, so runs are reproducible, and a task
+//! between two waits cannot be overtaken. On a multi-threaded runtime a task busy on another
+//! thread (not registered as a waiter at that instant) is not waited for, so concurrent tasks
+//! may see time jump.
 
 use std::future::Future;
 use std::pin::Pin;
