@@ -3,6 +3,7 @@
 //! `bt` is the engine and knows nothing about robots; the other modules are the
 //! robot side (see DESIGN.md for the layering).
 
+pub mod backends;
 pub mod bt;
 pub mod cli;
 pub mod geometry;

@@ -15,6 +15,7 @@ mod perceive;
 mod run;
 mod schema;
 mod show;
+mod sim;
 mod test;
 mod tree;
 mod validate;
@@ -51,6 +52,8 @@ pub enum Command {
     ImportXml(import_xml::ImportXmlArgs),
     /// Draw a run's trace as a self-contained HTML page.
     Show(show::ShowArgs),
+    /// The built-in door world (render what the robot sees).
+    Sim(sim::SimArgs),
     /// Solve inverse kinematics for a list of pose targets (JSON) and report each case.
     Ik(ik::IkArgs),
     /// Print the forward-kinematics pose of a link for given joint values.
@@ -83,5 +86,6 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Map(args) => map::run(args),
         Command::Perceive(args) => perceive::run(args),
         Command::Detect(args) => detect::run(args),
+        Command::Sim(args) => sim::run(args),
     }
 }

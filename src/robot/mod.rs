@@ -14,7 +14,9 @@ pub mod chain;
 pub mod collision;
 pub mod error;
 pub mod hsr;
+
 pub mod ik;
+pub mod interface;
 pub mod jacobian;
 pub mod kinematics;
 pub mod model;
