@@ -3,7 +3,7 @@
 //!
 //! Run with `cargo bench --bench sim`.
 
-#[path = "../tests/sim_support/mod.rs"]
+#[path = "../tests/integration/sim_support/mod.rs"]
 mod sim_support;
 
 use std::time::Instant;

@@ -1,11 +1,9 @@
 //! The same seed and the same commands give a bit-identical run; another seed does not.
 
-mod sim_support;
-
+use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 use futures::executor::block_on;
 use jamb::robot::interface::Compliance;
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
-use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 
 /// Everything observable of one scripted run, as bits.
 fn run(seed: u64) -> Vec<u64> {

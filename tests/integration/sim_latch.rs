@@ -1,13 +1,11 @@
 //! A latch releases only when the handle is turned the right way; the wrong way meets a stop,
 //! and a lever without a latch resists both ways.
 
-mod sim_support;
-
+use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 use futures::executor::block_on;
 use jamb::backends::sim::SimBackend;
 use jamb::robot::interface::{frames, Compliance, JointTrajectory, TrajectoryPoint};
 use nalgebra::{Translation3, Unit, UnitQuaternion, Vector3};
-use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 
 /// Which way is a positive wrist roll, as seen from the door's front: +1 clockwise.
 fn wrist_roll_clockwise_sign(sim: &SimBackend) -> f64 {

@@ -1,14 +1,12 @@
 //! The head camera's cloud: a door 1.2 m ahead, fitted by least squares, lies within 2 mm of
 //! the true panel plane; depth noise, outliers and dropouts have the configured sizes.
 
-mod sim_support;
-
+use crate::sim_support::sim;
 use futures::executor::block_on;
 use jamb::backends::sim::Label;
 use nalgebra::{Matrix3, Point3, SymmetricEigen, Vector3};
-use sim_support::sim;
 
-const WORLD: &str = include_str!("../config/worlds/single_door.yaml");
+const WORLD: &str = include_str!("../../config/worlds/single_door.yaml");
 
 /// Least-squares plane through points: the centroid and the covariance's smallest
 /// eigenvector, `min Σ (n·(p − c))²`.

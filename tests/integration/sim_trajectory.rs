@@ -2,19 +2,17 @@
 //! dropping a command stops the motion; bad commands are typed errors; simulated time runs
 //! much faster than real time.
 
-mod sim_support;
-
 use std::cell::RefCell;
 use std::time::Instant;
 
+use crate::sim_support::sim;
 use futures::executor::block_on;
 use futures::future::{select, Either};
 use futures::FutureExt;
 use jamb::backends::sim::planar_pose;
 use jamb::robot::interface::{frames, JointTrajectory, Robot, RobotError, TrajectoryPoint};
-use sim_support::sim;
 
-const WORLD: &str = include_str!("../config/worlds/single_door.yaml");
+const WORLD: &str = include_str!("../../config/worlds/single_door.yaml");
 const JOINTS: [&str; 3] = ["arm_lift_joint", "arm_flex_joint", "wrist_flex_joint"];
 
 fn trajectory(points: &[(f64, [f64; 3])]) -> JointTrajectory {

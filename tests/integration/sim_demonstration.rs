@@ -1,12 +1,10 @@
 //! Demonstration mode: a person opens a door along its true motion while the robot watches.
 
-mod sim_support;
-
+use crate::sim_support::sim;
 use futures::executor::block_on;
 use jamb::backends::sim::{Label, SimError};
-use sim_support::sim;
 
-const WORLD: &str = include_str!("../config/worlds/single_door.yaml");
+const WORLD: &str = include_str!("../../config/worlds/single_door.yaml");
 
 #[test]
 fn a_demonstrated_opening_moves_the_door_and_shows_in_the_frames() {

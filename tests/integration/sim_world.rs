@@ -2,7 +2,7 @@
 
 use jamb::backends::sim::{SimBackend, SimError, WorldError, WorldSpec};
 
-const GOOD: &str = include_str!("../config/worlds/single_door.yaml");
+const GOOD: &str = include_str!("../../config/worlds/single_door.yaml");
 
 fn load(yaml: &str) -> Result<WorldSpec, WorldError> {
     WorldSpec::from_yaml(yaml, "test.yaml")

@@ -1,13 +1,11 @@
 //! Pulling a revolute door along its true arc opens it with small force; pulling it straight
 //! back builds constraint force until the grasp slips at the grip's limit.
 
-mod sim_support;
-
+use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 use futures::executor::block_on;
 use jamb::backends::sim::{GroundTruth, SimBackend};
 use jamb::robot::interface::{Compliance, Robot, RobotError};
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
-use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 
 const GRIP_FORCE: f64 = 30.0;
 /// The default grip friction 0.8 times the grip force.
@@ -135,7 +133,7 @@ fn pulling_straight_back_slips_at_the_force_limit() {
 fn drawer_opens_along_its_axis() {
     let world = format!(
         "{}gripper: {{ slip_rate_per_metre: 0.0 }}\n",
-        include_str!("../config/worlds/drawer.yaml")
+        include_str!("../../config/worlds/drawer.yaml")
     );
     let sim = sim(&world);
     let truth = sim.ground_truth();

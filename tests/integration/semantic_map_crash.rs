@@ -15,7 +15,7 @@ use nalgebra::Vector3;
 
 const WRITER_ENV: &str = "JAMB_TEST_MAP_WRITER_DB";
 const BATCH: u64 = 5;
-const TEST_NAME: &str = "writer_killed_mid_transaction_loses_nothing_committed";
+const TEST_NAME: &str = "semantic_map_crash::writer_killed_mid_transaction_loses_nothing_committed";
 
 /// The door the writer stores as number `i`: a pure function of `i`.
 fn door_for(i: u64) -> DoorRecord {

@@ -1,10 +1,8 @@
 //! A grasp near the handle holds; one too far or at a wrong angle closes on nothing.
 
-mod sim_support;
-
+use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 use futures::executor::block_on;
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
-use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 
 fn grasp_with_offset(offset: Vector3<f64>, tilt_deg: f64) -> (bool, f64) {
     let sim = sim(&lever_door_world(None, 11));

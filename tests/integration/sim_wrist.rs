@@ -1,12 +1,10 @@
 //! The wrist sensor reports the constraint wrench in `wrist_ft_sensor_frame`, with its bias
 //! and noise; the base drives at commanded velocities; concurrent waits share one timeline.
 
-mod sim_support;
-
+use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 use futures::executor::block_on;
 use jamb::robot::interface::{frames, BaseVelocity, Compliance};
 use nalgebra::Vector3;
-use sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
 
 #[test]
 fn the_wrist_reads_the_constraint_force_in_its_own_frame() {
@@ -77,7 +75,7 @@ fn the_wrist_reads_the_constraint_force_in_its_own_frame() {
 
 #[test]
 fn the_base_drives_at_a_commanded_velocity() {
-    let sim = sim(include_str!("../config/worlds/single_door.yaml"));
+    let sim = sim(include_str!("../../config/worlds/single_door.yaml"));
     let robot = sim.robot();
     block_on(async {
         robot
@@ -113,7 +111,7 @@ fn the_base_drives_at_a_commanded_velocity() {
 
 #[test]
 fn concurrent_waits_share_one_timeline() {
-    let sim = sim(include_str!("../config/worlds/single_door.yaml"));
+    let sim = sim(include_str!("../../config/worlds/single_door.yaml"));
     let robot = sim.robot();
     block_on(async {
         let t0 = robot.clock.now();
