@@ -8,6 +8,7 @@ pub mod bt;
 pub mod cli;
 pub mod geometry;
 pub mod learning;
+pub mod manipulation;
 pub mod perception;
 pub mod robot;
 pub mod semantic_map;

@@ -1,0 +1,22 @@
+//! Manipulation: Task Space Regions (Berenson et al.; thesis 5.3.2), the drawer and hinged
+//! door regions, projection onto them, and regions built from learned kinematic models.
+//!
+//! - [`tsr::Tsr`]: `T0_w`, `Tw_e`, bounds `Bw`; displacement and distance as thesis 5.3.2.2.
+//! - [`tsr_chain::TsrChain`]: regions in series.
+//! - [`door_regions`]: the thesis's drawer and hinged-door constraints and goals.
+//! - [`projection::Projector`]: damped pseudo-inverse iteration onto a region.
+//! - [`from_model::regions_from_model`]: regions from a revolute or prismatic model.
+
+pub mod door_regions;
+pub mod error;
+pub mod from_model;
+pub mod projection;
+pub mod tsr;
+pub mod tsr_chain;
+
+pub use door_regions::{drawer_regions, hinged_door_regions, OpeningRegions};
+pub use error::ManipulationError;
+pub use from_model::regions_from_model;
+pub use projection::{Projection, ProjectionOptions, Projector};
+pub use tsr::{Bounds, Tsr};
+pub use tsr_chain::{ChainDistance, ChainDistanceOptions, TsrChain};
