@@ -7,6 +7,7 @@ mod import_xml;
 mod learning_articulation_data;
 mod learning_cli;
 mod learning_synthetic;
+mod manipulation_projection;
 mod perception_cli;
 mod perception_detector;
 mod perception_filters;
