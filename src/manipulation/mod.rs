@@ -6,6 +6,7 @@
 //! - [`door_regions`]: the thesis's drawer and hinged-door constraints and goals.
 //! - [`projection::Projector`]: damped pseudo-inverse iteration onto a region.
 //! - [`from_model::regions_from_model`]: regions from a revolute or prismatic model.
+//! - [`unlatch::unlatch`]: releasing a grasped handle by wrist torque (thesis 5.2.2).
 
 pub mod door_regions;
 pub mod error;
@@ -13,6 +14,8 @@ pub mod from_model;
 pub mod projection;
 pub mod tsr;
 pub mod tsr_chain;
+pub mod unlatch;
+pub mod wrench;
 
 pub use door_regions::{drawer_regions, hinged_door_regions, OpeningRegions};
 pub use error::ManipulationError;
@@ -20,3 +23,4 @@ pub use from_model::regions_from_model;
 pub use projection::{Projection, ProjectionOptions, Projector};
 pub use tsr::{Bounds, Tsr};
 pub use tsr_chain::{ChainDistance, ChainDistanceOptions, TsrChain};
+pub use unlatch::{unlatch, Release, UnlatchError, UnlatchParams, UnlatchReport};

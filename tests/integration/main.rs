@@ -8,6 +8,7 @@ mod learning_articulation_data;
 mod learning_cli;
 mod learning_synthetic;
 mod manipulation_projection;
+mod manipulation_unlatch;
 mod perception_cli;
 mod perception_detector;
 mod perception_filters;

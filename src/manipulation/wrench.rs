@@ -1,0 +1,47 @@
+//! Wrist wrench readings moved to the palm frame, relative to a tare taken at rest.
+
+use nalgebra::Vector3;
+
+use crate::robot::interface::{frames, Robot, RobotError, Wrench};
+
+/// The wrench on the hand expressed at the palm origin in palm axes:
+/// `f_h = R f_s`, `τ_h = R τ_s + p × f_h` with `(R, p)` the sensor pose in the palm frame.
+pub async fn palm_wrench(robot: &Robot) -> Result<Wrench, RobotError> {
+    let w = robot.wrist.wrench().await?;
+    let sensor = robot
+        .frames
+        .pose_of(frames::WRIST_FT_SENSOR, frames::HAND_PALM)?;
+    let f = sensor.rotation * w.force;
+    let tau = sensor.rotation * w.torque + sensor.translation.vector.cross(&f);
+    Ok(Wrench {
+        force: f,
+        torque: tau,
+    })
+}
+
+/// A palm wrench relative to a tare (bias and static load removed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tare {
+    force: Vector3<f64>,
+    torque: Vector3<f64>,
+}
+
+impl Tare {
+    /// Reads the current palm wrench as the zero.
+    pub async fn take(robot: &Robot) -> Result<Self, RobotError> {
+        let w = palm_wrench(robot).await?;
+        Ok(Self {
+            force: w.force,
+            torque: w.torque,
+        })
+    }
+
+    /// The palm wrench now, minus the tare.
+    pub async fn read(&self, robot: &Robot) -> Result<Wrench, RobotError> {
+        let w = palm_wrench(robot).await?;
+        Ok(Wrench {
+            force: w.force - self.force,
+            torque: w.torque - self.torque,
+        })
+    }
+}
