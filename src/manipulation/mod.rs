@@ -6,12 +6,16 @@
 //! - [`door_regions`]: the thesis's drawer and hinged-door constraints and goals.
 //! - [`projection::Projector`]: damped pseudo-inverse iteration onto a region.
 //! - [`from_model::regions_from_model`]: regions from a revolute or prismatic model.
+//! - [`stepping::SteppingPlanner`]: greedy waypoints along a constraint, base when needed.
+//! - [`opening_step::opening_step`]: one compliant step along a hypothesis (thesis Fig. 6.4).
 //! - [`unlatch::unlatch`]: releasing a grasped handle by wrist torque (thesis 5.2.2).
 
 pub mod door_regions;
 pub mod error;
 pub mod from_model;
+pub mod opening_step;
 pub mod projection;
+pub mod stepping;
 pub mod tsr;
 pub mod tsr_chain;
 pub mod unlatch;
@@ -20,7 +24,10 @@ pub mod wrench;
 pub use door_regions::{drawer_regions, hinged_door_regions, OpeningRegions};
 pub use error::ManipulationError;
 pub use from_model::regions_from_model;
+pub use opening_step::{opening_step, OpeningStepError, OpeningStepParams, StepRecord};
 pub use projection::{Projection, ProjectionOptions, Projector};
+pub use stepping::{waypoint_regions, SteppingError, SteppingParams, SteppingPlanner};
 pub use tsr::{Bounds, Tsr};
 pub use tsr_chain::{ChainDistance, ChainDistanceOptions, TsrChain};
 pub use unlatch::{unlatch, Release, UnlatchError, UnlatchParams, UnlatchReport};
+pub use wrench::Tare;

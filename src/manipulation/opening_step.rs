@@ -1,0 +1,203 @@
+//! One step of opening a door along the current model hypothesis (thesis Fig. 6.4): the
+//! handle is moved by an increment along the hypothesis with the hand compliant (stiff along
+//! the motion, soft across it), the hand positions (the handle trajectory) and wrenches are
+//! recorded, and a model mismatch is reported when the constraint force — the part of the
+//! force across the planned motion, `‖f − (f·t) t‖` — grows beyond a threshold, which sits
+//! below the grip's slip limit. With no hypothesis the handle is pulled straight back along
+//! the palm's −z (a prismatic motion along the pull direction, as the thesis starts). The loop
+//! alternating steps and model updates lives in the task tree; each step is one call.
+
+use nalgebra::{Isometry3, Vector3, Vector6};
+
+use super::error::ManipulationError;
+use super::from_model::regions_from_model;
+use super::stepping::{waypoint_regions, SteppingError, SteppingPlanner};
+use super::wrench::Tare;
+use crate::learning::ArticulationModel;
+use crate::robot::interface::{
+    frames, Compliance, JointTrajectory, Robot, RobotError, TrajectoryPoint,
+};
+
+/// Parameters of one opening step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpeningStepParams {
+    /// Increment along a revolute hypothesis (rad, default 10°).
+    pub angle_increment: f64,
+    /// Increment along a prismatic hypothesis (m, default 0.05).
+    pub distance_increment: f64,
+    /// Waypoints per step (default 5).
+    pub waypoints: usize,
+    /// Duration of each waypoint (s, default 0.15).
+    pub waypoint_seconds: f64,
+    /// Constraint force that means the hypothesis is wrong (N, default 6: the across
+    /// stiffness times 2 cm of deviation from the hypothesis, a quarter of the HSR's 24 N
+    /// grip at 30 N grasp force).
+    pub constraint_force_limit: f64,
+    /// Stiffness along the motion (N/m, default 600).
+    pub stiffness_along: f64,
+    /// Stiffness across the motion (N/m, default 300).
+    pub stiffness_across: f64,
+    /// Rotational stiffness (N·m/rad, default 2: the wrist yields).
+    pub stiffness_angular: f64,
+}
+
+impl Default for OpeningStepParams {
+    fn default() -> Self {
+        Self {
+            angle_increment: 10f64.to_radians(),
+            distance_increment: 0.05,
+            waypoints: 5,
+            waypoint_seconds: 0.15,
+            constraint_force_limit: 6.0,
+            stiffness_along: 600.0,
+            stiffness_across: 300.0,
+            stiffness_angular: 2.0,
+        }
+    }
+}
+
+/// What one step observed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepRecord {
+    /// Palm positions (odom) after each executed waypoint, starting with the initial one.
+    pub hand_positions: Vec<Vector3<f64>>,
+    /// Palm-frame forces (relative to the tare) after each executed waypoint.
+    pub forces: Vec<Vector3<f64>>,
+    /// Largest constraint force seen (N).
+    pub max_constraint_force: f64,
+    /// The constraint force passed the limit: the hypothesis does not fit the door.
+    pub mismatch: bool,
+    /// Waypoints executed.
+    pub executed: usize,
+}
+
+/// Why a step could not be carried out.
+#[derive(Debug, thiserror::Error)]
+pub enum OpeningStepError {
+    #[error(transparent)]
+    Plan(#[from] SteppingError),
+    #[error(transparent)]
+    Input(#[from] ManipulationError),
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+}
+
+/// Stiffness per palm axis: `k_across + (k_along − k_across) |tᵢ|` for the motion tangent
+/// `t` in palm axes.
+fn compliance_for(tangent_palm: &Vector3<f64>, p: &OpeningStepParams) -> Compliance {
+    Compliance {
+        linear: tangent_palm
+            .map(|t| p.stiffness_across + (p.stiffness_along - p.stiffness_across) * t.abs()),
+        angular: Vector3::repeat(p.stiffness_angular),
+    }
+}
+
+/// Runs one opening step from the current grasp along `hypothesis` (`None`: straight pull).
+/// `tare` is the wrench zero taken once after grasping, before the first step, so that the
+/// constraint force built up over earlier steps is seen.
+pub async fn opening_step(
+    robot: &Robot,
+    planner: &mut SteppingPlanner,
+    hypothesis: Option<&ArticulationModel>,
+    tare: &Tare,
+    params: &OpeningStepParams,
+) -> Result<StepRecord, OpeningStepError> {
+    if params.waypoints == 0
+        || params.constraint_force_limit.is_nan()
+        || params.constraint_force_limit <= 0.0
+    {
+        return Err(ManipulationError::BadParameter(
+            "waypoints and force limit must be > 0".into(),
+        )
+        .into());
+    }
+    let hand: Isometry3<f64> = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
+    let pull = hand.rotation * -Vector3::z();
+    let straight = ArticulationModel::Prismatic {
+        origin: hand.translation.vector,
+        direction: pull,
+    };
+    let model = hypothesis.unwrap_or(&straight);
+    let amount = match model {
+        ArticulationModel::Revolute { .. } => params.angle_increment,
+        _ => params.distance_increment,
+    };
+    let regions = regions_from_model(model, &hand, &pull, amount)?;
+    let goal_d = regions.goal.bounds().map(|[lo, _]| lo);
+    let waypoints = waypoint_regions(
+        &regions.constraint,
+        &Vector6::zeros(),
+        &Vector6::from(goal_d),
+        params.waypoints,
+    )?;
+
+    let chain = planner.projector().chain();
+    let names = chain.names.clone();
+    let state = robot.arm.joint_state().await?;
+    let q0: Vec<f64> = names
+        .iter()
+        .map(|n| {
+            state
+                .position(n)
+                .ok_or_else(|| RobotError::UnknownJoint(n.clone()))
+        })
+        .collect::<Result<_, _>>()?;
+    let path = planner.plan(&q0, &waypoints, &mut |_| true)?;
+    let planned: Vec<Vector3<f64>> = path
+        .iter()
+        .map(|q| {
+            planner
+                .projector()
+                .chain()
+                .forward(q)
+                .map(|t| t.translation.vector)
+        })
+        .collect::<Result<_, _>>()
+        .map_err(ManipulationError::from)?;
+
+    let first_tangent = (planned[0] - hand.translation.vector)
+        .try_normalize(1e-9)
+        .unwrap_or(pull);
+    robot
+        .arm
+        .set_compliance(Some(compliance_for(
+            &(hand.rotation.inverse() * first_tangent),
+            params,
+        )))
+        .await?;
+    let mut record = StepRecord {
+        hand_positions: vec![hand.translation.vector],
+        forces: vec![Vector3::zeros()],
+        max_constraint_force: 0.0,
+        mismatch: false,
+        executed: 0,
+    };
+    let mut previous = hand.translation.vector;
+    for (q, target) in path.iter().zip(&planned) {
+        robot
+            .arm
+            .follow_trajectory(JointTrajectory {
+                joint_names: names.clone(),
+                points: vec![TrajectoryPoint {
+                    positions: q.clone(),
+                    time_from_start: params.waypoint_seconds,
+                }],
+            })
+            .await?;
+        let now = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
+        let f_palm = tare.read(robot).await?.force;
+        let f = now.rotation * f_palm;
+        let t = (target - previous).try_normalize(1e-9).unwrap_or(pull);
+        let across = (f - t * f.dot(&t)).norm();
+        record.max_constraint_force = record.max_constraint_force.max(across);
+        record.hand_positions.push(now.translation.vector);
+        record.forces.push(f_palm);
+        record.executed += 1;
+        previous = *target;
+        if across > params.constraint_force_limit {
+            record.mismatch = true;
+            break;
+        }
+    }
+    Ok(record)
+}

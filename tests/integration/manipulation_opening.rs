@@ -1,0 +1,170 @@
+//! Opening steps in the simulator: the true model opens a hinged door to 80° and a drawer to
+//! 30 cm below the slip limit; a straight pull on a hinged door is reported as a mismatch.
+//! Ground truth supplies the "true model" hypothesis and scores the result.
+
+use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
+use futures::executor::block_on;
+use jamb::backends::sim::robot_model::SimRobotModel;
+use jamb::backends::sim::SimBackend;
+use jamb::learning::ArticulationModel;
+use jamb::manipulation::{
+    opening_step, OpeningStepParams, ProjectionOptions, Projector, StepRecord, SteppingParams,
+    SteppingPlanner, Tare,
+};
+use jamb::robot::{hsr, KinematicChain};
+use nalgebra::Vector3;
+
+/// The grip holds 0.8 × 30 N.
+const SLIP_LIMIT: f64 = 24.0;
+
+fn planner() -> SteppingPlanner {
+    let model = SimRobotModel::hsr().unwrap().model;
+    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let base = hsr::BASE_JOINTS
+        .iter()
+        .map(|n| chain.variable_index(n).unwrap())
+        .collect();
+    let projector = Projector::new(chain, ProjectionOptions::default()).unwrap();
+    SteppingPlanner::new(
+        projector,
+        SteppingParams {
+            base_joints: base,
+            ..SteppingParams::default()
+        },
+    )
+    .unwrap()
+}
+
+/// Grasps `door`, then runs `steps` opening steps with `hypothesis` (from ground truth when
+/// given); returns every step's record.
+fn open(
+    sim: &SimBackend,
+    door: &str,
+    hypothesis: Option<ArticulationModel>,
+    steps: usize,
+) -> Vec<StepRecord> {
+    let truth = sim.ground_truth();
+    let robot = sim.robot();
+    let mut mover = HandMover::new();
+    let mut planner = planner();
+    block_on(async {
+        let d = truth.door(door).unwrap();
+        let target = grasp_pose(&d, 0.05);
+        mover
+            .move_hand(&robot, &backed_off(&target, 0.12), 3.0)
+            .await
+            .unwrap();
+        mover.move_hand(&robot, &target, 2.0).await.unwrap();
+        assert!(robot.gripper.grasp(30.0).await.unwrap());
+        let tare = Tare::take(&robot).await.unwrap();
+        let mut records = Vec::new();
+        for _ in 0..steps {
+            let r = opening_step(
+                &robot,
+                &mut planner,
+                hypothesis.as_ref(),
+                &tare,
+                &OpeningStepParams::default(),
+            )
+            .await
+            .expect("step runs");
+            let mismatch = r.mismatch;
+            records.push(r);
+            if mismatch {
+                break;
+            }
+        }
+        records
+    })
+}
+
+fn max_force(records: &[StepRecord]) -> f64 {
+    records
+        .iter()
+        .map(|r| r.max_constraint_force)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_true_revolute_model_opens_the_door_to_80_degrees() {
+    let sim = sim(&lever_door_world(None, 5));
+    let d = sim.ground_truth().door("door").unwrap();
+    let model = ArticulationModel::Revolute {
+        center: d.axis_point.coords,
+        axis: d.axis_direction.normalize(),
+        radius: d.radius(),
+        reference: Vector3::x(),
+    };
+    let records = open(&sim, "door", Some(model), 8);
+    let door = sim.ground_truth().door("door").unwrap();
+    eprintln!(
+        "revolute: door at {:.1}°, max constraint force {:.2} N over {} steps",
+        door.position.to_degrees(),
+        max_force(&records),
+        records.len()
+    );
+    assert!(records.iter().all(|r| !r.mismatch));
+    assert!(
+        (door.position.to_degrees() - 80.0).abs() < 3.0,
+        "{:.1}°",
+        door.position.to_degrees()
+    );
+    assert!(max_force(&records) < SLIP_LIMIT);
+    assert!(sim.ground_truth().slips().is_empty());
+    assert_eq!(records.iter().map(|r| r.executed).sum::<usize>(), 40);
+}
+
+#[test]
+fn the_true_prismatic_model_opens_the_drawer_30_cm() {
+    let world = format!(
+        "{}gripper: {{ slip_rate_per_metre: 0.0 }}\n",
+        include_str!("../../config/worlds/drawer.yaml")
+    );
+    let sim = sim(&world);
+    let d = sim.ground_truth().door("drawer").unwrap();
+    let model = ArticulationModel::Prismatic {
+        origin: d.grip_centre.coords,
+        direction: d.axis_direction.normalize(),
+    };
+    let records = open(&sim, "drawer", Some(model), 6);
+    let drawer = sim.ground_truth().door("drawer").unwrap();
+    eprintln!(
+        "prismatic: drawer at {:.3} m, max constraint force {:.2} N",
+        drawer.position,
+        max_force(&records)
+    );
+    assert!(records.iter().all(|r| !r.mismatch));
+    assert!(
+        (drawer.position - 0.3).abs() < 0.02,
+        "{:.3} m",
+        drawer.position
+    );
+    assert!(max_force(&records) < SLIP_LIMIT);
+    assert!(sim.ground_truth().slips().is_empty());
+}
+
+#[test]
+fn a_straight_pull_on_a_hinged_door_is_a_mismatch_within_a_few_steps() {
+    let sim = sim(&lever_door_world(None, 5));
+    let records = open(&sim, "door", None, 6);
+    let last = records.last().unwrap();
+    eprintln!(
+        "mismatch after {} steps, constraint force {:.2} N, door at {:.1}°",
+        records.len(),
+        last.max_constraint_force,
+        sim.ground_truth()
+            .door("door")
+            .unwrap()
+            .position
+            .to_degrees()
+    );
+    assert!(last.mismatch, "the straight pull is reported as a mismatch");
+    assert!(records.len() <= 4);
+    assert!(last.max_constraint_force < SLIP_LIMIT);
+    assert!(
+        sim.ground_truth().slips().is_empty(),
+        "reported before the grasp slips"
+    );
+    // The recorded handle trajectory starts at the grasp and has one point per waypoint.
+    assert_eq!(last.hand_positions.len(), last.executed + 1);
+}
