@@ -7,10 +7,10 @@ use std::sync::{Arc, Mutex};
 
 use anyhow::{anyhow, Context};
 
-use crate::bt::loader::{LeafOverride, OverrideArgs};
-use crate::bt::testing::{parse_outcome_list, MockLeaf, MockScript};
+use crate::bt::loader::LeafOverride;
+use crate::bt::testing::{declare_mock, mock_override, parse_outcome_list, MockScript};
 use crate::bt::trace::{JsonLinesObserver, LogObserver};
-use crate::bt::{Behavior, Blackboard, BuildOptions, Observer, Status, TraceEvent, TreeSet, Value};
+use crate::bt::{Blackboard, BuildOptions, Observer, Status, TraceEvent, TreeSet, Value};
 
 use super::live::{self, LiveState};
 use super::palette;
@@ -80,15 +80,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     for m in &args.mock {
         let (name, outcomes) = key_value(m, "mock")?;
         let outcomes = parse_outcome_list(&outcomes).map_err(|e| anyhow!("--mock {name}: {e}"))?;
-        if !registry.contains(&name) {
-            let mut spec =
-                crate::bt::NodeSpec::new(&name, crate::bt::Category::Leaf, "mocked leaf");
-            spec.open_ports = true;
-            registry.register(
-                spec,
-                Arc::new(|_| Err("mocks are built by the runner".to_string())),
-            );
-        }
+        declare_mock(&mut registry, &name, &outcomes);
         scripts.insert(name, MockScript::new(outcomes));
     }
     let set = match TreeSet::load_file(&args.tree, &registry, args.main.as_deref()) {
@@ -108,17 +100,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     for (k, v) in params {
         blackboard.set(&k, v);
     }
-    let override_fn = move |a: OverrideArgs<'_>| -> Option<Box<dyn Behavior>> {
-        let script = scripts
-            .get(&a.info.name)
-            .or_else(|| scripts.get(&a.info.kind))?;
-        Some(Box::new(MockLeaf::new(
-            script.clone(),
-            a.ports.clone(),
-            a.blackboard.clone(),
-            a.enums.clone(),
-        )))
-    };
+    let override_fn = mock_override(scripts);
     let mut tree = set.instantiate(
         &set.main,
         BuildOptions {

@@ -21,15 +21,14 @@ use std::time::Duration;
 
 use crate::bt::blackboard::Blackboard;
 use crate::bt::clock::VirtualClock;
-use crate::bt::loader::{BuildOptions, LeafOverride, OverrideArgs, TreeSet};
-use crate::bt::node::Behavior;
+use crate::bt::loader::{BuildOptions, LeafOverride, TreeSet};
 use crate::bt::ports::Value;
-use crate::bt::registry::{Category, NodeSpec, Registry};
+use crate::bt::registry::Registry;
 use crate::bt::status::Status;
 use crate::bt::tree::Tree;
 use crate::bt::yaml::YamlNode;
 
-use super::mock::{MockLeaf, MockOutcome, MockScript};
+use super::mock::{declare_mock, mock_override, MockOutcome, MockScript};
 use super::stats::RunStats;
 
 /// Sets up a [`TreeTest`].
@@ -72,17 +71,7 @@ impl TreeTestBuilder {
     fn registry_with_mocks(&self) -> Registry {
         let mut registry = self.registry.clone();
         for (key, outcomes) in &self.mocks {
-            for outcome in outcomes {
-                outcome.visit_failures(&mut |code| registry.add_enum(code));
-            }
-            if !registry.contains(key) {
-                let mut spec = NodeSpec::new(key, Category::Leaf, "mocked leaf");
-                spec.open_ports = true;
-                registry.register(
-                    spec,
-                    Arc::new(|_| Err("a mock is built by its test".to_string())),
-                );
-            }
+            declare_mock(&mut registry, key, outcomes);
         }
         registry
     }
@@ -120,17 +109,7 @@ impl TreeTestBuilder {
             .into_iter()
             .map(|(k, outcomes)| (k, MockScript::new(outcomes)))
             .collect();
-        let override_fn = move |args: OverrideArgs<'_>| -> Option<Box<dyn Behavior>> {
-            let script = scripts
-                .get(&args.info.name)
-                .or_else(|| scripts.get(&args.info.kind))?;
-            Some(Box::new(MockLeaf::new(
-                script.clone(),
-                args.ports.clone(),
-                args.blackboard.clone(),
-                args.enums.clone(),
-            )))
-        };
+        let override_fn = mock_override(scripts);
         let clock = Arc::new(VirtualClock::new());
         let blackboard = Blackboard::new();
         for (k, v) in self.entries {

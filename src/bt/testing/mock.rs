@@ -272,6 +272,41 @@ pub fn parse_outcome_list(text: &str) -> Result<Vec<MockOutcome>, String> {
     items.into_iter().map(one).collect()
 }
 
+/// Makes a mock key usable in a tree: its failure codes become script enums,
+/// and a key that is not a registered kind is declared as a leaf accepting
+/// any port (so tree logic can be tested before its skills exist).
+pub fn declare_mock(registry: &mut crate::bt::Registry, key: &str, outcomes: &[MockOutcome]) {
+    for outcome in outcomes {
+        outcome.visit_failures(&mut |code| registry.add_enum(code));
+    }
+    if !registry.contains(key) {
+        let mut spec = crate::bt::NodeSpec::new(key, crate::bt::Category::Leaf, "mocked leaf");
+        spec.open_ports = true;
+        registry.register(
+            spec,
+            Arc::new(|_| Err("a mock is built by its leaf override".to_string())),
+        );
+    }
+}
+
+/// The leaf override that replaces every leaf whose instance name (first) or
+/// kind has a script by a [`MockLeaf`] playing it.
+pub fn mock_override(
+    scripts: std::collections::HashMap<String, Arc<Mutex<MockScript>>>,
+) -> impl Fn(crate::bt::loader::OverrideArgs<'_>) -> Option<Box<dyn Behavior>> + Send + Sync {
+    move |args| {
+        let script = scripts
+            .get(&args.info.name)
+            .or_else(|| scripts.get(&args.info.kind))?;
+        Some(Box::new(MockLeaf::new(
+            script.clone(),
+            args.ports.clone(),
+            args.blackboard.clone(),
+            args.enums.clone(),
+        )))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -7,6 +7,8 @@ mod scenario;
 mod stats;
 
 pub use harness::{TreeTest, TreeTestBuilder};
-pub use mock::{parse_outcome_list, MockLeaf, MockOutcome, MockScript};
+pub use mock::{
+    declare_mock, mock_override, parse_outcome_list, MockLeaf, MockOutcome, MockScript,
+};
 pub use scenario::{run_scenario_file, run_scenarios, scenario_files, ScenarioReport};
 pub use stats::RunStats;
