@@ -5,7 +5,7 @@ ports:
   detections: { direction: output, type: Detections, description: "boxes with classes and scores, and the frame they came from" }
 parameters:
   score_threshold: { type: float, default: 0.25, description: minimum detection confidence }
-  nms_iou: { type: float, default: 0.45, description: IoU above which boxes of one class are merged }
 failures:
+  DetectorFailed: the detector could not run on the frame
   NoDoorFound: no box of the wanted door class in view
   NoHandleFound: a door was found but no handle box

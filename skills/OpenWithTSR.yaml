@@ -4,10 +4,11 @@ ports:
   model: { type: KinematicModel, default: null, description: "the hypothesis to follow; null assumes a prismatic pull along the door normal (thesis)" }
   trajectory: { direction: inout, type: Trajectory, description: "observed handle positions, extended by this step" }
   opening: { direction: output, type: float, description: "opening reached so far (rad or m)" }
+  handle_at: { direction: output, type: Point, description: "where the handle is now (odom): where to look after a slip" }
 parameters:
-  step_rad: { type: float, default: 0.08, description: increment for revolute hypotheses }
-  step_m: { type: float, default: 0.03, description: increment for prismatic hypotheses }
-  mismatch_force_n: { type: float, default: 18.0, description: constraint force that marks the hypothesis as wrong (below the slip limit) }
+  step_rad: { type: float, default: 0.17453292519943295, description: "increment for revolute hypotheses (10 degrees)" }
+  step_m: { type: float, default: 0.05, description: increment for prismatic hypotheses and the straight pull }
+  mismatch_force_n: { type: float, default: 6.0, description: "constraint force across the motion that marks the hypothesis as wrong (a quarter of the 24 N slip limit)" }
 failures:
   ModelMismatch: the constraint force grew past the threshold
   GripperSlipped: the handle slipped out of the gripper

@@ -1,12 +1,9 @@
 name: ReachIK
-description: Moves the hand to a target pose with whole-body inverse kinematics (arm first, base when the arm cannot reach), checking joint limits and collisions.
+description: Moves the hand to a target pose with whole-body inverse kinematics (arm first, base when the arm cannot reach), within joint limits.
 ports:
   target: { type: Pose }
   standoff_m: { type: float, default: 0.0, description: stop this far back along the target's approach axis }
-parameters:
-  position_tolerance_m: { type: float, default: 0.001 }
-  rotation_tolerance_rad: { type: float, default: 0.01 }
-  max_duration_s: { type: float, default: 20.0 }
 failures:
-  IkUnreachable: no collision-free configuration within joint limits reaches the target
+  IkUnreachable: no configuration within joint limits reaches the target
+  GripperSlipped: a held handle slipped during the motion
   ControllerRejected: the trajectory was refused or aborted by the controller

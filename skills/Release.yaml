@@ -1,6 +1,4 @@
 name: Release
-description: Opens the gripper.
-parameters:
-  width_m: { type: float, default: 0.1 }
+description: Opens the gripper fully.
 failures:
   ControllerRejected: the gripper did not open

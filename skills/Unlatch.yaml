@@ -3,11 +3,13 @@ description: "Unlatches the grasped handle without knowing its mechanism (thesis
 ports:
   turn: { direction: output, type: float, description: "the wrist turn that released the latch (rad, 0 for a fixed handle)" }
 parameters:
-  turn_angle_rad: { type: float, default: 0.6, description: target wrist turn }
-  torque_threshold_nm: { type: float, default: 1.5, description: torque about the hand z axis that stops a turn }
-  pull_distance_m: { type: float, default: 0.02, description: test pull after unlatching }
-  pull_force_limit_n: { type: float, default: 25.0, description: force along the pull above which the door is taken as not opening by pulling }
+  turn_angle_rad: { type: float, default: 0.7853981633974483, description: "target wrist turn (45 degrees)" }
+  torque_threshold_nm: { type: float, default: 0.8, description: "torque about the hand z axis that stops a turn (below the grip's 1.2 N m slip torque)" }
+  pull_distance_m: { type: float, default: 0.08, description: test pull after unlatching }
+  pull_force_limit_n: { type: float, default: 5.0, description: force along the pull above which the door is taken to open by pushing }
+  min_displacement_m: { type: float, default: 0.02, description: handle displacement along the pull that confirms the door is free }
 failures:
+  IkUnreachable: the wrist turn or the pull is out of reach
   Latched: neither turn direction released the handle
   PushDoor: the door resists pulling (it opens by pushing)
   GripperSlipped: the handle slipped out of the gripper

@@ -5,7 +5,7 @@ ports:
   door_class: { type: string, default: door }
   prior: { type: KinematicModel, default: null }
   mismatch: { type: bool, default: false, description: the last step reported a mismatch; rule the hypothesis out }
-  model: { direction: output, type: KinematicModel }
+  model: { direction: inout, type: KinematicModel, description: "the hypothesis the last step followed in, the one the next step follows out" }
 parameters:
   sigma_m: { type: float, default: 0.005, description: observation noise }
 failures:

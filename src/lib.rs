@@ -9,6 +9,8 @@ pub mod cli;
 pub mod geometry;
 pub mod learning;
 pub mod manipulation;
+pub mod mission;
 pub mod perception;
 pub mod robot;
 pub mod semantic_map;
+pub mod skills;

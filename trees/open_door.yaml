@@ -1,7 +1,8 @@
-# Open a door of any class (thesis ch. 5 and 6): recall the door if it is
-# known, grasp the handle, unlatch, open in steps while learning the model,
-# release, retreat and remember the door. Slips re-grasp where the door now is
-# and resume from the current opening.
+# Open a door of any class (thesis ch. 5 and 6): recall the door if it is known, grasp the
+# handle, unlatch, open in steps while learning the model, release, retreat and remember
+# the door. Recovery is in the tree: a missed grasp re-estimates the pose (GraspHandle), a
+# model mismatch switches hypothesis (StepUntilOpen), a slip re-grasps where the door now
+# is and resumes from the current opening (recover_slips).
 include: [lib/idioms.yaml]
 main: OpenDoor
 trees:
@@ -13,8 +14,11 @@ trees:
     root:
       Sequence:
         - ForceSuccess:
-            RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}" }
-        - GraspHandle: { door_class: "{door_class}", handle: "{handle}" }
+            RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
+        # A known door's stored model is the first hypothesis.
+        - ForceSuccess:
+            Script: { code: "model := prior" }
+        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", handle: "{handle}" }
         - Unlatch: { turn: "{turn}" }
         - RetryUntilSuccessful:
             name: recover_slips
@@ -23,7 +27,7 @@ trees:
               Sequence:
                 - Fallback:
                     - IsHolding: {}
-                    - GraspHandle: { door_class: "{door_class}", handle: "{handle}" }
+                    - Regrasp: { door_class: "{door_class}", near: "{handle_at}", handle: "{handle}" }
                 - StepUntilOpen:
                     door_class: "{door_class}"
                     target: "{target}"
@@ -31,11 +35,12 @@ trees:
                     model: "{model}"
                     trajectory: "{trajectory}"
                     opening: "{opening}"
+                    handle_at: "{handle_at}"
         - Release: {}
         - Retreat: {}
         - RecordSemanticMap:
             door_class: "{door_class}"
-            handle: "{handle}"
             model: "{model}"
             trajectory: "{trajectory}"
             opening: "{opening}"
+            door_id: "{door_id}"

@@ -104,6 +104,7 @@ pub fn parse_manifest(text: &str, label: &str) -> Result<NodeSpec, ManifestError
         }
     };
     let mut spec = NodeSpec::new(&file.name, category, file.description.trim());
+    spec.condition = file.category.as_deref() == Some("condition");
     for (name, entry) in file.ports {
         spec.ports.push(port(&name, entry, false).map_err(err)?);
     }

@@ -48,6 +48,8 @@ pub struct NodeSpec {
     pub failures: Vec<String>,
     /// Accept any port name (mocks of kinds with no declaration).
     pub open_ports: bool,
+    /// A condition leaf: its failure is an answer ("not yet"), not a fault.
+    pub condition: bool,
 }
 
 impl NodeSpec {
@@ -59,6 +61,7 @@ impl NodeSpec {
             ports: Vec::new(),
             failures: Vec::new(),
             open_ports: false,
+            condition: false,
         }
     }
 

@@ -1,28 +1,28 @@
-//! `jamb run`: load a tree, check it, and run it to completion.
+//! `jamb run`: load a tree, check it, and run it on the configured robot (the built-in
+//! simulator by default), showing progress, ending with a report.
 
-use std::collections::HashMap;
+use std::io::{IsTerminal, Write as _};
+use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::{Arc, Mutex};
 
 use anyhow::{anyhow, Context};
 
-use crate::bt::loader::LeafOverride;
-use crate::bt::testing::{declare_mock, mock_override, parse_outcome_list, MockScript};
-use crate::bt::trace::{JsonLinesObserver, LogObserver};
-use crate::bt::{Blackboard, BuildOptions, Observer, Status, TraceEvent, TreeSet, Value};
-
 use super::live::{self, LiveState};
-use super::palette;
+use crate::bt::testing::parse_outcome_list;
+use crate::bt::trace::JsonLinesObserver;
 use crate::bt::visual::TRACE_HEADER_KEY;
-use std::io::Write as _;
-use std::net::SocketAddr;
+use crate::bt::{Observer, Status, Value};
+use crate::mission::{
+    executive::load_detector, Executive, MissionConfig, MissionError, Outcome, Params, Progress,
+    RunOptions,
+};
 
 /// Run a tree until it finishes.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
-    /// The tree file.
-    pub tree: PathBuf,
+    /// The tree file (or the name of a tree in the configured tree directories).
+    pub tree: String,
     /// The tree to run (default: the file's main).
     #[arg(long)]
     pub main: Option<String>,
@@ -33,10 +33,19 @@ pub struct RunArgs {
     /// (success, failure[:Code], skipped, running[:N[:then]]).
     #[arg(long = "mock", value_name = "NAME=OUTCOMES")]
     pub mock: Vec<String>,
+    /// The mission configuration (default: config/default.yaml when it exists).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// The simulator's world file (overrides the configuration's).
+    #[arg(long)]
+    pub world: Option<PathBuf>,
+    /// Print the final report as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
     /// Write the trace as JSON lines.
     #[arg(long, value_name = "FILE.jsonl")]
     pub trace: Option<PathBuf>,
-    /// Print only failures and the result, not every leaf change.
+    /// Print only the report, no progress.
     #[arg(long)]
     pub quiet: bool,
     /// Serve a live picture of the run on 127.0.0.1 (see --live-port).
@@ -48,6 +57,7 @@ pub struct RunArgs {
     /// With --live: seconds to keep serving after the run ends (default: until Ctrl-C).
     #[arg(long)]
     pub live_linger: Option<f64>,
+    /// The skill manifests directory (overrides the configuration's).
     #[arg(long)]
     pub skills: Option<PathBuf>,
 }
@@ -59,119 +69,172 @@ fn key_value(text: &str, what: &str) -> anyhow::Result<(String, String)> {
     Ok((k.trim().to_string(), v.to_string()))
 }
 
-/// Remembers the first leaf failure of the last root tick's cascade, to
-/// say where a failed run failed.
-#[derive(Default)]
-struct FailureOrigin {
-    leaf: Option<TraceEvent>,
+/// The configuration: the given file, else `config/default.yaml`, else defaults around the
+/// working directory.
+pub fn mission_config(path: Option<&std::path::Path>) -> anyhow::Result<MissionConfig> {
+    match path {
+        Some(p) => MissionConfig::load(p),
+        None if std::path::Path::new("config/default.yaml").is_file() => {
+            MissionConfig::load("config/default.yaml")
+        }
+        None => Ok(MissionConfig::defaults_in(std::path::Path::new("."))),
+    }
 }
 
-impl Observer for FailureOrigin {
-    fn on_event(&mut self, event: &TraceEvent) {
-        if event.to == Status::Failure && event.node.is_leaf {
-            self.leaf = Some(event.clone());
+/// Progress on stderr: a spinner line on a terminal, event lines otherwise.
+fn progress_printer() -> Box<dyn FnMut(&Progress, &crate::bt::TraceEvent) + Send> {
+    let tty = std::io::stderr().is_terminal();
+    let frames = ['|', '/', '-', '\\'];
+    let mut n = 0usize;
+    Box::new(move |p: &Progress, e: &crate::bt::TraceEvent| {
+        if !e.node.is_leaf {
+            return;
         }
-    }
+        let mut err = std::io::stderr();
+        if tty {
+            n += 1;
+            let line: String = format!(
+                "{} [{} recoveries] {}",
+                frames[n % frames.len()],
+                p.recoveries,
+                p.last_event
+            )
+            .chars()
+            .take(160)
+            .collect();
+            let _ = write!(err, "\r\x1b[2K{line}");
+            if e.to == Status::Failure {
+                let _ = writeln!(err);
+            }
+        } else if e.to != Status::Running || e.from == Status::Idle {
+            let _ = writeln!(err, "{}", p.last_event);
+        }
+    })
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
-    let mut registry = palette::registry(args.skills.as_deref(), Some(&args.tree))?;
-    let mut scripts: HashMap<String, Arc<Mutex<MockScript>>> = HashMap::new();
+    let mut config = mission_config(args.config.as_deref())?;
+    if let Some(world) = &args.world {
+        config.world = Some(world.clone());
+    }
+    if let Some(skills) = &args.skills {
+        config.skills = skills.clone();
+    }
+    let sim = match &config.world {
+        Some(w) => crate::backends::sim::SimBackend::from_file(w)?,
+        None => crate::backends::sim::SimBackend::default_home()?,
+    };
+    let detector = std::sync::Arc::new(load_detector(&config)?);
+    let executive = Executive::with_sim(config, sim, detector)?;
+
+    let mut mocks = Vec::new();
     for m in &args.mock {
         let (name, outcomes) = key_value(m, "mock")?;
         let outcomes = parse_outcome_list(&outcomes).map_err(|e| anyhow!("--mock {name}: {e}"))?;
-        declare_mock(&mut registry, &name, &outcomes);
-        scripts.insert(name, MockScript::new(outcomes));
+        mocks.push((name, outcomes));
     }
-    let set = match TreeSet::load_file(&args.tree, &registry, args.main.as_deref()) {
-        Ok(set) => set,
-        Err(errors) => {
-            eprintln!("{errors}");
+    let mut params = Params::new();
+    for s in &args.set {
+        let (k, v) = key_value(s, "set")?;
+        params.insert(k, Value::String(v));
+    }
+    let mut options = RunOptions {
+        main: args.main.clone(),
+        mocks,
+        allow_paths: true,
+        ..RunOptions::default()
+    };
+    let outline = match executive.outline(&args.tree, &options) {
+        Ok(o) => o,
+        Err(MissionError::Tree(e)) => {
+            eprintln!("{e}");
             return Ok(ExitCode::FAILURE);
         }
+        Err(e) => return Err(e.into()),
     };
-    let raw: Vec<(String, Value)> = args
-        .set
-        .iter()
-        .map(|s| key_value(s, "set").map(|(k, v)| (k, Value::String(v))))
-        .collect::<anyhow::Result<_>>()?;
-    let params = set.check_params(&set.main, &raw).map_err(|e| anyhow!(e))?;
-    let blackboard = Blackboard::new();
-    for (k, v) in params {
-        blackboard.set(&k, v);
-    }
-    let override_fn = mock_override(scripts);
-    let mut tree = set.instantiate(
-        &set.main,
-        BuildOptions {
-            blackboard: Some(blackboard),
-            clock: None,
-            leaf_override: Some(&override_fn as &LeafOverride),
-        },
-    )?;
+    let mut observers: Vec<Box<dyn Observer>> = Vec::new();
     if let Some(path) = &args.trace {
         let file = std::fs::File::create(path)
             .with_context(|| format!("cannot create {}", path.display()))?;
         let mut out = std::io::BufWriter::new(file);
-        let header = serde_json::json!({ TRACE_HEADER_KEY: tree.outline() });
+        let header = serde_json::json!({ TRACE_HEADER_KEY: outline });
         writeln!(out, "{header}").with_context(|| format!("cannot write {}", path.display()))?;
-        tree.add_observer(Box::new(JsonLinesObserver::new(out)));
+        observers.push(Box::new(JsonLinesObserver::new(out)));
     }
     if !args.quiet {
-        tree.add_observer(Box::new(LogObserver::new(std::io::stderr(), true)));
+        options.on_event = Some(progress_printer());
     }
-    let origin = Arc::new(Mutex::new(FailureOrigin::default()));
-    tree.add_observer(Box::new(origin.clone()));
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
+    let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
     if args.live {
-        let state = LiveState::new(&set.main, tree.outline());
-        tree.add_observer(Box::new(state.observer()));
+        let state = LiveState::new(&args.tree, outline);
+        observers.push(Box::new(state.observer()));
         let addr = SocketAddr::from(([127, 0, 0, 1], args.live_port));
         let bound = runtime.block_on(live::serve(state, addr))?;
         eprintln!("live view: http://{bound}/");
     }
-    let started = std::time::Instant::now();
-    let status = runtime.block_on(tree.run());
-    let elapsed = started.elapsed().as_secs_f64();
+    options.observers = observers;
+    let result = runtime.block_on(executive.run_with(&args.tree, params, options));
+    if !args.quiet && std::io::stderr().is_terminal() {
+        eprintln!();
+    }
+    let report = match result {
+        Ok(r) => r,
+        Err(MissionError::Tree(e)) | Err(MissionError::Params(e)) => {
+            eprintln!("{e}");
+            return Ok(ExitCode::FAILURE);
+        }
+        Err(e) => return Err(e.into()),
+    };
     if args.live {
         runtime.block_on(async {
             match args.live_linger {
-                Some(seconds) => {
+                Some(seconds) if seconds.is_finite() => {
                     tokio::time::sleep(std::time::Duration::from_secs_f64(seconds.max(0.0))).await
                 }
-                None => {
+                _ => {
                     eprintln!("run finished; the live view stays up until Ctrl-C");
                     let _ = tokio::signal::ctrl_c().await;
                 }
             }
         });
     }
-    match status {
-        Status::Success | Status::Skipped => {
-            println!(
-                "result: {status} in {elapsed:.3} s ({} ticks)",
-                tree.ticks()
-            );
-            Ok(ExitCode::SUCCESS)
-        }
-        _ => {
-            let reason = tree
-                .failure()
-                .map(|f| f.to_string())
-                .unwrap_or_else(|| "failed".into());
-            let at = origin
-                .lock()
-                .ok()
-                .and_then(|o| o.leaf.as_ref().map(|e| format!(" at {}", e.node.path)))
-                .unwrap_or_default();
-            println!(
-                "result: failure in {elapsed:.3} s ({} ticks): {reason}{at}",
-                tree.ticks()
-            );
-            Ok(ExitCode::FAILURE)
-        }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", report.summary());
+        let result = match report.outcome {
+            Outcome::Success => format!(
+                "result: success in {:.3} s ({} ticks)",
+                report.duration_s, report.ticks
+            ),
+            _ => format!(
+                "result: {} in {:.3} s ({} ticks): {}{}",
+                if report.outcome == Outcome::Cancelled {
+                    "cancelled"
+                } else {
+                    "failure"
+                },
+                report.duration_s,
+                report.ticks,
+                report
+                    .failure_message
+                    .clone()
+                    .or(report.failure_reason.clone())
+                    .unwrap_or_default(),
+                report
+                    .failed_at
+                    .as_ref()
+                    .map(|p| format!(" at {p}"))
+                    .unwrap_or_default()
+            ),
+        };
+        println!("{result}");
     }
+    Ok(if report.outcome == Outcome::Success {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }

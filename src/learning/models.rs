@@ -177,6 +177,33 @@ impl ArticulationModel {
         }
     }
 
+    /// The same mechanism expressed in another frame: `T` maps this model's frame into
+    /// the new one (points `p ↦ T p`, directions `v ↦ R v`).
+    pub fn transformed(&self, t: &nalgebra::Isometry3<f64>) -> Self {
+        let point = |p: &Vector3<f64>| t.transform_point(&nalgebra::Point3::from(*p)).coords;
+        let vector = |v: &Vector3<f64>| t.transform_vector(v);
+        match self {
+            ArticulationModel::Rigid { position } => ArticulationModel::Rigid {
+                position: point(position),
+            },
+            ArticulationModel::Prismatic { origin, direction } => ArticulationModel::Prismatic {
+                origin: point(origin),
+                direction: vector(direction),
+            },
+            ArticulationModel::Revolute {
+                center,
+                axis,
+                radius,
+                reference,
+            } => ArticulationModel::Revolute {
+                center: point(center),
+                axis: vector(axis),
+                radius: *radius,
+                reference: vector(reference),
+            },
+        }
+    }
+
     /// True when every number in the parameters is finite.
     pub fn is_finite(&self) -> bool {
         let ok = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());

@@ -61,6 +61,11 @@ impl Default for OpeningStepParams {
 pub struct StepRecord {
     /// Palm positions (odom) after each executed waypoint, starting with the initial one.
     pub hand_positions: Vec<Vector3<f64>>,
+    /// Where the held handle is after each executed waypoint, starting with the initial
+    /// one: the palm position plus the compliant deflection `R (f ⊘ k)` the handle's
+    /// constraint force causes. This is the handle trajectory models are learned from; the
+    /// palm positions alone follow the plan, not the door.
+    pub handle_positions: Vec<Vector3<f64>>,
     /// Palm-frame forces (relative to the tare) after each executed waypoint.
     pub forces: Vec<Vector3<f64>>,
     /// Largest constraint force seen (N).
@@ -92,6 +97,12 @@ fn compliance_for(tangent_palm: &Vector3<f64>, p: &OpeningStepParams) -> Complia
     }
 }
 
+/// The held point under impedance control: palm position plus the deflection the contact
+/// force `f_palm` (environment on hand, palm axes) causes at stiffness `k`, `p + R (f ⊘ k)`.
+fn deflected(palm: &Isometry3<f64>, f_palm: &Vector3<f64>, k: &Compliance) -> Vector3<f64> {
+    palm.translation.vector + palm.rotation * f_palm.component_div(&k.linear)
+}
+
 /// Runs one opening step from the current grasp along `hypothesis` (`None`: straight pull).
 /// `tare` is the wrench zero taken once after grasping, before the first step, so that the
 /// constraint force built up over earlier steps is seen.
@@ -111,7 +122,18 @@ pub async fn opening_step(
         )
         .into());
     }
-    let hand: Isometry3<f64> = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
+    // Start from where the handle is, not where the palm is commanded: under impedance
+    // control the commanded palm lags the door by the deflection `f/k`, and planning from it
+    // would carry that offset (and its force) into every later step.
+    let palm: Isometry3<f64> = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
+    let relaxed = Compliance {
+        linear: Vector3::repeat(params.stiffness_across),
+        angular: Vector3::repeat(params.stiffness_angular),
+    };
+    robot.arm.set_compliance(Some(relaxed)).await?;
+    let f_rest = tare.read(robot).await?.force;
+    let mut hand = palm;
+    hand.translation.vector = deflected(&palm, &f_rest, &relaxed);
     let pull = hand.rotation * -Vector3::z();
     let straight = ArticulationModel::Prismatic {
         origin: hand.translation.vector,
@@ -158,16 +180,13 @@ pub async fn opening_step(
     let first_tangent = (planned[0] - hand.translation.vector)
         .try_normalize(1e-9)
         .unwrap_or(pull);
-    robot
-        .arm
-        .set_compliance(Some(compliance_for(
-            &(hand.rotation.inverse() * first_tangent),
-            params,
-        )))
-        .await?;
+    let compliance = compliance_for(&(hand.rotation.inverse() * first_tangent), params);
+    robot.arm.set_compliance(Some(compliance)).await?;
+    let f0 = tare.read(robot).await?.force;
     let mut record = StepRecord {
         hand_positions: vec![hand.translation.vector],
-        forces: vec![Vector3::zeros()],
+        handle_positions: vec![deflected(&hand, &f0, &compliance)],
+        forces: vec![f0],
         max_constraint_force: 0.0,
         mismatch: false,
         executed: 0,
@@ -191,6 +210,9 @@ pub async fn opening_step(
         let across = (f - t * f.dot(&t)).norm();
         record.max_constraint_force = record.max_constraint_force.max(across);
         record.hand_positions.push(now.translation.vector);
+        record
+            .handle_positions
+            .push(deflected(&now, &f_palm, &compliance));
         record.forces.push(f_palm);
         record.executed += 1;
         previous = *target;

@@ -10,6 +10,7 @@ pub mod clustering;
 pub mod detection;
 pub mod detector;
 pub mod error;
+pub mod geometric_detector;
 pub mod grasp;
 pub mod kdtree;
 pub mod knn_grid;

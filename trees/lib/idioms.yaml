@@ -1,28 +1,49 @@
-# Small reusable subtrees shared by the door trees (py_trees-style idioms).
+# Reusable subtrees shared by the door trees.
 trees:
-  # Look, detect, estimate the grasp pose, reach and close; a missed grasp
-  # re-estimates the pose from a fresh frame.
+  # Look, detect, estimate the grasp pose, approach, reach and close. A missed grasp backs
+  # the hand out and re-estimates the pose from a fresh frame.
   GraspHandle:
     ports:
       door_class: { type: string, default: door }
+      near: { type: Point, default: null, description: "where the handle should be (odom); null looks ahead" }
       attempts: { type: int, default: 3, description: grasp attempts before giving up }
-      detections: { type: Detections, default: null }
+      pregrasp_m: { type: float, default: 0.07, description: "approach distance in front of the grasp pose (thesis: 7 cm)" }
       handle: { type: Handle, default: null }
     root:
-      RetryUntilSuccessful:
-        name: retry_grasp
-        num_attempts: "{attempts}"
-        child:
-          Sequence:
-            - LookAt: { target: null }
-            - DetectDoor: { door_class: "{door_class}", detections: "{detections}" }
-            - EstimateGrasp: { detections: "{detections}", grasp: "{grasp}", handle: "{handle}" }
-            - ReachIK: { target: "{grasp}" }
-            - Grasp: {}
+      Sequence:
+        - Script: { code: "tries := 0" }
+        - RetryUntilSuccessful:
+            name: retry_grasp
+            num_attempts: "{attempts}"
+            child:
+              Sequence:
+                - ForceSuccess:
+                    Retreat: { distance_m: 0.1, _skipIf: "tries == 0" }
+                - Script: { code: "tries += 1" }
+                - LookAt: { target: "{near}" }
+                - DetectDoor: { door_class: "{door_class}", detections: "{detections}" }
+                - EstimateGrasp: { detections: "{detections}", near: "{near}", grasp: "{grasp}", handle: "{handle}" }
+                - Release: {}
+                - ReachIK: { target: "{grasp}", standoff_m: "{pregrasp_m}" }
+                - ReachIK: { target: "{grasp}" }
+                - Grasp: {}
 
-  # One opening step along the current hypothesis, then a model update, until
-  # the target opening is reached. A mismatch rules the hypothesis out and the
-  # next step follows the next most probable one.
+  # After a slip: open the hand, back out, and grasp the handle again where the door is now.
+  Regrasp:
+    ports:
+      door_class: { type: string, default: door }
+      near: { type: Point, default: null, description: "the handle's last known position (odom)" }
+      handle: { type: Handle, default: null }
+    root:
+      Sequence:
+        - Release: {}
+        - ForceSuccess:
+            Retreat: { distance_m: 0.12 }
+        - GraspHandle: { door_class: "{door_class}", near: "{near}", handle: "{handle}" }
+
+  # One opening step along the current hypothesis, then a model update, until the target
+  # opening is reached. A mismatch makes the learner rule that hypothesis out for the next
+  # step, which follows the next most probable one. Losing the handle ends the loop at once.
   StepUntilOpen:
     ports:
       door_class: { type: string, default: door }
@@ -32,21 +53,24 @@ trees:
       prior: { type: KinematicModel, default: null }
       trajectory: { type: Trajectory, default: null }
       opening: { type: float, default: 0.0 }
+      handle_at: { type: Point, default: null }
     root:
-      RetryUntilSuccessful:
-        name: step
-        num_attempts: "{max_steps}"
-        child:
-          Fallback:
-            - IsDoorOpen: { opening: "{opening}", target: "{target}" }
-            - Sequence:
-                - IsHolding: {}
-                - Fallback:
-                    - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}" }
-                    - Sequence:
-                        name: revise_model
-                        children:
-                          - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}" }
-                          - AlwaysFailure
-                - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}" }
+      ReactiveSequence:
+        - IsHolding: {}
+        - RetryUntilSuccessful:
+            name: step
+            num_attempts: "{max_steps}"
+            child:
+              Fallback:
                 - IsDoorOpen: { opening: "{opening}", target: "{target}" }
+                - Sequence:
+                    - Fallback:
+                        - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                        - Sequence:
+                            name: revise_model
+                            children:
+                              - ScriptCondition: { code: "last_failure == ModelMismatch" }
+                              - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}" }
+                              - AlwaysFailure: {}
+                    - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}" }
+                    - IsDoorOpen: { opening: "{opening}", target: "{target}" }

@@ -1,0 +1,165 @@
+//! The report of one mission: outcome, why it failed, how long it took, what every skill
+//! did, the faults the tree recovered from, the learned model and the semantic-map entry.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use super::progress::{Fault, SkillCount};
+use crate::semantic_map::DoorRecord;
+
+/// How a mission ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    Success,
+    Failure,
+    Cancelled,
+}
+
+/// The learned model at the end, with its posterior among the candidates.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LearnedModel {
+    pub kind: String,
+    pub posterior: f64,
+    pub observations: usize,
+    /// The model parameters (odom).
+    pub parameters: serde_json::Value,
+    /// Every candidate kind's posterior.
+    pub posteriors: BTreeMap<String, f64>,
+    /// Observations after which the selected kind no longer changed.
+    pub converged_after: Option<usize>,
+    /// The stored experience the trajectory merged with (Alg. 6.2), if any.
+    pub merged_with_experience: Option<usize>,
+}
+
+/// The simulator's truth about one door after the mission: for scoring runs only (the
+/// skills never see it).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DoorScore {
+    pub name: String,
+    /// Opening (rad or m).
+    pub opening: f64,
+    pub revolute: bool,
+    /// More than 5° or 5 cm open.
+    pub open: bool,
+}
+
+/// Everything a mission layer wants to know afterwards.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MissionReport {
+    pub tree: String,
+    pub outcome: Outcome,
+    /// The failure reason code when it failed (`GripperSlipped`, `NoDoorFound`, ...).
+    pub failure_reason: Option<String>,
+    pub failure_message: Option<String>,
+    /// The leaf whose failure ended the mission.
+    pub failed_at: Option<String>,
+    /// Wall-clock duration (s).
+    pub duration_s: f64,
+    /// Robot time the mission took (s): simulated time in the simulator.
+    pub robot_time_s: f64,
+    pub ticks: u64,
+    /// Per skill kind: starts and outcomes.
+    pub skills: BTreeMap<String, SkillCount>,
+    /// Faults the tree carried on from, in order.
+    pub recoveries: Vec<Fault>,
+    /// Recoveries by reason.
+    pub recoveries_by_reason: BTreeMap<String, u32>,
+    /// The opening reached (rad or m), from the tree's `opening` entry.
+    pub opening: Option<f64>,
+    pub model: Option<LearnedModel>,
+    /// The door's entry in the semantic map afterwards.
+    pub door: Option<DoorRecord>,
+    /// With the simulator: every door's true state afterwards (scoring only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub simulator: Option<Vec<DoorScore>>,
+}
+
+impl MissionReport {
+    /// A few human-readable lines.
+    pub fn summary(&self) -> String {
+        let mut s = String::new();
+        let outcome = match self.outcome {
+            Outcome::Success => "success".to_string(),
+            Outcome::Cancelled => "cancelled".to_string(),
+            Outcome::Failure => format!(
+                "failure: {}{}",
+                self.failure_reason.as_deref().unwrap_or("unknown"),
+                self.failed_at
+                    .as_ref()
+                    .map(|p| format!(" at {p}"))
+                    .unwrap_or_default()
+            ),
+        };
+        let _ = writeln!(s, "mission {}: {outcome}", self.tree);
+        if let Some(m) = &self.failure_message {
+            let _ = writeln!(s, "  reason: {m}");
+        }
+        let _ = writeln!(
+            s,
+            "  time: {:.1} s robot time, {:.2} s wall, {} ticks",
+            self.robot_time_s, self.duration_s, self.ticks
+        );
+        if let Some(o) = self.opening {
+            let _ = writeln!(
+                s,
+                "  opening reached: {o:.3} ({:.1} deg if hinged)",
+                o.to_degrees()
+            );
+        }
+        if self.recoveries.is_empty() {
+            let _ = writeln!(s, "  recoveries: none");
+        } else {
+            let by: Vec<String> = self
+                .recoveries_by_reason
+                .iter()
+                .map(|(r, n)| format!("{r} x{n}"))
+                .collect();
+            let _ = writeln!(
+                s,
+                "  recoveries: {} ({})",
+                self.recoveries.len(),
+                by.join(", ")
+            );
+        }
+        if let Some(m) = &self.model {
+            let _ = writeln!(
+                s,
+                "  model: {} (posterior {:.3}, {} observations, converged after {}){}",
+                m.kind,
+                m.posterior,
+                m.observations,
+                m.converged_after.map_or("-".to_string(), |n| n.to_string()),
+                m.merged_with_experience
+                    .map(|i| format!(", merged with experience {i}"))
+                    .unwrap_or_default()
+            );
+        }
+        if let Some(d) = &self.door {
+            let _ = writeln!(s, "  semantic map: door '{}' ({})", d.id, d.class.name());
+        }
+        if let Some(doors) = &self.simulator {
+            let text: Vec<String> = doors
+                .iter()
+                .map(|d| {
+                    let amount = if d.revolute {
+                        format!("{:.1} deg", d.opening.to_degrees())
+                    } else {
+                        format!("{:.3} m", d.opening)
+                    };
+                    format!("{} {amount}{}", d.name, if d.open { " (open)" } else { "" })
+                })
+                .collect();
+            let _ = writeln!(s, "  simulator truth (scoring only): {}", text.join(", "));
+        }
+        let skills: Vec<String> = self
+            .skills
+            .iter()
+            .map(|(k, c)| format!("{k} {}/{}", c.succeeded, c.started))
+            .collect();
+        let _ = writeln!(s, "  skills (succeeded/started): {}", skills.join(", "));
+        s
+    }
+}

@@ -1,0 +1,99 @@
+//! `DetectDoor`: captures a head-camera frame and runs the door detector on it, keeping the
+//! boxes of the wanted door class and the handles. The frame stays in the session so
+//! `EstimateGrasp` uses the cloud the boxes came from.
+
+use std::sync::Arc;
+
+use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::perception::Detection;
+
+use super::failures::{fail, robot_failure};
+use super::services::Services;
+use super::values::DetectionsValue;
+use super::SkillDef;
+
+pub const DEF: SkillDef = SkillDef {
+    name: "DetectDoor",
+    ports: &["door_class", "detections", "score_threshold"],
+    defaults,
+    run,
+};
+
+fn defaults() -> Vec<(&'static str, Value)> {
+    vec![("score_threshold", 0.25.into())]
+}
+
+/// Whether a detector class is the door class a tree asks for. Drawer fronts are detected
+/// as cabinet doors (the detector's classes have no drawer).
+pub fn class_matches(detected: &str, wanted: &str) -> bool {
+    let norm = |s: &str| s.trim().to_ascii_lowercase().replace(['_', '-'], " ");
+    let (d, w) = (norm(detected), norm(wanted));
+    d == w || (w == "drawer" && d == "cabinet door")
+}
+
+fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+    Box::pin(async move {
+        let door_class: String = ctx.input("door_class")?;
+        let threshold: f64 = ctx.input("score_threshold")?;
+        let frame = services
+            .robot
+            .camera
+            .capture()
+            .await
+            .map_err(robot_failure)?;
+        let detector = &services.detector;
+        let boxes = detector
+            .detect(&frame)
+            .map_err(|e| fail("DetectorFailed", e.to_string()))?;
+        let keep = |d: &Detection| {
+            d.score >= threshold
+                && (d.is_handle()
+                    || !detector.knows_classes()
+                    || class_matches(&d.class, &door_class))
+        };
+        let boxes: Vec<Detection> = boxes.into_iter().filter(keep).collect();
+        let doors = boxes.iter().filter(|d| !d.is_handle()).count();
+        let handles = boxes.len() - doors;
+        let id = {
+            let mut session = services.session();
+            session.frames_taken += 1;
+            let id = session.frames_taken;
+            session.frame = Some((id, frame.clone()));
+            id
+        };
+        if doors == 0 {
+            return Err(fail(
+                "NoDoorFound",
+                format!("no '{door_class}' in view ({} detector)", detector.name()),
+            ));
+        }
+        if handles == 0 {
+            return Err(fail(
+                "NoHandleFound",
+                format!("{doors} '{door_class}' box(es) but no handle"),
+            ));
+        }
+        ctx.set_output(
+            "detections",
+            DetectionsValue {
+                frame: id,
+                stamp: frame.stamp,
+                door_class,
+                detector: detector.name().to_string(),
+                boxes,
+            },
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::class_matches;
+
+    #[test]
+    fn classes_match_by_name_and_drawers_are_cabinet_fronts() {
+        assert!(class_matches("refrigerator door", "refrigerator_door"));
+        assert!(class_matches("cabinet door", "drawer"));
+        assert!(!class_matches("door", "cabinet door"));
+    }
+}

@@ -1,0 +1,133 @@
+//! `EstimateGrasp`: the grasp pose of a detected handle from the detections' frame
+//! (thesis Alg. 5.2). Among several handles it takes the one nearest the stored handle of a
+//! known door, else the one on a door of the wanted class nearest the camera.
+
+use std::sync::Arc;
+
+use nalgebra::{Point3, Vector3};
+
+use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::perception::outlier_removal::OutlierRemovalParams;
+use crate::perception::pipeline::{estimate_grasps, HandleEstimate, PipelineParams};
+
+use super::detector::perception_cloud;
+use super::failures::fail;
+use super::services::Services;
+use super::values::{DetectionsValue, HandleValue, PoseValue};
+use super::SkillDef;
+
+pub const DEF: SkillDef = SkillDef {
+    name: "EstimateGrasp",
+    ports: &[
+        "detections",
+        "near",
+        "grasp",
+        "handle",
+        "outlier_k",
+        "outlier_alpha",
+        "voxel_m",
+        "plane_threshold_m",
+        "grasp_depth_m",
+    ],
+    defaults,
+    run,
+};
+
+fn defaults() -> Vec<(&'static str, Value)> {
+    let p = PipelineParams::default();
+    vec![
+        ("outlier_k", p.outlier_removal.k.into()),
+        ("outlier_alpha", p.outlier_removal.alpha.into()),
+        ("voxel_m", p.voxel_leaf.into()),
+        ("plane_threshold_m", p.door_ransac.distance_threshold.into()),
+        ("grasp_depth_m", GRASP_DEPTH.into()),
+    ]
+}
+
+/// Distance from the palm to the centre of the closed fingers of the HSR hand (m): the
+/// palm stops this far in front of the handle.
+pub const GRASP_DEPTH: f64 = 0.05;
+
+fn params(ctx: &LeafContext, base: &PipelineParams) -> Result<PipelineParams, crate::bt::Failure> {
+    let mut p = base.clone();
+    p.outlier_removal = OutlierRemovalParams {
+        k: ctx.input("outlier_k")?,
+        alpha: ctx.input("outlier_alpha")?,
+    };
+    p.voxel_leaf = ctx.input("voxel_m")?;
+    p.door_ransac.distance_threshold = ctx.input("plane_threshold_m")?;
+    p.handle_ransac.distance_threshold = p.door_ransac.distance_threshold;
+    p.grasp_standoff = ctx.input("grasp_depth_m")?;
+    Ok(p)
+}
+
+fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+    Box::pin(async move {
+        let detections: DetectionsValue = ctx.input("detections")?;
+        let near: Option<[f64; 3]> = ctx.input_opt("near")?;
+        let params = params(&ctx, &services.perception)?;
+        let frame = match &services.session().frame {
+            Some((id, frame)) if *id == detections.frame => frame.clone(),
+            _ => {
+                return Err(fail(
+                    "StaleFrame",
+                    format!(
+                        "the detections are of frame {}, which is no longer the latest",
+                        detections.frame
+                    ),
+                ))
+            }
+        };
+        let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
+        let estimate = estimate_grasps(&cloud, &detections.boxes, &params)
+            .map_err(|e| fail("DegenerateCloud", e.to_string()))?;
+        let camera = Point3::from(frame.camera_pose().translation.vector);
+        let handle =
+            pick(&estimate.handles, near.map(Vector3::from), &camera).ok_or_else(|| {
+                let why: Vec<String> = estimate
+                    .skipped
+                    .iter()
+                    .map(|s| s.error.to_string())
+                    .collect();
+                fail(
+                    "NoHandleFound",
+                    format!("no handle stands out of a door plane ({})", why.join("; ")),
+                )
+            })?;
+        let door_normal = match handle.door {
+            Some(i) => estimate.doors[i].normal.into_inner(),
+            None => handle.frame_odom.rotation * Vector3::z(),
+        };
+        let normal_odom = cloud.sensor_pose.rotation * door_normal;
+        let centroid = cloud.sensor_pose * handle.centroid;
+        let value = HandleValue {
+            door_class: detections.door_class.clone(),
+            centroid: centroid.coords.into(),
+            orientation: handle.orientation,
+            door_normal: normal_odom.into(),
+            frame: PoseValue::from_isometry(&handle.frame_odom),
+            grasp: PoseValue::from_isometry(&handle.grasp_odom),
+        };
+        services.session().last_handle = Some((value.clone(), handle.frame_odom));
+        ctx.set_output("grasp", value.grasp)?;
+        ctx.set_output("handle", value)
+    })
+}
+
+/// The handle to grasp: nearest `near` when given, else nearest the camera.
+fn pick<'a>(
+    handles: &'a [HandleEstimate],
+    near: Option<Vector3<f64>>,
+    camera: &Point3<f64>,
+) -> Option<&'a HandleEstimate> {
+    let distance = |h: &HandleEstimate| {
+        let p = h.frame_odom.translation.vector;
+        match near {
+            Some(n) => (p - n).norm(),
+            None => (p - camera.coords).norm(),
+        }
+    };
+    handles
+        .iter()
+        .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+}

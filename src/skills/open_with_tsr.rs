@@ -1,0 +1,161 @@
+//! `OpenWithTSR`: one opening step along the current hypothesis inside its Task Space
+//! Region, the hand compliant across the motion ([`crate::manipulation::opening_step`]).
+//! It extends the handle trajectory and reports the opening reached so far; a constraint
+//! force past the limit is a `ModelMismatch` (the trajectory keeps the evidence).
+
+use std::sync::Arc;
+
+use nalgebra::Vector3;
+
+use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::learning::models::unwrap_angle;
+use crate::learning::ArticulationModel;
+use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams, Tare};
+
+use super::failures::{fail, robot_failure};
+use super::services::Services;
+use super::values::{trajectory_points, ModelValue, TrajectoryValue};
+use super::SkillDef;
+
+pub const DEF: SkillDef = SkillDef {
+    name: "OpenWithTSR",
+    ports: &[
+        "model",
+        "trajectory",
+        "opening",
+        "handle_at",
+        "step_rad",
+        "step_m",
+        "mismatch_force_n",
+    ],
+    defaults,
+    run,
+};
+
+fn defaults() -> Vec<(&'static str, Value)> {
+    let p = OpeningStepParams::default();
+    vec![
+        ("step_rad", p.angle_increment.into()),
+        ("step_m", p.distance_increment.into()),
+        ("mismatch_force_n", p.constraint_force_limit.into()),
+    ]
+}
+
+/// The opening the trajectory shows along `model`: the angle swept for a revolute model,
+/// the distance along the axis for a prismatic one, the straight distance without a model.
+pub fn opening_along(model: Option<&ArticulationModel>, points: &[Vector3<f64>]) -> f64 {
+    let (Some(first), Some(last)) = (points.first(), points.last()) else {
+        return 0.0;
+    };
+    match model {
+        Some(m @ ArticulationModel::Revolute { .. }) => {
+            let mut previous = m.configuration(first);
+            let start = previous;
+            for p in &points[1..] {
+                previous = unwrap_angle(m.configuration(p), previous);
+            }
+            (previous - start).abs()
+        }
+        Some(ArticulationModel::Prismatic { direction, .. }) => (last - first).dot(direction).abs(),
+        _ => (last - first).norm(),
+    }
+}
+
+fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+    Box::pin(async move {
+        let model: Option<ModelValue> = ctx.input_opt("model")?;
+        let mut trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
+        let params = OpeningStepParams {
+            angle_increment: ctx.input("step_rad")?,
+            distance_increment: ctx.input("step_m")?,
+            constraint_force_limit: ctx.input("mismatch_force_n")?,
+            ..OpeningStepParams::default()
+        };
+        let robot = &services.robot;
+        let tare = services.session().tare;
+        let tare = match tare {
+            Some(t) => t,
+            None => Tare::take(robot).await.map_err(robot_failure)?,
+        };
+        let hypothesis = model.as_ref().map(|m| m.model);
+        let step = {
+            let mut motion = services.motion.lock().await;
+            opening_step(
+                robot,
+                &mut motion.planner,
+                hypothesis.as_ref(),
+                &tare,
+                &params,
+            )
+            .await
+        };
+        let record = step.map_err(|e| match e {
+            OpeningStepError::Robot(r) => {
+                let failure = robot_failure(r);
+                if failure.code == "GripperSlipped" {
+                    services.session().slips += 1;
+                }
+                failure
+            }
+            OpeningStepError::Plan(p) => fail("IkUnreachable", p.to_string()),
+            OpeningStepError::Input(i) => fail("IkUnreachable", i.to_string()),
+        })?;
+        let skip_first = usize::from(!trajectory.is_empty());
+        trajectory.extend(
+            record
+                .handle_positions
+                .iter()
+                .skip(skip_first)
+                .map(|p| [p.x, p.y, p.z]),
+        );
+        let opening = opening_along(hypothesis.as_ref(), &trajectory_points(&trajectory));
+        ctx.set_output("trajectory", &trajectory)?;
+        ctx.set_output("opening", opening)?;
+        if let Some(last) = trajectory.last() {
+            ctx.set_output("handle_at", last)?;
+        }
+        if record.mismatch {
+            services.session().mismatches += 1;
+            return Err(fail(
+                "ModelMismatch",
+                format!(
+                    "constraint force {:.1} N passed {:.1} N following the {} hypothesis",
+                    record.max_constraint_force,
+                    params.constraint_force_limit,
+                    hypothesis.map_or("straight-pull", |m| m.kind().name())
+                ),
+            ));
+        }
+        Ok(())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_opening_is_measured_along_the_model() {
+        let model = ArticulationModel::Revolute {
+            center: Vector3::zeros(),
+            axis: Vector3::z(),
+            radius: 1.0,
+            reference: Vector3::x(),
+        };
+        let arc: Vec<Vector3<f64>> = (0..=10)
+            .map(|i| {
+                let a = -0.3 * i as f64;
+                Vector3::new(a.cos(), a.sin(), 0.5)
+            })
+            .collect();
+        assert!((opening_along(Some(&model), &arc) - 3.0).abs() < 1e-9);
+        let line = [Vector3::zeros(), Vector3::new(0.0, 0.2, 0.0)];
+        let drawer = ArticulationModel::Prismatic {
+            origin: Vector3::zeros(),
+            direction: Vector3::y(),
+        };
+        assert!((opening_along(Some(&drawer), &line) - 0.2).abs() < 1e-12);
+        assert!((opening_along(None, &line) - 0.2).abs() < 1e-12);
+        assert_eq!(opening_along(None, &[]), 0.0);
+    }
+}

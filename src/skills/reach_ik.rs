@@ -1,0 +1,33 @@
+//! `ReachIK`: moves the palm to a pose (optionally stopping short along the pose's approach
+//! axis, for a pre-grasp) with whole-body IK.
+
+use std::sync::Arc;
+
+use nalgebra::Translation3;
+
+use crate::bt::{LeafContext, LeafFuture};
+
+use super::failures::fail;
+use super::motion::move_hand;
+use super::services::Services;
+use super::values::PoseValue;
+use super::SkillDef;
+
+pub const DEF: SkillDef = SkillDef {
+    name: "ReachIK",
+    ports: &["target", "standoff_m"],
+    defaults: Vec::new,
+    run,
+};
+
+fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+    Box::pin(async move {
+        let target: PoseValue = ctx.input("target")?;
+        let standoff: f64 = ctx.input("standoff_m")?;
+        if !standoff.is_finite() {
+            return Err(fail("PortType", "standoff_m must be finite"));
+        }
+        let pose = target.to_isometry()? * Translation3::new(0.0, 0.0, -standoff);
+        move_hand(&services, &pose).await
+    })
+}

@@ -1,0 +1,115 @@
+//! What every skill shares: the robot handle, the robot's kinematic model and solvers, the
+//! door detector, the learner's settings, the semantic map, and the mission's session state.
+
+use std::sync::{Arc, Mutex, MutexGuard};
+
+use crate::learning::{ExperienceStore, FitParams};
+use crate::manipulation::{ProjectionOptions, Projector, SteppingParams, SteppingPlanner};
+use crate::perception::PipelineParams;
+use crate::robot::ik::IkSolver;
+use crate::robot::interface::Robot;
+use crate::robot::{hsr, KinematicChain, RobotModel};
+use crate::semantic_map::SemanticMap;
+
+use super::detector::DoorDetector;
+use super::session::Session;
+
+/// The solvers that plan motions; one motion is planned at a time.
+pub struct Motion {
+    /// Whole-body IK (base joints secondary).
+    pub ik: IkSolver,
+    /// The greedy planner along opening constraints.
+    pub planner: SteppingPlanner,
+}
+
+/// The skills' shared world. Built once per robot; [`Services::reset_session`] starts a
+/// new mission.
+pub struct Services {
+    pub robot: Robot,
+    pub model: RobotModel,
+    pub detector: Arc<DoorDetector>,
+    pub perception: PipelineParams,
+    pub fit: FitParams,
+    /// The semantic map, when a data directory is configured.
+    pub map: Option<Mutex<SemanticMap>>,
+    pub motion: tokio::sync::Mutex<Motion>,
+    session: Mutex<Session>,
+}
+
+/// Why the services could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum ServicesError {
+    #[error("robot model: {0}")]
+    Model(String),
+    #[error("semantic map: {0}")]
+    Map(#[from] crate::semantic_map::MapError),
+}
+
+impl Services {
+    /// Services for `robot` described by `model` (an HSR-like whole-body chain from `odom`
+    /// to `hand_palm_link`).
+    pub fn new(
+        robot: Robot,
+        model: RobotModel,
+        detector: Arc<DoorDetector>,
+        map: Option<SemanticMap>,
+        fit: FitParams,
+    ) -> Result<Arc<Self>, ServicesError> {
+        let ik = hsr::whole_body_ik(&model).map_err(|e| ServicesError::Model(e.to_string()))?;
+        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM)
+            .map_err(|e| ServicesError::Model(e.to_string()))?;
+        let base_joints = hsr::BASE_JOINTS
+            .iter()
+            .filter_map(|n| chain.variable_index(n))
+            .collect();
+        let projector = Projector::new(chain, ProjectionOptions::default())
+            .map_err(|e| ServicesError::Model(e.to_string()))?;
+        let planner = SteppingPlanner::new(
+            projector,
+            SteppingParams {
+                base_joints,
+                ..SteppingParams::default()
+            },
+        )
+        .map_err(|e| ServicesError::Model(e.to_string()))?;
+        let experiences = match &map {
+            Some(m) => m.experiences()?,
+            None => ExperienceStore::new(),
+        };
+        Ok(Arc::new(Services {
+            robot,
+            model,
+            detector,
+            perception: PipelineParams::default(),
+            fit,
+            map: map.map(Mutex::new),
+            motion: tokio::sync::Mutex::new(Motion { ik, planner }),
+            session: Mutex::new(Session::new(experiences)),
+        }))
+    }
+
+    /// The mission's state (short critical sections only; never held across an await).
+    pub fn session(&self) -> MutexGuard<'_, Session> {
+        self.session.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Forgets the last mission's frames, grasp and hypotheses; reloads the priors.
+    pub fn reset_session(&self) {
+        let experiences = self
+            .map
+            .as_ref()
+            .and_then(|m| m.lock().ok().and_then(|m| m.experiences().ok()))
+            .unwrap_or_default();
+        *self.session() = Session::new(experiences);
+    }
+
+    /// Runs `f` on the semantic map, if there is one.
+    pub fn with_map<T>(
+        &self,
+        f: impl FnOnce(&mut SemanticMap) -> Result<T, crate::semantic_map::MapError>,
+    ) -> Option<Result<T, crate::semantic_map::MapError>> {
+        let map = self.map.as_ref()?;
+        let mut guard = map.lock().unwrap_or_else(|e| e.into_inner());
+        Some(f(&mut guard))
+    }
+}

@@ -1,0 +1,89 @@
+//! `Unlatch`: frees the grasped handle by turning the wrist under a torque limit and
+//! confirms it with a short pull (thesis 5.2.2; [`crate::manipulation::unlatch`]).
+
+use std::sync::Arc;
+
+use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::manipulation::unlatch::WRIST_ROLL;
+use crate::manipulation::{unlatch, Release, Tare, UnlatchError, UnlatchParams};
+use crate::robot::interface::{JointTrajectory, TrajectoryPoint};
+
+use super::failures::{fail, robot_failure};
+use super::services::Services;
+use super::SkillDef;
+
+pub const DEF: SkillDef = SkillDef {
+    name: "Unlatch",
+    ports: &[
+        "turn",
+        "turn_angle_rad",
+        "torque_threshold_nm",
+        "pull_distance_m",
+        "pull_force_limit_n",
+        "min_displacement_m",
+    ],
+    defaults,
+    run,
+};
+
+fn defaults() -> Vec<(&'static str, Value)> {
+    let p = UnlatchParams::default();
+    vec![
+        ("turn_angle_rad", p.turn_angle.into()),
+        ("torque_threshold_nm", p.torque_threshold.into()),
+        ("pull_distance_m", p.pull_distance.into()),
+        ("pull_force_limit_n", p.pull_force_limit.into()),
+        ("min_displacement_m", p.min_displacement.into()),
+    ]
+}
+
+fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+    Box::pin(async move {
+        let params = UnlatchParams {
+            turn_angle: ctx.input("turn_angle_rad")?,
+            torque_threshold: ctx.input("torque_threshold_nm")?,
+            pull_distance: ctx.input("pull_distance_m")?,
+            pull_force_limit: ctx.input("pull_force_limit_n")?,
+            min_displacement: ctx.input("min_displacement_m")?,
+            ..UnlatchParams::default()
+        };
+        let robot = &services.robot;
+        let report = {
+            let mut motion = services.motion.lock().await;
+            unlatch(robot, &mut motion.ik, &params).await
+        };
+        let report = report.map_err(|e| match e {
+            UnlatchError::PushDoor { .. } => fail("PushDoor", e.to_string()),
+            UnlatchError::NotFree { .. } => fail("Latched", e.to_string()),
+            UnlatchError::BadParameter(m) => fail("PortType", m),
+            UnlatchError::Ik(m) => fail("IkUnreachable", m),
+            UnlatchError::Robot(r) => robot_failure(r),
+        })?;
+        // The door is ajar and cannot latch again: let the handle turn back so its spring
+        // does not load the grasp while opening, then zero the wrench there.
+        if let Release::Turned { direction } = report.release {
+            let state = robot.arm.joint_state().await.map_err(robot_failure)?;
+            let roll = state
+                .position(WRIST_ROLL)
+                .ok_or_else(|| fail("RobotFailure", "wrist roll is not reported"))?;
+            robot
+                .arm
+                .follow_trajectory(JointTrajectory {
+                    joint_names: vec![WRIST_ROLL.to_string()],
+                    points: vec![TrajectoryPoint {
+                        positions: vec![roll - direction * params.turn_angle],
+                        time_from_start: 1.0,
+                    }],
+                })
+                .await
+                .map_err(robot_failure)?;
+        }
+        let tare = Tare::take(robot).await.map_err(robot_failure)?;
+        services.session().tare = Some(tare);
+        let turn = match report.release {
+            Release::Turned { direction } => direction * params.turn_angle,
+            Release::FixedHandle => 0.0,
+        };
+        ctx.set_output("turn", turn)
+    })
+}

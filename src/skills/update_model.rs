@@ -1,0 +1,169 @@
+//! `UpdateModel`: refits the door's kinematic model to the handle trajectory (MLESAC, BIC;
+//! thesis ch. 6) with the priors of its class, and outputs the most probable hypothesis
+//! that can open it — after a mismatch, the most probable one other than the hypothesis
+//! that failed. The trajectory keeps all evidence; ruling out lasts one step.
+
+use std::sync::Arc;
+
+use nalgebra::{Isometry3, Vector3};
+
+use crate::bt::{Failure, LeafContext, LeafFuture, Value};
+use crate::learning::priors::in_handle_frame;
+use crate::learning::Selection;
+use crate::learning::{learn_with_seeds, ArticulationModel, DoorClass, FitParams, ModelKind};
+
+use super::failures::fail;
+use super::services::Services;
+use super::values::{trajectory_points, ModelValue, TrajectoryValue};
+use super::SkillDef;
+
+/// Observations a fit needs before it replaces the stored door's model or the straight pull.
+pub const MIN_OBSERVATIONS: usize = 3;
+
+/// Below this posterior a door's stored model breaks the tie between hypotheses.
+const AMBIGUOUS_POSTERIOR: f64 = 0.9;
+
+pub const DEF: SkillDef = SkillDef {
+    name: "UpdateModel",
+    ports: &[
+        "trajectory",
+        "door_class",
+        "prior",
+        "mismatch",
+        "model",
+        "sigma_m",
+    ],
+    defaults,
+    run,
+};
+
+fn defaults() -> Vec<(&'static str, Value)> {
+    vec![("sigma_m", FitParams::default().sigma.into())]
+}
+
+/// The fit of `points` (odom) with the class's experiences when the grasp frame anchors
+/// them: Algorithm 6.2's decision, models brought back to `odom`. Returns the selection
+/// and the experience merged with, if any.
+fn fit(
+    services: &Services,
+    points: &[Vector3<f64>],
+    class: Option<DoorClass>,
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+) -> Result<(Selection, Option<(usize, f64)>), Failure> {
+    let session = services.session();
+    let anchor: Option<Isometry3<f64>> = session.first_handle.as_ref().map(|(_, f)| *f);
+    let learn_error = |e: crate::learning::LearningError| fail("NoModel", e.to_string());
+    if let (Some(class), Some(frame)) = (class, anchor) {
+        if session.experiences.of_class(class).next().is_some() {
+            let local = in_handle_frame(points, &frame);
+            let local_seeds: Vec<ArticulationModel> = seeds
+                .iter()
+                .map(|m| m.transformed(&frame.inverse()))
+                .collect();
+            let decision = session
+                .experiences
+                .decide(class, &local, params, &local_seeds)
+                .map_err(learn_error)?;
+            let mut selection = decision.selection.clone();
+            for c in &mut selection.candidates {
+                c.fit.model = c.fit.model.transformed(&frame);
+            }
+            selection.observations = points.len();
+            return Ok((
+                selection,
+                decision.merged_with.map(|i| (i, decision.bic_gain)),
+            ));
+        }
+    }
+    drop(session);
+    let selection = learn_with_seeds(points, params, seeds).map_err(learn_error)?;
+    Ok((selection, None))
+}
+
+fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+    Box::pin(async move {
+        let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
+        let door_class: String = ctx.input("door_class")?;
+        let prior: Option<ModelValue> = ctx.input_opt("prior")?;
+        let mismatch: bool = ctx.input("mismatch")?;
+        let current: Option<ModelValue> = ctx.input_opt("model")?;
+        let params = FitParams {
+            sigma: ctx.input("sigma_m")?,
+            ..services.fit
+        };
+        // A failed straight pull is a failed prismatic hypothesis.
+        let failed = mismatch.then(|| current.as_ref().map_or(ModelKind::Prismatic, |m| m.kind()));
+        services.session().ruled_out = failed;
+        let allowed = |k: ModelKind| k != ModelKind::Rigid && Some(k) != failed;
+
+        let points = trajectory_points(&trajectory);
+        if points.len() < MIN_OBSERVATIONS {
+            let keep = current.or(prior).filter(|m| allowed(m.kind()));
+            return match (keep, mismatch) {
+                (Some(m), _) => ctx.set_output("model", m),
+                (None, false) => ctx.set_output("model", Value::Null),
+                (None, true) => Err(fail(
+                    "NoModel",
+                    format!(
+                        "{} observations cannot support another hypothesis",
+                        points.len()
+                    ),
+                )),
+            };
+        }
+        let mut seeds: Vec<ArticulationModel> = Vec::new();
+        seeds.extend(prior.iter().map(|m| m.model));
+        seeds.extend(current.iter().map(|m| m.model));
+        let class = DoorClass::from_name(&door_class);
+        let (selection, merged) = fit(&services, &points, class, &params, &seeds)?;
+
+        let mut ranked: Vec<_> = selection
+            .candidates
+            .iter()
+            .filter(|c| allowed(c.kind()))
+            .collect();
+        ranked.sort_by(|a, b| b.posterior.total_cmp(&a.posterior));
+        let mut chosen = ranked.first().copied();
+        if let (Some(best), Some(p)) = (chosen, prior.as_ref()) {
+            if best.posterior < AMBIGUOUS_POSTERIOR && allowed(p.kind()) {
+                chosen = ranked
+                    .iter()
+                    .copied()
+                    .find(|c| c.kind() == p.kind())
+                    .or(chosen);
+            }
+        }
+        let rigid_best = selection.best == ModelKind::Rigid;
+        {
+            let mut session = services.session();
+            session.prior_used = merged;
+            if let Some(c) = chosen.filter(|_| !rigid_best) {
+                session.model_history.push((points.len(), c.kind()));
+            }
+            session.selection = Some(selection.clone());
+        }
+        match chosen {
+            // The handle has barely moved: no hypothesis beats standing still yet.
+            _ if rigid_best && !mismatch => {
+                let keep = current.or(prior).filter(|m| allowed(m.kind()));
+                ctx.set_output("model", keep.map_or(Value::Null, |m| serde_json::json!(m)))
+            }
+            Some(c) => ctx.set_output(
+                "model",
+                ModelValue {
+                    model: c.fit.model,
+                    posterior: c.posterior,
+                    observations: points.len(),
+                },
+            ),
+            None => Err(fail(
+                "NoModel",
+                format!(
+                    "every hypothesis is ruled out ({} observations)",
+                    points.len()
+                ),
+            )),
+        }
+    })
+}
