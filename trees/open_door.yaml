@@ -10,7 +10,7 @@ trees:
     ports:
       door_class: { type: string, default: door, description: "door, cabinet door, refrigerator door or drawer" }
       target: { type: float, default: 1.4, description: "opening to reach: rad for hinged doors, m for drawers" }
-      recoveries: { type: int, default: 4, description: re-grasps allowed after slips }
+      open_attempts: { type: int, default: 5, description: "attempts at the opening loop; each after the first starts by re-grasping (4 slips recovered)" }
     root:
       Sequence:
         - ForceSuccess:
@@ -22,7 +22,7 @@ trees:
         - Unlatch: { turn: "{turn}" }
         - RetryUntilSuccessful:
             name: recover_slips
-            num_attempts: "{recoveries}"
+            num_attempts: "{open_attempts}"
             child:
               Sequence:
                 - Fallback:

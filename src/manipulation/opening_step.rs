@@ -103,6 +103,25 @@ fn deflected(palm: &Isometry3<f64>, f_palm: &Vector3<f64>, k: &Compliance) -> Ve
     palm.translation.vector + palm.rotation * f_palm.component_div(&k.linear)
 }
 
+/// The unit direction the hand moves in along `model` at `p`, signed towards `pull`.
+fn motion_tangent(
+    model: &ArticulationModel,
+    p: &Vector3<f64>,
+    pull: &Vector3<f64>,
+) -> Vector3<f64> {
+    let t = match model {
+        ArticulationModel::Revolute { center, axis, .. } => axis.cross(&(p - center)),
+        ArticulationModel::Prismatic { direction, .. } => *direction,
+        ArticulationModel::Rigid { .. } => *pull,
+    };
+    let t = t.try_normalize(1e-9).unwrap_or(*pull);
+    if t.dot(pull) < 0.0 {
+        -t
+    } else {
+        t
+    }
+}
+
 /// Runs one opening step from the current grasp along `hypothesis` (`None`: straight pull).
 /// `tare` is the wrench zero taken once after grasping, before the first step, so that the
 /// constraint force built up over earlier steps is seen.
@@ -122,9 +141,10 @@ pub async fn opening_step(
         )
         .into());
     }
-    // Start from where the handle is, not where the palm is commanded: under impedance
-    // control the commanded palm lags the door by the deflection `f/k`, and planning from it
-    // would carry that offset (and its force) into every later step.
+    // Start from where the handle is across the motion, not where the palm is commanded:
+    // under impedance control the commanded palm is off the door's path by the deflection
+    // `f/k`, and planning from it would carry that offset (and its force) into every later
+    // step. The deflection along the motion is the drive against friction and is kept.
     let palm: Isometry3<f64> = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
     let relaxed = Compliance {
         linear: Vector3::repeat(params.stiffness_across),
@@ -132,11 +152,9 @@ pub async fn opening_step(
     };
     robot.arm.set_compliance(Some(relaxed)).await?;
     let f_rest = tare.read(robot).await?.force;
-    let mut hand = palm;
-    hand.translation.vector = deflected(&palm, &f_rest, &relaxed);
-    let pull = hand.rotation * -Vector3::z();
+    let pull = palm.rotation * -Vector3::z();
     let straight = ArticulationModel::Prismatic {
-        origin: hand.translation.vector,
+        origin: palm.translation.vector,
         direction: pull,
     };
     let model = hypothesis.unwrap_or(&straight);
@@ -144,6 +162,10 @@ pub async fn opening_step(
         ArticulationModel::Revolute { .. } => params.angle_increment,
         _ => params.distance_increment,
     };
+    let offset = deflected(&palm, &f_rest, &relaxed) - palm.translation.vector;
+    let along = motion_tangent(model, &palm.translation.vector, &pull);
+    let mut hand = palm;
+    hand.translation.vector += offset - along * offset.dot(&along);
     let regions = regions_from_model(model, &hand, &pull, amount)?;
     let goal_d = regions.goal.bounds().map(|[lo, _]| lo);
     let waypoints = waypoint_regions(

@@ -159,7 +159,12 @@ fn a_straight_pull_on_a_hinged_door_is_a_mismatch_within_a_few_steps() {
             .to_degrees()
     );
     assert!(last.mismatch, "the straight pull is reported as a mismatch");
-    assert!(records.len() <= 4);
+    // Each step starts from where the handle is across the motion, so only the deviation
+    // within one 5 cm step counts: the mismatch comes once the door has turned enough that
+    // a straight 5 cm pull leaves its arc by 2 cm (about 20 degrees).
+    assert!(records.len() <= 6, "{} steps", records.len());
+    let door = sim.ground_truth().door("door").unwrap();
+    assert!(door.position.to_degrees() < 30.0);
     assert!(last.max_constraint_force < SLIP_LIMIT);
     assert!(
         sim.ground_truth().slips().is_empty(),

@@ -1,0 +1,22 @@
+description: No door in view on three looks - the grasp subtree gives up with NoDoorFound.
+tree: ../../../trees/open_door.yaml
+mocks:
+  RecallDoor: [{ failure: UnknownDoor }]
+  LookAt: [success]
+  DetectDoor: [success]
+  EstimateGrasp: [success]
+  Release: [success]
+  ReachIK: [success]
+  Unlatch: [success]
+  UpdateModel: [success]
+  IsDoorOpen: [{ script: "opening >= target" }]
+  Retreat: [success]
+  RecordSemanticMap: [success]
+  DetectDoor: [{ failure: NoDoorFound }]
+  Grasp: [success]
+  IsHolding: [success]
+  OpenWithTSR: [success]
+expect:
+  status: failure
+  calls: { DetectDoor: 3, Grasp: 0, Unlatch: 0 }
+  blackboard: { last_failure: NoDoorFound }
