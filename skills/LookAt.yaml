@@ -3,6 +3,7 @@ description: Points the head RGB-D camera at a point (in odom), or at the defaul
 ports:
   target: { type: Point, default: null, description: "point to look at, [x, y, z] in odom; null looks straight ahead and slightly down" }
 parameters:
+  pan_rad: { type: float, default: 0.0, description: head pan used when no target is given (to search to the sides) }
   tilt_default_rad: { type: float, default: -0.35, description: head tilt used when no target is given }
   settle_s: { type: float, default: 0.3, description: wait after the head stops so the cloud is sharp }
 failures:

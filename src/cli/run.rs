@@ -13,6 +13,7 @@ use crate::bt::testing::parse_outcome_list;
 use crate::bt::trace::JsonLinesObserver;
 use crate::bt::visual::TRACE_HEADER_KEY;
 use crate::bt::{Observer, Status, Value};
+use crate::mission::progress::EventSink;
 use crate::mission::{
     executive::load_detector, Executive, MissionConfig, MissionError, Outcome, Params, Progress,
     RunOptions,
@@ -82,7 +83,7 @@ pub fn mission_config(path: Option<&std::path::Path>) -> anyhow::Result<MissionC
 }
 
 /// Progress on stderr: a spinner line on a terminal, event lines otherwise.
-fn progress_printer() -> Box<dyn FnMut(&Progress, &crate::bt::TraceEvent) + Send> {
+fn progress_printer() -> EventSink {
     let tty = std::io::stderr().is_terminal();
     let frames = ['|', '/', '-', '\\'];
     let mut n = 0usize;

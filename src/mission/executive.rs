@@ -10,15 +10,13 @@ use futures::future::{select, Either};
 
 use super::cancel::CancelToken;
 use super::config::{DetectorChoice, MissionConfig};
-use super::progress::{MissionObserver, Progress};
+use super::progress::{EventSink, MissionObserver};
 use super::report::{DoorScore, LearnedModel, MissionReport, Outcome};
 use crate::backends::sim::SimBackend;
 use crate::bt::loader::LeafOverride;
 use crate::bt::manifest::load_manifests;
 use crate::bt::testing::{declare_mock, mock_override, MockOutcome, MockScript};
-use crate::bt::{
-    Blackboard, BuildOptions, NodeSpec, Observer, Registry, Status, TraceEvent, TreeSet, Value,
-};
+use crate::bt::{Blackboard, BuildOptions, NodeSpec, Observer, Registry, Status, TreeSet, Value};
 use crate::learning::config::LearningConfig;
 use crate::learning::FitParams;
 use crate::perception::geometric_detector::GeometricDetectorParams;
@@ -45,13 +43,16 @@ pub enum MissionError {
     Setup(String),
 }
 
+/// A loaded tree file, its checked parameters, and the palette it was loaded against.
+pub type Prepared = (TreeSet, Vec<(String, Value)>, Registry);
+
 /// Options of one run.
 #[derive(Default)]
 pub struct RunOptions {
     /// The tree to run inside the file (default: its `main`).
     pub main: Option<String>,
     /// Called on every tree event with the progress so far.
-    pub on_event: Option<Box<dyn FnMut(&Progress, &TraceEvent) + Send>>,
+    pub on_event: Option<EventSink>,
     /// Extra observers (trace files, live views).
     pub observers: Vec<Box<dyn Observer>>,
     /// Halts the tree and stops the robot when cancelled.
@@ -176,7 +177,7 @@ impl Executive {
         tree: &str,
         params: &Params,
         options: &RunOptions,
-    ) -> Result<(TreeSet, Vec<(String, Value)>, Registry), MissionError> {
+    ) -> Result<Prepared, MissionError> {
         let file = self.tree_file(tree, options.allow_paths)?;
         let mut registry = self.registry();
         for (name, outcomes) in &options.mocks {

@@ -21,6 +21,9 @@ pub struct Progress {
     pub ticks: u64,
 }
 
+/// Called with the progress on every tree event.
+pub type EventSink = Box<dyn FnMut(&Progress, &TraceEvent) + Send>;
+
 /// How often one skill ran and how it ended.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct SkillCount {
@@ -50,15 +53,12 @@ pub struct MissionObserver {
     pub progress: Progress,
     pub skills: BTreeMap<String, SkillCount>,
     pub faults: Vec<Fault>,
-    sink: Option<Box<dyn FnMut(&Progress, &TraceEvent) + Send>>,
+    sink: Option<EventSink>,
 }
 
 impl MissionObserver {
     /// An observer; `actions` are the leaf kinds whose failures are faults.
-    pub fn new(
-        actions: BTreeSet<String>,
-        sink: Option<Box<dyn FnMut(&Progress, &TraceEvent) + Send>>,
-    ) -> Self {
+    pub fn new(actions: BTreeSet<String>, sink: Option<EventSink>) -> Self {
         MissionObserver {
             actions,
             progress: Progress::default(),

@@ -170,7 +170,7 @@ fn vertical_planes(
         points.extend(remaining.iter().map(|&i| samples[i].p));
         let ransac = RansacParams {
             seed: params.plane.seed.wrapping_add(round as u64),
-            ..params.plane.clone()
+            ..params.plane
         };
         let fit = ransac_plane(&points, &ransac)?;
         if fit.inliers.len() < params.min_plane_points {

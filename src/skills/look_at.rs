@@ -1,5 +1,5 @@
 //! `LookAt`: points the head camera at a point in `odom`, or straight ahead and down when no
-//! point is given (the door-search pose).
+//! point is given (the door-search pose, panned by `pan_rad`).
 
 use std::sync::Arc;
 
@@ -19,13 +19,14 @@ const TILT_LIMITS: [f64; 2] = [-1.57, 0.52];
 
 pub const DEF: SkillDef = SkillDef {
     name: "LookAt",
-    ports: &["target", "tilt_default_rad", "settle_s"],
+    ports: &["target", "pan_rad", "tilt_default_rad", "settle_s"],
     defaults,
     run,
 };
 
 fn defaults() -> Vec<(&'static str, Value)> {
     vec![
+        ("pan_rad", 0.0.into()),
         ("tilt_default_rad", (-0.35).into()),
         ("settle_s", 0.3.into()),
     ]
@@ -43,11 +44,12 @@ pub fn pan_tilt(target_in_base: &Vector3<f64>, camera_in_base: &Vector3<f64>) ->
 fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let target: Option<[f64; 3]> = ctx.input_opt("target")?;
+        let pan_default: f64 = ctx.input("pan_rad")?;
         let tilt_default: f64 = ctx.input("tilt_default_rad")?;
         let settle: f64 = ctx.input("settle_s")?;
         let robot = &services.robot;
         let (pan, tilt) = match target {
-            None => (0.0, tilt_default),
+            None => (pan_default, tilt_default),
             Some(t) => {
                 let base = robot
                     .frames
@@ -61,12 +63,8 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 pan_tilt(&t_base.coords, &camera.translation.vector)
             }
         };
-        if !(pan.is_finite() && tilt.is_finite())
-            || pan < PAN_LIMITS[0]
-            || pan > PAN_LIMITS[1]
-            || tilt < TILT_LIMITS[0]
-            || tilt > TILT_LIMITS[1]
-        {
+        let within = |v: f64, [lo, hi]: [f64; 2]| (lo..=hi).contains(&v);
+        if !within(pan, PAN_LIMITS) || !within(tilt, TILT_LIMITS) {
             return Err(fail(
                 "HeadUnreachable",
                 format!("pan {pan:.2} rad, tilt {tilt:.2} rad is outside the head's range"),

@@ -1,0 +1,166 @@
+//! The mission layer on the simulator: `open_door` opens the default world's room door and
+//! records it; a second run on the known door starts from the stored model and converges
+//! sooner; cancelling halts the tree and stops the arm. The simulator's truth only scores.
+
+use std::sync::Arc;
+
+use jamb::backends::sim::SimBackend;
+use jamb::mission::{
+    CancelToken, DetectorChoice, Executive, MissionConfig, Outcome, Params, RunOptions,
+};
+use jamb::perception::geometric_detector::GeometricDetectorParams;
+use jamb::skills::DoorDetector;
+
+fn executive(data: &std::path::Path) -> Executive {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut config = MissionConfig::defaults_in(root);
+    config.detector = DetectorChoice::Geometric;
+    config.data_dir = Some(data.to_path_buf());
+    let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
+    Executive::with_sim(config, SimBackend::default_home().unwrap(), detector).unwrap()
+}
+
+fn run(executive: &Executive, tree: &str, options: RunOptions) -> jamb::mission::MissionReport {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(executive.run_with(tree, Params::new(), options))
+        .unwrap()
+}
+
+#[test]
+fn open_door_opens_the_room_door_and_a_second_run_uses_what_was_learned() {
+    let data = tempdir("mission-twice");
+    let first_exec = executive(&data);
+    let first = run(&first_exec, "open_door", RunOptions::default());
+    eprintln!("{}", first.summary());
+    assert_eq!(first.outcome, Outcome::Success, "{}", first.summary());
+    let truth = first_exec
+        .sim()
+        .unwrap()
+        .ground_truth()
+        .door("room_door")
+        .unwrap();
+    assert!(
+        truth.position.to_degrees() > 70.0,
+        "door at {:.1}°",
+        truth.position.to_degrees()
+    );
+    let model = first.model.as_ref().expect("a learned model");
+    assert_eq!(model.kind, "revolute");
+    let door = first
+        .door
+        .as_ref()
+        .expect("the door is in the semantic map");
+    assert_eq!(door.model.map(|m| m.kind().name()), Some("revolute"));
+
+    // A new robot session in the same home: the map remembers the door.
+    let second_exec = executive(&data);
+    let second = run(&second_exec, "open_door", RunOptions::default());
+    eprintln!("{}", second.summary());
+    assert_eq!(second.outcome, Outcome::Success, "{}", second.summary());
+    assert_eq!(
+        second.door.as_ref().map(|d| d.id.clone()),
+        Some(door.id.clone())
+    );
+    let (a, b) = (
+        first
+            .model
+            .as_ref()
+            .and_then(|m| m.converged_after)
+            .unwrap(),
+        second
+            .model
+            .as_ref()
+            .and_then(|m| m.converged_after)
+            .unwrap(),
+    );
+    assert!(
+        b < a,
+        "converged after {b} observations with the prior, {a} without"
+    );
+    assert!(second
+        .model
+        .as_ref()
+        .unwrap()
+        .merged_with_experience
+        .is_some());
+}
+
+#[test]
+fn cancelling_halts_the_tree_and_stops_the_arm() {
+    let data = tempdir("mission-cancel");
+    let exec = executive(&data);
+    let cancel = CancelToken::new();
+    let trigger = cancel.clone();
+    let mut seen = 0;
+    let options = RunOptions {
+        cancel: Some(cancel),
+        on_event: Some(Box::new(move |_p, e| {
+            // Cancel once the arm is reaching for the handle.
+            if e.node.kind == "ReachIK" && e.to == jamb::bt::Status::Running {
+                seen += 1;
+                if seen == 1 {
+                    trigger.cancel();
+                }
+            }
+        })),
+        ..RunOptions::default()
+    };
+    let report = run(&exec, "open_door", options);
+    assert_eq!(report.outcome, Outcome::Cancelled);
+    assert_eq!(report.failure_reason.as_deref(), Some("Cancelled"));
+    let robot = exec.services().robot.clone();
+    let state = futures::executor::block_on(robot.arm.joint_state()).unwrap();
+    let truth = exec.sim().unwrap().ground_truth();
+    let before = truth.commanded_hand_pose();
+    futures::executor::block_on(robot.clock.sleep(1.0)).unwrap();
+    let after = exec.sim().unwrap().ground_truth().commanded_hand_pose();
+    assert!(
+        (before.translation.vector - after.translation.vector).norm() < 1e-3,
+        "the hand keeps moving after the cancel"
+    );
+    assert!(state.velocities.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn unknown_trees_and_bad_parameters_are_refused_before_anything_moves() {
+    let data = tempdir("mission-bad");
+    let exec = executive(&data);
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let err = rt
+        .block_on(exec.run("no_such_tree", Params::new()))
+        .unwrap_err();
+    assert!(err.to_string().contains("no tree 'no_such_tree'"), "{err}");
+    let err = rt
+        .block_on(exec.run("../trees/open_door", Params::new()))
+        .unwrap_err();
+    assert!(err.to_string().contains("plain name"), "{err}");
+    let mut params = Params::new();
+    params.insert("target".into(), serde_json::json!("wide"));
+    let err = rt.block_on(exec.run("open_door", params)).unwrap_err();
+    assert!(
+        matches!(err, jamb::mission::MissionError::Params(_)),
+        "{err}"
+    );
+    let mut params = Params::new();
+    params.insert("speed".into(), serde_json::json!(1));
+    let err = rt.block_on(exec.run("open_door", params)).unwrap_err();
+    assert!(err.to_string().contains("no port 'speed'"), "{err}");
+    assert_eq!(
+        exec.sim().unwrap().ground_truth().time(),
+        0.0,
+        "nothing moved"
+    );
+}
+
+fn tempdir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("jamb-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
