@@ -8,7 +8,7 @@ ports:
 parameters:
   step_rad: { type: float, default: 0.17453292519943295, description: "increment for revolute hypotheses (10 degrees)" }
   step_m: { type: float, default: 0.05, description: increment for prismatic hypotheses and the straight pull }
-  mismatch_force_n: { type: float, default: 6.0, description: "constraint force across the motion that marks the hypothesis as wrong (a quarter of the 24 N slip limit)" }
+  mismatch_force_n: { type: float, default: 10.0, description: "constraint force across the motion that marks the hypothesis as wrong (well below the 24 N slip limit)" }
 failures:
   ModelMismatch: the constraint force grew past the threshold
   GripperSlipped: the handle slipped out of the gripper

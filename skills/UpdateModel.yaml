@@ -8,5 +8,6 @@ ports:
   model: { direction: inout, type: KinematicModel, description: "the hypothesis the last step followed in, the one the next step follows out" }
 parameters:
   sigma_m: { type: float, default: 0.005, description: observation noise }
+  min_radius_m: { type: float, default: 0.15, description: smallest plausible hinge-to-handle radius; tighter circles are not followed }
 failures:
   NoModel: every hypothesis has been ruled out

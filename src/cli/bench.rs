@@ -27,6 +27,34 @@ pub enum BenchWhat {
         #[arg(long, default_value_t = 2.0)]
         seconds: f64,
     },
+    /// Randomised door-world episodes through a door tree on the simulator, scored with
+    /// the simulator's truth; prints the success rate last (`success: K/N (P%)`).
+    Mission {
+        /// Number of episodes.
+        #[arg(long, default_value_t = 100)]
+        episodes: usize,
+        /// Seed of the first episode (episode i uses seed + i).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Worker threads.
+        #[arg(long, default_value_t = 2)]
+        jobs: usize,
+        /// The tree file to run.
+        #[arg(long, default_value = "trees/open_door.yaml")]
+        tree: PathBuf,
+        /// Also run the same episodes through this tree (e.g. the no-recovery variant).
+        #[arg(long)]
+        compare: Option<PathBuf>,
+        /// The mission configuration (default: config/default.yaml when it exists).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Print every episode's result as a JSON line on stderr.
+        #[arg(long)]
+        verbose: bool,
+        /// Print the world file of episode SEED and exit (to replay it with `jamb run --world`).
+        #[arg(long, value_name = "SEED")]
+        print_world: Option<u64>,
+    },
     /// Tick a tree file's main tree over and over from Idle, no observers;
     /// prints `ticks_per_second: N` last.
     Tree {
@@ -122,6 +150,66 @@ fn load(yaml: &str, registry: &Registry) -> anyhow::Result<TreeSet> {
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     match args.what {
         BenchWhat::Engine { seconds } => engine(seconds),
+        BenchWhat::Mission {
+            episodes,
+            seed,
+            jobs,
+            tree,
+            compare,
+            config,
+            verbose,
+            print_world,
+        } => {
+            if let Some(s) = print_world {
+                let e = crate::mission::episodes::episode(s);
+                println!("# class: {}, target: {}\n{}", e.class, e.target, e.world);
+                return Ok(ExitCode::SUCCESS);
+            }
+            let config = super::run::mission_config(config.as_deref())?;
+            let detector = std::sync::Arc::new(crate::mission::executive::load_detector(&config)?);
+            eprintln!("detector: {}", detector.name());
+            let mut trees = vec![tree];
+            trees.extend(compare);
+            let mut last = None;
+            for t in &trees {
+                let results = crate::mission::bench::run_episodes(
+                    episodes,
+                    seed,
+                    jobs,
+                    &config,
+                    &detector,
+                    t,
+                    |r| {
+                        if verbose {
+                            eprintln!("{}", serde_json::to_string(r).unwrap_or_default());
+                        }
+                    },
+                )?;
+                let summary = crate::mission::bench::summarize(&results);
+                last = Some(summary.text(&t.display().to_string()));
+                if t != trees.last().unwrap_or(t) {
+                    print!("{}", last.take().unwrap_or_default());
+                }
+            }
+            // The primary tree's line ends the output, so scripts can read it last.
+            if trees.len() > 1 {
+                let results = crate::mission::bench::run_episodes(
+                    episodes,
+                    seed,
+                    jobs,
+                    &config,
+                    &detector,
+                    &trees[0],
+                    |_| {},
+                )?;
+                last = Some(
+                    crate::mission::bench::summarize(&results)
+                        .text(&trees[0].display().to_string()),
+                );
+            }
+            print!("{}", last.unwrap_or_default());
+            Ok(ExitCode::SUCCESS)
+        }
         BenchWhat::Tree {
             tree,
             main,

@@ -29,9 +29,10 @@ pub struct OpeningStepParams {
     pub waypoints: usize,
     /// Duration of each waypoint (s, default 0.15).
     pub waypoint_seconds: f64,
-    /// Constraint force that means the hypothesis is wrong (N, default 6: the across
-    /// stiffness times 2 cm of deviation from the hypothesis, a quarter of the HSR's 24 N
-    /// grip at 30 N grasp force).
+    /// Constraint force that means the hypothesis is wrong (N, default 10: the across
+    /// stiffness times 3.3 cm of deviation from the hypothesis, well below the HSR's 24 N
+    /// grip at 30 N grasp force, and above the few newtons the hand's own rotation and the
+    /// door's friction cause on a right hypothesis).
     pub constraint_force_limit: f64,
     /// Stiffness along the motion (N/m, default 600).
     pub stiffness_along: f64,
@@ -48,7 +49,7 @@ impl Default for OpeningStepParams {
             distance_increment: 0.05,
             waypoints: 5,
             waypoint_seconds: 0.15,
-            constraint_force_limit: 6.0,
+            constraint_force_limit: 10.0,
             stiffness_along: 600.0,
             stiffness_across: 300.0,
             stiffness_angular: 2.0,

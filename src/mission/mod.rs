@@ -11,8 +11,10 @@
 //! # Ok(()) }
 //! ```
 
+pub mod bench;
 pub mod cancel;
 pub mod config;
+pub mod episodes;
 pub mod executive;
 pub mod progress;
 pub mod report;

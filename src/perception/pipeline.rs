@@ -99,8 +99,13 @@ pub struct HandleEstimate {
     pub detection: usize,
     /// From the box's aspect.
     pub orientation: HandleOrientation,
-    /// Centroid of the handle points, in the cloud's frame.
+    /// Centroid of the handle points, in the cloud's frame (the thesis's handle position).
     pub centroid: Point3<f64>,
+    /// Where the fingers should close: the centroid moved along the door normal to half the
+    /// handle's thickness behind its front surface (the grip axis of a bar, the centre of a
+    /// knob), in the cloud's frame. The visible points lie on the handle's front, so the
+    /// centroid alone stops the hand short by up to the handle's radius.
+    pub grip: Point3<f64>,
     /// Number of handle points.
     pub points: usize,
     /// Index into the doors list of the door it belongs to, if any.
@@ -173,6 +178,7 @@ struct HandleObservation {
     detection: usize,
     orientation: HandleOrientation,
     centroid: Point3<f64>,
+    grip: Point3<f64>,
     points: usize,
     own_normal: Unit<Vector3<f64>>,
 }
@@ -229,7 +235,7 @@ pub fn estimate_grasps(
     for h in observed {
         let door = assign_door(&detections[h.detection], &h.centroid, &doors, detections);
         let normal = door.map(|d| doors[d].normal).unwrap_or(h.own_normal);
-        let centroid_odom = odom_from_cloud * h.centroid;
+        let centroid_odom = odom_from_cloud * h.grip;
         let normal_odom = Unit::new_normalize(odom_from_cloud.rotation * normal.into_inner());
         match handle_frame(&centroid_odom, &normal_odom) {
             Ok(frame_odom) => {
@@ -238,6 +244,7 @@ pub fn estimate_grasps(
                     detection: h.detection,
                     orientation: h.orientation,
                     centroid: h.centroid,
+                    grip: h.grip,
                     points: h.points,
                     door,
                     frame_odom,
@@ -346,17 +353,56 @@ fn observe_handle(
     }
     let handle: Vec<Point3<f64>> = largest.iter().map(|&i| candidates[i]).collect();
     let c = centroid(&handle, "handle points")?;
+    let grip = grip_point(&handle, &c, &plane);
     t.handle_points += t3.elapsed();
     Ok(HandleObservation {
         detection: index,
         orientation: HandleOrientation::from_box(&det.bbox),
         centroid: c,
+        grip,
         points: handle.len(),
         own_normal: -plane.normal,
     })
 }
 
 /// The door a handle belongs to: among doors whose box contains the handle box's centre, the
+/// The grip point of a handle (see [`HandleEstimate::grip`]): the handle's thickness is
+/// the 2–98 % spread of its points across their longest in-plane direction, and the point
+/// is the centroid moved to `front − thickness / 2` along the plane normal `n` (towards
+/// the camera), never behind the centroid's own depth by more than that.
+fn grip_point(points: &[Point3<f64>], c: &Point3<f64>, plane: &super::plane::Plane) -> Point3<f64> {
+    let n = plane.normal.into_inner();
+    let front = points
+        .iter()
+        .map(|p| plane.signed_distance(p))
+        .fold(f64::NEG_INFINITY, f64::max);
+    // In-plane principal direction of the points: the handle's long axis.
+    let mut cov = nalgebra::Matrix3::zeros();
+    for p in points {
+        let d = p - c;
+        let d = d - n * d.dot(&n);
+        cov += d * d.transpose();
+    }
+    let eig = cov.symmetric_eigen();
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+    let long = eig.eigenvectors.column(order[0]).into_owned();
+    let across = n
+        .cross(&long)
+        .try_normalize(1e-9)
+        .unwrap_or_else(Vector3::zeros);
+    let mut spread: Vec<f64> = points.iter().map(|p| (p - c).dot(&across)).collect();
+    spread.sort_by(f64::total_cmp);
+    let at = |q: f64| spread[((spread.len() - 1) as f64 * q).round() as usize];
+    let thickness = if spread.len() >= 5 {
+        at(0.98) - at(0.02)
+    } else {
+        0.0
+    };
+    let depth = (front - thickness / 2.0).min(plane.signed_distance(c));
+    c - n * (plane.signed_distance(c) - depth)
+}
+
 /// smallest box; if none contains it, the door with the nearest centroid.
 fn assign_door(
     handle: &Detection,

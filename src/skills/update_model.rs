@@ -20,6 +20,10 @@ use super::SkillDef;
 /// Observations a fit needs before it replaces the stored door's model or the straight pull.
 pub const MIN_OBSERVATIONS: usize = 3;
 
+/// Smallest hinge-to-handle radius of a household door (m): a tighter circle fitted to a
+/// short arc is noise, and would overstate the opening angle.
+pub const MIN_RADIUS: f64 = 0.15;
+
 /// Below this posterior a door's stored model breaks the tie between hypotheses.
 const AMBIGUOUS_POSTERIOR: f64 = 0.9;
 
@@ -32,13 +36,17 @@ pub const DEF: SkillDef = SkillDef {
         "mismatch",
         "model",
         "sigma_m",
+        "min_radius_m",
     ],
     defaults,
     run,
 };
 
 fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("sigma_m", FitParams::default().sigma.into())]
+    vec![
+        ("sigma_m", FitParams::default().sigma.into()),
+        ("min_radius_m", MIN_RADIUS.into()),
+    ]
 }
 
 /// The fit of `points` (odom) with the class's experiences when the grasp frame anchors
@@ -95,7 +103,12 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         // A failed straight pull is a failed prismatic hypothesis.
         let failed = mismatch.then(|| current.as_ref().map_or(ModelKind::Prismatic, |m| m.kind()));
         services.session().ruled_out = failed;
+        let min_radius: f64 = ctx.input("min_radius_m")?;
         let allowed = |k: ModelKind| k != ModelKind::Rigid && Some(k) != failed;
+        let plausible = |m: &ArticulationModel| match m {
+            ArticulationModel::Revolute { radius, .. } => *radius >= min_radius,
+            _ => true,
+        };
 
         let points = trajectory_points(&trajectory);
         if points.len() < MIN_OBSERVATIONS {
@@ -121,7 +134,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let mut ranked: Vec<_> = selection
             .candidates
             .iter()
-            .filter(|c| allowed(c.kind()))
+            .filter(|c| allowed(c.kind()) && plausible(&c.fit.model))
             .collect();
         ranked.sort_by(|a, b| b.posterior.total_cmp(&a.posterior));
         let mut chosen = ranked.first().copied();

@@ -62,7 +62,7 @@ trees:
             num_attempts: "{max_steps}"
             child:
               Fallback:
-                - IsDoorOpen: { opening: "{opening}", target: "{target}" }
+                - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
                 - Sequence:
                     - Fallback:
                         - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
@@ -73,4 +73,4 @@ trees:
                               - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}" }
                               - AlwaysFailure: {}
                     - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}" }
-                    - IsDoorOpen: { opening: "{opening}", target: "{target}" }
+                    - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }

@@ -1,0 +1,254 @@
+//! `jamb bench mission`: runs randomised episodes of the door world through a tree on the
+//! simulator and scores them with the simulator's truth (which the skills never see).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Instant;
+
+use serde::Serialize;
+
+use super::config::MissionConfig;
+use super::episodes::{episode, Episode, DOOR_NAME};
+use super::executive::{Executive, Params, RunOptions};
+use super::report::Outcome;
+use crate::backends::sim::{SimBackend, WorldSpec};
+use crate::skills::DoorDetector;
+
+/// How one episode went.
+#[derive(Debug, Clone, Serialize)]
+pub struct EpisodeResult {
+    pub seed: u64,
+    pub class: String,
+    pub revolute: bool,
+    /// The tree succeeded and the simulator's door is open to at least 90% of the target.
+    pub success: bool,
+    /// Why not: the tree's failure reason, or `NotOpenEnough` when the tree reported success
+    /// but the door is not open.
+    pub failure: Option<String>,
+    /// The door's true opening afterwards (rad or m).
+    pub opening: f64,
+    /// Recoveries by reason.
+    pub recoveries: BTreeMap<String, u32>,
+    /// The learned model kind matches the door's kind.
+    pub model_correct: Option<bool>,
+    pub robot_time_s: f64,
+    pub wall_s: f64,
+}
+
+/// Fraction of the target the true opening must reach to count.
+pub const TARGET_FRACTION: f64 = 0.9;
+
+/// Runs one episode through `tree` (a tree file path) with a fresh semantic map.
+pub fn run_episode(
+    e: &Episode,
+    base: &MissionConfig,
+    detector: &Arc<DoorDetector>,
+    tree: &Path,
+) -> anyhow::Result<EpisodeResult> {
+    let started = Instant::now();
+    let world = WorldSpec::from_yaml(&e.world, &format!("episode {}", e.seed))?;
+    let sim = SimBackend::new(world)?;
+    let data = std::env::temp_dir().join(format!("jamb-bench-{}-{}", std::process::id(), e.seed));
+    let _ = std::fs::remove_dir_all(&data);
+    let mut config = base.clone();
+    config.data_dir = Some(data.clone());
+    let executive = Executive::with_sim(config, sim, detector.clone())?;
+    let mut params = Params::new();
+    params.insert("door_class".into(), e.class.into());
+    params.insert("target".into(), e.target.into());
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()?;
+    let report = runtime.block_on(executive.run_with(
+        &tree.display().to_string(),
+        params,
+        RunOptions {
+            allow_paths: true,
+            ..RunOptions::default()
+        },
+    ))?;
+    let _ = std::fs::remove_dir_all(&data);
+    let truth = executive
+        .sim()
+        .and_then(|s| s.ground_truth().door(DOOR_NAME))
+        .ok_or_else(|| anyhow::anyhow!("the episode has no door"))?;
+    let open_enough = truth.position >= TARGET_FRACTION * e.target;
+    let success = report.outcome == Outcome::Success && open_enough;
+    let failure = if success {
+        None
+    } else if report.outcome == Outcome::Success {
+        Some("NotOpenEnough".to_string())
+    } else {
+        report.failure_reason.clone()
+    };
+    let model_correct = report
+        .model
+        .as_ref()
+        .map(|m| m.kind == if e.revolute { "revolute" } else { "prismatic" });
+    Ok(EpisodeResult {
+        seed: e.seed,
+        class: e.class.to_string(),
+        revolute: e.revolute,
+        success,
+        failure,
+        opening: truth.position,
+        recoveries: report.recoveries_by_reason.clone(),
+        model_correct,
+        robot_time_s: report.robot_time_s,
+        wall_s: started.elapsed().as_secs_f64(),
+    })
+}
+
+/// Runs episodes `seed, seed + 1, …` on `jobs` threads; results in seed order.
+pub fn run_episodes(
+    count: usize,
+    seed: u64,
+    jobs: usize,
+    config: &MissionConfig,
+    detector: &Arc<DoorDetector>,
+    tree: &Path,
+    mut progress: impl FnMut(&EpisodeResult) + Send,
+) -> anyhow::Result<Vec<EpisodeResult>> {
+    let jobs = jobs.clamp(1, 16);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, anyhow::Result<EpisodeResult>)>();
+    let mut results: Vec<Option<EpisodeResult>> = vec![None; count];
+    std::thread::scope(|scope| -> anyhow::Result<()> {
+        for _ in 0..jobs {
+            let tx = tx.clone();
+            let next = &next;
+            scope.spawn(move || loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                if i >= count {
+                    break;
+                }
+                let e = episode(seed + i as u64);
+                let r = run_episode(&e, config, detector, tree);
+                if tx.send((i, r)).is_err() {
+                    break;
+                }
+            });
+        }
+        drop(tx);
+        for (i, r) in rx {
+            let r = r?;
+            progress(&r);
+            results[i] = Some(r);
+        }
+        Ok(())
+    })?;
+    Ok(results.into_iter().flatten().collect())
+}
+
+/// The numbers the benchmark prints.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub episodes: usize,
+    pub successes: usize,
+    pub failures: BTreeMap<String, usize>,
+    pub recoveries: BTreeMap<String, u32>,
+    pub episodes_with_recoveries: usize,
+    pub mean_robot_time_s: f64,
+    pub model_accuracy: f64,
+    pub mean_wall_s: f64,
+    pub by_class: BTreeMap<String, (usize, usize)>,
+}
+
+/// Aggregates episode results.
+pub fn summarize(results: &[EpisodeResult]) -> Summary {
+    let mut failures = BTreeMap::new();
+    let mut recoveries = BTreeMap::new();
+    let mut by_class: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+    let mut with_recoveries = 0;
+    for r in results {
+        if let Some(f) = &r.failure {
+            *failures.entry(f.clone()).or_insert(0) += 1;
+        }
+        for (k, n) in &r.recoveries {
+            *recoveries.entry(k.clone()).or_insert(0) += n;
+        }
+        if !r.recoveries.is_empty() {
+            with_recoveries += 1;
+        }
+        let c = by_class.entry(r.class.clone()).or_default();
+        c.1 += 1;
+        if r.success {
+            c.0 += 1;
+        }
+    }
+    let ok: Vec<&EpisodeResult> = results.iter().filter(|r| r.success).collect();
+    let judged: Vec<bool> = results.iter().filter_map(|r| r.model_correct).collect();
+    let mean = |v: &mut dyn Iterator<Item = f64>, n: usize| {
+        if n == 0 {
+            0.0
+        } else {
+            v.sum::<f64>() / n as f64
+        }
+    };
+    Summary {
+        episodes: results.len(),
+        successes: ok.len(),
+        failures,
+        recoveries,
+        episodes_with_recoveries: with_recoveries,
+        mean_robot_time_s: mean(&mut ok.iter().map(|r| r.robot_time_s), ok.len()),
+        model_accuracy: mean(
+            &mut judged.iter().map(|&b| if b { 1.0 } else { 0.0 }),
+            judged.len(),
+        ),
+        mean_wall_s: mean(&mut results.iter().map(|r| r.wall_s), results.len()),
+        by_class,
+    }
+}
+
+impl Summary {
+    /// The printed form, ending with `success: K/N (P%)`.
+    pub fn text(&self, label: &str) -> String {
+        use std::fmt::Write as _;
+        let mut s = String::new();
+        let _ = writeln!(s, "== {label}: {} episodes", self.episodes);
+        for (class, (ok, n)) in &self.by_class {
+            let _ = writeln!(s, "  {class}: {ok}/{n}");
+        }
+        let _ = writeln!(s, "  failures: {}", fmt_map(&self.failures));
+        let _ = writeln!(
+            s,
+            "  recoveries used: {} (in {} episodes)",
+            fmt_map(&self.recoveries),
+            self.episodes_with_recoveries
+        );
+        let _ = writeln!(
+            s,
+            "  mean simulated time per opening: {:.1} s",
+            self.mean_robot_time_s
+        );
+        let _ = writeln!(
+            s,
+            "  model selection accuracy: {:.1}%",
+            100.0 * self.model_accuracy
+        );
+        let _ = writeln!(s, "  wall time per episode: {:.3} s", self.mean_wall_s);
+        let pct = if self.episodes == 0 {
+            0.0
+        } else {
+            100.0 * self.successes as f64 / self.episodes as f64
+        };
+        let _ = writeln!(
+            s,
+            "success: {}/{} ({pct:.1}%)",
+            self.successes, self.episodes
+        );
+        s
+    }
+}
+
+fn fmt_map<V: std::fmt::Display>(m: &BTreeMap<String, V>) -> String {
+    if m.is_empty() {
+        return "none".into();
+    }
+    m.iter()
+        .map(|(k, v)| format!("{k} {v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}

@@ -1,0 +1,175 @@
+//! Randomised door-world episodes for the mission benchmark: one door in front of the robot
+//! with a random kind and class, hinge side, radius (0.3–1.0 m), handle type and
+//! orientation, latch direction, friction and spring, a perturbed robot start pose, camera
+//! noise and a random slip rate around the thesis's.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// One generated episode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Episode {
+    pub seed: u64,
+    /// `door`, `cabinet door`, `refrigerator door` or `drawer`.
+    pub class: &'static str,
+    /// True for a hinged door, false for a drawer.
+    pub revolute: bool,
+    /// Hinge-to-handle radius (m) for hinged doors.
+    pub radius: f64,
+    /// The opening the tree is asked for (rad or m).
+    pub target: f64,
+    /// The world file's text.
+    pub world: String,
+}
+
+/// The name the generated door has in the world.
+pub const DOOR_NAME: &str = "door";
+
+fn pick<'a, T>(rng: &mut ChaCha8Rng, items: &'a [T]) -> &'a T {
+    &items[rng.random_range(0..items.len())]
+}
+
+/// The episode of one seed (the same seed gives the same episode).
+pub fn episode(seed: u64) -> Episode {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6570_6973_6f64_6573);
+    let class = *pick(
+        &mut rng,
+        &["door", "cabinet door", "refrigerator door", "drawer"],
+    );
+    let revolute = class != "drawer";
+    let distance = rng.random_range(1.05..1.45);
+    let lateral = rng.random_range(-0.15..0.15);
+    let yaw = 180.0 + rng.random_range(-8.0..8.0);
+    let base = [
+        rng.random_range(-0.1..0.1),
+        rng.random_range(-0.1..0.1),
+        rng.random_range(-8.0..8.0),
+    ];
+    let sigma = rng.random_range(0.001..0.004);
+    let outliers = rng.random_range(0.0..0.01);
+    let slip_rate = rng.random_range(0.05..0.2);
+    let mut radius = 0.0;
+    let door = if revolute {
+        radius = rng.random_range(0.3..1.0);
+        let margin = rng.random_range(0.05..0.09);
+        let width: f64 = radius + margin;
+        let hinge = *pick(&mut rng, &["left", "right"]);
+        // The handle sits `margin` from the edge opposite the hinge; the door frame's y runs
+        // to the viewer's right.
+        let y = if hinge == "right" {
+            -(width / 2.0 - margin)
+        } else {
+            width / 2.0 - margin
+        };
+        let (height, centre_z, handle_z) = match class {
+            "door" => (2.0, 1.0, rng.random_range(-0.1..0.05)),
+            "refrigerator door" => (1.7, 0.86, rng.random_range(-0.05..0.2)),
+            _ => {
+                let h = rng.random_range(0.5..0.8);
+                (
+                    h,
+                    rng.random_range(0.55..0.95),
+                    rng.random_range(-0.1..0.1) * h,
+                )
+            }
+        };
+        let handle = match (class, rng.random_range(0..3)) {
+            ("door", 0) => format!(
+                "{{ type: knob, orientation: horizontal, position: [{:.3}, {handle_z:.3}], length: 0.06 }}",
+                y - y.signum() * 0.01
+            ),
+            ("door", _) => format!(
+                "{{ type: lever, orientation: horizontal, position: [{:.3}, {handle_z:.3}], length: {:.3} }}",
+                y - y.signum() * 0.02,
+                rng.random_range(0.1..0.14)
+            ),
+            (_, k) => format!(
+                "{{ type: bar, orientation: {}, position: [{y:.3}, {handle_z:.3}], length: {:.3}, standoff: {:.3}, radius: 0.008 }}",
+                if k == 0 { "horizontal" } else { "vertical" },
+                rng.random_range(0.12..0.3),
+                rng.random_range(0.03..0.045)
+            ),
+        };
+        // Bars cannot turn, so only lever and knob doors (class `door`) are latched.
+        let latched = class == "door";
+        let latch = if latched {
+            format!(
+                "    latch: {{ turn_deg: {:.0}, direction: {} }}\n",
+                rng.random_range(25.0..40.0),
+                pick(&mut rng, &["clockwise", "counterclockwise"])
+            )
+        } else {
+            String::new()
+        };
+        let body = if class == "door" {
+            String::new()
+        } else {
+            format!(
+                "    body: {{ depth: {:.2} }}\n",
+                rng.random_range(0.35..0.6)
+            )
+        };
+        let limit_deg: f64 = rng.random_range(100.0..120.0);
+        let friction = rng.random_range(0.1..0.8);
+        // A closing spring weaker than friction over the whole swing: the door stays where
+        // it is left (self-closing doors would shut after the release).
+        let spring = rng.random_range(0.0..0.9) * friction / limit_deg.to_radians();
+        format!(
+            "  - name: {DOOR_NAME}\n    kind: revolute\n    pose: {{ xyz: [{distance:.3}, {lateral:.3}, {centre_z:.3}], yaw_deg: {yaw:.1} }}\n\
+             \x20   panel: {{ width: {width:.3}, height: {height:.3}, thickness: 0.03 }}\n    hinge: {hinge}\n    opens: pull\n\
+             \x20   limit_deg: {:.0}\n    handle: {handle}\n{latch}    friction: {:.2}\n    spring: {:.3}\n{body}",
+            limit_deg, friction, spring,
+        )
+    } else {
+        let width = rng.random_range(0.4..0.65);
+        let height = rng.random_range(0.15..0.3);
+        format!(
+            "  - name: {DOOR_NAME}\n    kind: prismatic\n    pose: {{ xyz: [{distance:.3}, {lateral:.3}, {:.3}], yaw_deg: {yaw:.1} }}\n\
+             \x20   panel: {{ width: {width:.3}, height: {height:.3}, thickness: 0.02 }}\n    travel: {:.2}\n\
+             \x20   handle: {{ type: bar, orientation: horizontal, position: [0.0, 0.0], length: {:.2}, standoff: 0.035, radius: 0.007 }}\n\
+             \x20   friction: {:.1}\n    body: {{ depth: 0.45 }}\n",
+            rng.random_range(0.55..0.95),
+            rng.random_range(0.38..0.5),
+            rng.random_range(0.12..0.22),
+            rng.random_range(0.5..3.0),
+        )
+    };
+    let world = format!(
+        "name: episode-{seed}\nseed: {seed}\nroom: {{ min: [-1.5, -2.5], max: [3.0, 2.5], height: 2.5 }}\n\
+         robot:\n  base: [{:.3}, {:.3}, {:.1}]\n  joints: {{ head_tilt_joint: -0.35, wrist_flex_joint: -1.57 }}\n\
+         camera: {{ sigma_at_1m: {sigma:.4}, outlier_rate: {outliers:.4} }}\n\
+         gripper: {{ slip_rate_per_metre: {slip_rate:.3} }}\ndoors:\n{door}",
+        base[0], base[1], base[2]
+    );
+    Episode {
+        seed,
+        class,
+        revolute,
+        radius,
+        target: if revolute { 1.4 } else { 0.3 },
+        world,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backends::sim::WorldSpec;
+
+    #[test]
+    fn episodes_are_valid_worlds_and_reproducible() {
+        let mut classes = std::collections::BTreeSet::new();
+        for seed in 0..200 {
+            let e = episode(seed);
+            WorldSpec::from_yaml(&e.world, "episode")
+                .and_then(|w| w.validate().map(|_| w))
+                .unwrap_or_else(|err| panic!("seed {seed}: {err}\n{}", e.world));
+            assert_eq!(e, episode(seed));
+            if e.revolute {
+                assert!((0.3..1.0).contains(&e.radius));
+            }
+            classes.insert(e.class);
+        }
+        assert_eq!(classes.len(), 4);
+    }
+}
