@@ -7,20 +7,33 @@
 //! - [`projection::Projector`]: damped pseudo-inverse iteration onto a region.
 //! - [`from_model::regions_from_model`]: regions from a revolute or prismatic model.
 //! - [`stepping::SteppingPlanner`]: greedy waypoints along a constraint, base when needed.
+//! - [`cbirrt::Cbirrt`]: a bidirectional RRT with projection into a goal region around
+//!   obstacles, optionally under a path constraint.
+//! - [`collision_world::ChainCollisionChecker`]: a chain's configurations against obstacle
+//!   boxes and itself (parry3d), the validity check of both planners.
 //! - [`opening_step::opening_step`]: one compliant step along a hypothesis (thesis Fig. 6.4).
 //! - [`unlatch::unlatch`]: releasing a grasped handle by wrist torque (thesis 5.2.2).
 
+pub mod cbirrt;
+pub mod collision_world;
+pub mod constrained_extend;
 pub mod door_regions;
 pub mod error;
 pub mod from_model;
 pub mod opening_step;
 pub mod projection;
+pub mod shortcut;
 pub mod stepping;
 pub mod tsr;
 pub mod tsr_chain;
 pub mod unlatch;
 pub mod wrench;
 
+pub use cbirrt::{Cbirrt, CbirrtError, CbirrtParams, CbirrtPlan, CbirrtStats};
+pub use collision_world::{
+    ChainCollisionChecker, CollisionCheckParams, CollisionWorld, ObstacleBox,
+};
+pub use constrained_extend::{ExtendParams, Extension};
 pub use door_regions::{drawer_regions, hinged_door_regions, OpeningRegions};
 pub use error::ManipulationError;
 pub use from_model::regions_from_model;

@@ -2,12 +2,15 @@
 //! a start to an end in equal waypoints, and each waypoint's point region is reached by
 //! projecting the previous configuration onto it (see [`super::projection`]). A waypoint is
 //! accepted when the projection converges within the joint limits, the largest joint change
-//! stays below a continuity bound, and the caller's collision check passes. The arm is tried
+//! stays below a continuity bound, and the caller's collision check passes — and, when the
+//! planner holds a [`ChainCollisionChecker`], the straight joint-space segment from the
+//! previous waypoint is free of the obstacles at the checker's resolution. The arm is tried
 //! first with the base held; the base joints are unlocked (weighted down) only when the arm
 //! alone cannot reach or would jump.
 
 use nalgebra::Vector6;
 
+use super::collision_world::ChainCollisionChecker;
 use super::error::ManipulationError;
 use super::projection::Projector;
 use super::tsr::Tsr;
@@ -75,6 +78,7 @@ pub struct SteppingPlanner {
     params: SteppingParams,
     arm_weights: Vec<f64>,
     body_weights: Vec<f64>,
+    obstacles: Option<ChainCollisionChecker>,
 }
 
 impl SteppingPlanner {
@@ -101,11 +105,44 @@ impl SteppingPlanner {
             params,
             arm_weights,
             body_weights,
+            obstacles: None,
         })
     }
 
     pub fn projector(&self) -> &Projector {
         &self.projector
+    }
+
+    /// Checks every step against `checker`'s obstacles too (along the segment from the
+    /// previous waypoint), in addition to the closure given to [`Self::plan`]. The checker
+    /// must be built over the planner's chain variables.
+    pub fn with_collision_checker(
+        mut self,
+        checker: ChainCollisionChecker,
+    ) -> Result<Self, ManipulationError> {
+        self.set_collision_checker(Some(checker))?;
+        Ok(self)
+    }
+
+    /// Replaces or removes the held collision checker.
+    pub fn set_collision_checker(
+        &mut self,
+        checker: Option<ChainCollisionChecker>,
+    ) -> Result<(), ManipulationError> {
+        if let Some(c) = &checker {
+            if c.chain().variables != self.projector.chain().variables {
+                return Err(ManipulationError::BadParameter(
+                    "the collision checker is built over other chain variables".into(),
+                ));
+            }
+        }
+        self.obstacles = checker;
+        Ok(())
+    }
+
+    /// The held collision checker, e.g. to move its obstacles as the door opens.
+    pub fn collision_checker_mut(&mut self) -> Option<&mut ChainCollisionChecker> {
+        self.obstacles.as_mut()
     }
 
     /// Configurations (chain variables) through `waypoints` from `q_start`. `is_free` is the
@@ -124,7 +161,11 @@ impl SteppingPlanner {
         let mut previous = q_start.to_vec();
         for (index, tsr) in waypoints.iter().enumerate() {
             let q = self.reach(index, &previous, tsr)?;
-            if !is_free(&q) {
+            let segment_free = self
+                .obstacles
+                .as_mut()
+                .is_none_or(|c| c.segment_is_free(&previous, &q));
+            if !segment_free || !is_free(&q) {
                 return Err(SteppingError::Collision { index });
             }
             previous.clone_from(&q);

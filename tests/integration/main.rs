@@ -7,6 +7,7 @@ mod import_xml;
 mod learning_articulation_data;
 mod learning_cli;
 mod learning_synthetic;
+mod manipulation_cbirrt;
 mod manipulation_opening;
 mod manipulation_projection;
 mod manipulation_unlatch;
