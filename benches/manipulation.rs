@@ -1,25 +1,37 @@
 //! Manipulation timings on the HSR: projection onto a TSR per stepping waypoint (1 cm along a
 //! drawer, 1° about a hinge, from the previous waypoint's configuration), projection from
-//! perturbed starts, and TSR distance evaluation. Prints medians and p99 in microseconds.
+//! perturbed starts, and TSR distance evaluation (medians and p99 in microseconds, iteration
+//! counts as counts); a collision check of the HSR against obstacle boxes; and CBiRRT planning
+//! time on a reach-around problem (the hand under a shelf board, where the straight motion
+//! from the folded arm sweeps through the board): success rate, median and p90 over seeds.
 
 use std::time::Instant;
 
 use jamb::learning::ArticulationModel;
-use jamb::manipulation::{regions_from_model, waypoint_regions, ProjectionOptions, Projector, Tsr};
+use jamb::manipulation::{
+    regions_from_model, waypoint_regions, Cbirrt, CbirrtParams, ChainCollisionChecker,
+    CollisionCheckParams, CollisionWorld, ProjectionOptions, Projector, Tsr,
+};
 use jamb::robot::ik::PoseTarget;
-use jamb::robot::{hsr, RobotModel};
+use jamb::robot::{hsr, KinematicChain, RobotModel};
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 const HSR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/hsrb.urdf");
 
-fn stats(name: &str, mut samples: Vec<f64>) {
+/// The `p`-th percentile (nearest rank) of sorted samples.
+fn percentile(sorted: &[f64], p: usize) -> f64 {
+    sorted[(sorted.len() * p / 100).min(sorted.len() - 1)]
+}
+
+/// Prints the median and p99 of `samples`, in `unit`.
+fn stats(name: &str, unit: &str, mut samples: Vec<f64>) {
     samples.sort_by(f64::total_cmp);
-    let median = samples[samples.len() / 2];
-    let p99 = samples[(samples.len() * 99 / 100).min(samples.len() - 1)];
+    let median = percentile(&samples, 50);
+    let p99 = percentile(&samples, 99);
     println!(
-        "{name}: median {median:.1} µs, p99 {p99:.1} µs over {} runs",
+        "{name}: median {median:.1} {unit}, p99 {p99:.1} {unit} over {} runs",
         samples.len()
     );
 }
@@ -89,9 +101,14 @@ fn main() {
         }
         stats(
             &format!("projection per stepping waypoint, {name}"),
+            "µs",
             samples,
         );
-        stats(&format!("  (iterations, not µs) {name}"), iterations);
+        stats(
+            &format!("projection iterations per stepping waypoint, {name}"),
+            "iterations",
+            iterations,
+        );
     }
     // Perturbed starts onto the drawer goal.
     let regions = regions_from_model(&drawer, &hand, &pull, 0.2).unwrap();
@@ -109,6 +126,7 @@ fn main() {
     }
     stats(
         "projection from a perturbed start onto the drawer goal",
+        "µs",
         samples,
     );
     let mut samples = Vec::new();
@@ -119,5 +137,139 @@ fn main() {
         acc += regions.goal.distance(&pose);
         samples.push(t.elapsed().as_secs_f64() * 1e6);
     }
-    stats(&format!("TSR distance (checksum {acc:.3})"), samples);
+    stats(&format!("TSR distance (checksum {acc:.3})"), "µs", samples);
+    reach_around(&model);
+}
+
+/// The palm's approach axis (z) pointing +x, ahead of the robot.
+fn palm_forward() -> UnitQuaternion<f64> {
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(
+        &[Vector3::z(), -Vector3::y(), Vector3::x()],
+    )))
+}
+
+/// CBiRRT from the folded arm to the hand under a shelf board, base held, 20 seeds.
+fn reach_around(model: &RobotModel) {
+    const SEEDS: u64 = 20;
+    let chain = KinematicChain::new(model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let q_rest = hsr::folded_configuration(model).unwrap();
+    let mut q_start = vec![0.0; chain.dof()];
+    chain.extract(&q_rest, &mut q_start).unwrap();
+    let mut world = CollisionWorld::new();
+    world
+        .add_box(
+            "shelf_board",
+            Isometry3::translation(0.75, 0.0, 0.65),
+            Vector3::new(0.6, 1.0, 0.03),
+        )
+        .unwrap();
+    let mut checker = ChainCollisionChecker::new(
+        model,
+        hsr::collision_model(model).unwrap(),
+        chain.clone(),
+        &q_rest,
+        world,
+        CollisionCheckParams::default(),
+    )
+    .unwrap();
+    let goal = Tsr::new(
+        Isometry3::from_parts(Translation3::new(0.6, 0.08, 0.45), palm_forward()),
+        Isometry3::identity(),
+        [
+            [-0.01, 0.01],
+            [-0.01, 0.01],
+            [-0.01, 0.01],
+            [0.0, 0.0],
+            [0.0, 0.0],
+            [-std::f64::consts::PI, std::f64::consts::PI],
+        ],
+    )
+    .unwrap();
+    let mut bounds: Vec<[f64; 2]> = (0..chain.dof())
+        .map(|j| [chain.lower[j], chain.upper[j]])
+        .collect();
+    for name in hsr::BASE_JOINTS {
+        let j = chain.variable_index(name).unwrap();
+        bounds[j] = [q_start[j], q_start[j]];
+    }
+
+    // One collision check at random arm configurations.
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut samples = Vec::new();
+    let mut free = 0usize;
+    for _ in 0..5000 {
+        let mut q = q_start.clone();
+        for (j, v) in q.iter_mut().enumerate().skip(3) {
+            *v = rng.random_range(chain.lower[j]..=chain.upper[j]);
+        }
+        let t = Instant::now();
+        free += usize::from(checker.is_free(&q));
+        samples.push(t.elapsed().as_secs_f64() * 1e6);
+    }
+    stats(
+        &format!("HSR collision check against the shelf ({free} of 5000 free)"),
+        "µs",
+        samples,
+    );
+
+    let max_iterations = 5000;
+    let mut planning = Vec::new();
+    let mut total = Vec::new();
+    let mut iterations = Vec::new();
+    let mut nodes = Vec::new();
+    let mut checks = Vec::new();
+    let mut lengths = Vec::new();
+    for seed in 0..SEEDS {
+        let projector = Projector::new(chain.clone(), ProjectionOptions::default()).unwrap();
+        let mut planner = Cbirrt::new(
+            projector,
+            CbirrtParams {
+                seed,
+                max_iterations,
+                sampling_bounds: bounds.clone(),
+                ..CbirrtParams::default()
+            },
+        )
+        .unwrap();
+        if let Ok(plan) = planner.plan(&q_start, &goal, None, &mut checker.validity()) {
+            let s = plan.stats;
+            planning.push(s.planning_time.as_secs_f64() * 1e3);
+            total.push((s.planning_time + s.smoothing_time).as_secs_f64() * 1e3);
+            iterations.push(s.iterations as f64);
+            nodes.push((s.start_tree_nodes + s.goal_tree_nodes) as f64);
+            checks.push(s.validity_checks as f64);
+            lengths.push((s.raw_length, s.smoothed_length));
+        }
+    }
+    println!(
+        "CBiRRT reach under a shelf (HSR arm, base held, {max_iterations} iterations budget): \
+         {} of {SEEDS} seeds succeeded",
+        planning.len()
+    );
+    if planning.is_empty() {
+        return;
+    }
+    for (name, unit, mut v) in [
+        ("  planning time", "ms", planning),
+        ("  planning + smoothing time", "ms", total),
+        ("  iterations", "iterations", iterations),
+        ("  tree nodes", "nodes", nodes),
+        ("  validity checks", "checks", checks),
+    ] {
+        v.sort_by(f64::total_cmp);
+        println!(
+            "{name}: median {:.1} {unit}, p90 {:.1} {unit}",
+            percentile(&v, 50),
+            percentile(&v, 90)
+        );
+    }
+    let mut raw: Vec<f64> = lengths.iter().map(|l| l.0).collect();
+    let mut smooth: Vec<f64> = lengths.iter().map(|l| l.1).collect();
+    raw.sort_by(f64::total_cmp);
+    smooth.sort_by(f64::total_cmp);
+    println!(
+        "  joint-space path length: median {:.2} raw, {:.2} after shortcutting",
+        percentile(&raw, 50),
+        percentile(&smooth, 50)
+    );
 }

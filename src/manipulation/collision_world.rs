@@ -1,14 +1,15 @@
 //! Collision checking of a kinematic chain's configurations against plain obstacle boxes, with
 //! parry3d: the robot's primitive link shapes (from [`crate::robot::collision`]) at the chain
 //! configuration, the rest of the robot held at a fixed configuration, against the boxes and
-//! against itself.
+//! against itself (the model's non-adjacent, not explicitly allowed pairs).
 //!
 //! The obstacles are plain boxes in the robot model's root frame (`odom` for the HSR, which is
 //! also the base of its whole-body chain). Callers build the world from what they know (the
 //! simulator's world boxes and door panels, a map, a perception result); this module reads no
 //! ground truth. A bounding-sphere test against each box's axis-aligned bounds rejects far
 //! pairs before parry's exact query: a shape with world bounding sphere `(c, r)` is skipped
-//! for a box with bounds `[lo, hi]` when `‖c − clamp(c, lo, hi)‖ > r + margin`.
+//! for a box with bounds `[lo, hi]` when `‖c − clamp(c, lo, hi)‖ > r + margin`, and a pair
+//! of robot shapes when `‖c₁ − c₂‖ > r₁ + r₂`.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::query;
@@ -141,6 +142,8 @@ pub struct ChainCollisionChecker {
     world_checked: Vec<bool>,
     /// Bounding sphere of each robot shape: centre in the link frame, radius.
     spheres: Vec<(Point3<f64>, f64)>,
+    /// Bounding-sphere centres in the world at the last update.
+    centres: Vec<Point3<f64>>,
     segment: Vec<f64>,
     checks: usize,
 }
@@ -198,6 +201,7 @@ impl ChainCollisionChecker {
             .collect();
         Ok(Self {
             world_checked: vec![true; collision.shapes.len()],
+            centres: vec![Point3::origin(); collision.shapes.len()],
             spheres,
             model: model.clone(),
             collision,
@@ -255,11 +259,20 @@ impl ChainCollisionChecker {
         self.chain.insert(q, &mut self.q_model)?;
         self.collision.update(&self.model, &self.q_model)?;
         self.checks += 1;
+        let poses = self.collision.link_poses();
+        for ((c, s), (local, _)) in self
+            .centres
+            .iter_mut()
+            .zip(&self.collision.shapes)
+            .zip(&self.spheres)
+        {
+            *c = poses[s.link] * local;
+        }
         if let Some(hit) = self.first_world_collision() {
             return Ok(Some(hit));
         }
         if self.params.self_collision {
-            return Ok(self.collision.first_self_collision(0.0));
+            return Ok(self.first_self_collision());
         }
         Ok(None)
     }
@@ -316,8 +329,7 @@ impl ChainCollisionChecker {
                 continue;
             }
             let pose = poses[s.link] * s.local;
-            let (centre, radius) = self.spheres[i];
-            let c = poses[s.link] * centre;
+            let (c, radius) = (self.centres[i], self.spheres[i].1);
             let mut parry_pose = None;
             for (o, (bc, half)) in self.world.objects.iter().zip(&self.world.bounds) {
                 let offset = c.coords - bc;
@@ -344,6 +356,32 @@ impl ChainCollisionChecker {
                         distance: 0.0,
                     });
                 }
+            }
+        }
+        None
+    }
+
+    /// The first non-adjacent pair of robot shapes that intersect (bounding spheres first).
+    fn first_self_collision(&self) -> Option<CollisionPair> {
+        let poses = self.collision.link_poses();
+        let shapes = &self.collision.shapes;
+        for &(i, j) in &self.collision.self_pairs {
+            let reach = self.spheres[i].1 + self.spheres[j].1;
+            if (self.centres[i] - self.centres[j]).norm_squared() > reach * reach {
+                continue;
+            }
+            let (a, b) = (&shapes[i], &shapes[j]);
+            let pa = to_parry_pose(&(poses[a.link] * a.local));
+            let pb = to_parry_pose(&(poses[b.link] * b.local));
+            let hit = query::intersection_test(&pa, a.shape.as_ref(), &pb, b.shape.as_ref())
+                .map(|r| r.intersecting)
+                .unwrap_or(true);
+            if hit {
+                return Some(CollisionPair {
+                    first: self.collision.link_names[a.link].clone(),
+                    second: self.collision.link_names[b.link].clone(),
+                    distance: 0.0,
+                });
             }
         }
         None

@@ -8,6 +8,7 @@ mod learning_articulation_data;
 mod learning_cli;
 mod learning_synthetic;
 mod manipulation_cbirrt;
+mod manipulation_collision;
 mod manipulation_opening;
 mod manipulation_projection;
 mod manipulation_unlatch;
