@@ -102,7 +102,7 @@ pub enum CbirrtError {
     #[error("the start configuration is {distance:.2e} away from the path constraint")]
     StartOffConstraint { distance: f64 },
     #[error(
-        "no configuration in the goal region found ({} attempts in {} iterations)",
+        "no configuration in the goal region found within the budget ({} attempts in {} iterations)",
         stats.goal_attempts, stats.iterations
     )]
     GoalUnreachable { stats: CbirrtStats },
@@ -144,16 +144,18 @@ impl Tree {
         self.parent.len() - 1
     }
 
-    /// The node nearest to `q` (linear scan over squared distances).
+    /// The node nearest to `q`: a linear scan over squared distances, each sum abandoned as
+    /// soon as it exceeds the best so far.
     fn nearest(&self, q: &[f64]) -> usize {
         let mut best = (0, f64::INFINITY);
-        for i in 0..self.len() {
-            let d: f64 = self
-                .node(i)
-                .iter()
-                .zip(q)
-                .map(|(a, b)| (a - b) * (a - b))
-                .sum();
+        for (i, node) in self.q.chunks_exact(self.dof).enumerate() {
+            let mut d = 0.0;
+            for (a, b) in node.iter().zip(q) {
+                d += (a - b) * (a - b);
+                if d >= best.1 {
+                    break;
+                }
+            }
             if d < best.1 {
                 best = (i, d);
             }
@@ -525,5 +527,120 @@ fn sample_box<R: Rng + ?Sized>(bounds: &[[f64; 2]], rng: &mut R, q: &mut [f64]) 
         } else {
             *lo
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::manipulation::projection::ProjectionOptions;
+    use crate::robot::{KinematicChain, RobotModel};
+    use nalgebra::Isometry3;
+
+    /// Two 0.5 m links turning about z.
+    const PLANAR: &str = r#"<robot name="planar">
+      <link name="base"/><link name="upper"/><link name="fore"/><link name="tip"/>
+      <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+        <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+      <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/>
+        <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
+        <limit lower="-2.5" upper="2.5" effort="1" velocity="1"/></joint>
+      <joint name="end" type="fixed"><parent link="fore"/><child link="tip"/>
+        <origin xyz="0.5 0 0"/></joint>
+    </robot>"#;
+
+    fn planner(seed: u64) -> Cbirrt {
+        let model = RobotModel::from_urdf_str(PLANAR).unwrap();
+        let chain = KinematicChain::new(&model, "base", "tip").unwrap();
+        let projector = Projector::new(chain, ProjectionOptions::default()).unwrap();
+        Cbirrt::new(
+            projector,
+            CbirrtParams {
+                seed,
+                ..CbirrtParams::default()
+            },
+        )
+        .unwrap()
+    }
+
+    /// The tip within 1 cm of (−0.5, 0.5) in the plane, any orientation about z.
+    fn goal() -> Tsr {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        Tsr::new(
+            Isometry3::translation(-0.5, 0.5, 0.0),
+            Isometry3::identity(),
+            [
+                [-0.01, 0.01],
+                [-0.01, 0.01],
+                [0.0, 0.0],
+                [-PI, PI],
+                [-FRAC_PI_2, FRAC_PI_2],
+                [-PI, PI],
+            ],
+        )
+        .unwrap()
+    }
+
+    /// A joint-space wall: the shoulder may not pass 1 rad unless the elbow is bent past 1.5.
+    fn free(q: &[f64]) -> bool {
+        !((0.8..1.2).contains(&q[0]) && q[1] < 1.5)
+    }
+
+    #[test]
+    fn plans_around_a_joint_space_wall_into_the_goal() {
+        let mut planner = planner(1);
+        let start = [0.0, 0.0];
+        let plan = planner.plan(&start, &goal(), None, &mut free).unwrap();
+        assert_eq!(plan.path[0], start);
+        let end = plan.path.last().unwrap();
+        let pose = planner.projector().chain().forward(end).unwrap();
+        assert!(goal().distance(&pose) < 1e-5);
+        // Checks every 0.05 rad along each step leave at most a sliver of the wall's edge
+        // between them: dense points never enter the wall shrunk by that resolution.
+        let r = planner.params().extend.collision_resolution;
+        let inner = |q: &[f64]| (0.8 + r..1.2 - r).contains(&q[0]) && q[1] < 1.5 - r;
+        for w in plan.path.windows(2) {
+            assert!(free(&w[1]));
+            for k in 0..=20 {
+                let s = k as f64 / 20.0;
+                let q = [
+                    w[0][0] + (w[1][0] - w[0][0]) * s,
+                    w[0][1] + (w[1][1] - w[0][1]) * s,
+                ];
+                assert!(!inner(&q), "{q:?}");
+            }
+            assert!(joint_distance(&w[0], &w[1]) <= planner.params().extend.step_size + 1e-9);
+        }
+        let straight_hits = (0..=100).any(|k| {
+            let s = k as f64 / 100.0;
+            !free(&[end[0] * s, end[1] * s])
+        });
+        assert!(straight_hits, "the wall stands between start and goal");
+        assert!(plan.stats.smoothed_length <= plan.stats.raw_length + 1e-12);
+        assert!((path_length(&plan.path) - plan.stats.smoothed_length).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_start_in_the_goal_is_the_whole_path() {
+        let mut planner = planner(0);
+        // Shoulder 90°, elbow 90°: the tip at (−0.5, 0.5).
+        let start = [std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2];
+        let plan = planner.plan(&start, &goal(), None, &mut |_| true).unwrap();
+        assert_eq!(plan.path, vec![start.to_vec()]);
+    }
+
+    #[test]
+    fn nearest_node_is_found() {
+        let mut tree = Tree::new(2);
+        tree.push(&[0.0, 0.0], None);
+        tree.push(&[1.0, 0.0], Some(0));
+        tree.push(&[1.0, 1.0], Some(1));
+        assert_eq!(tree.nearest(&[0.9, 0.8]), 2);
+        assert_eq!(tree.nearest(&[0.6, -0.1]), 1);
+        assert_eq!(tree.nearest(&[-5.0, 0.0]), 0);
+        assert_eq!(
+            tree.branch(2),
+            vec![vec![1.0, 1.0], vec![1.0, 0.0], vec![0.0, 0.0]]
+        );
     }
 }

@@ -6,6 +6,11 @@
 //! below the grip's slip limit. With no hypothesis the handle is pulled straight back along
 //! the palm's −z (a prismatic motion along the pull direction, as the thesis starts). The loop
 //! alternating steps and model updates lives in the task tree; each step is one call.
+//!
+//! The planned waypoints are checked against obstacles when the planner holds a collision
+//! checker ([`SteppingPlanner::with_collision_checker`]); leave the door being opened out of
+//! its world, or ignore the fingers' contacts with it
+//! ([`super::ChainCollisionChecker::ignore_world_contacts`]).
 
 use nalgebra::{Isometry3, Vector3, Vector6};
 

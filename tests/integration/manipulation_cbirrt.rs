@@ -217,6 +217,23 @@ fn cbirrt_fails_cleanly_for_unreachable_goals() {
         .plan(&scene.q_start, &inside, None, &mut checker.validity())
         .unwrap_err();
     assert!(matches!(err, CbirrtError::GoalUnreachable { .. }), "{err}");
+    // No time at all.
+    let projector = Projector::new(scene.chain.clone(), ProjectionOptions::default()).unwrap();
+    let mut params = scene.planner(0, 2000).params().clone();
+    params.max_time = Some(std::time::Duration::ZERO);
+    let err = Cbirrt::new(projector, params)
+        .unwrap()
+        .plan(
+            &scene.q_start,
+            &under_the_shelf(),
+            None,
+            &mut checker.validity(),
+        )
+        .unwrap_err();
+    match err {
+        CbirrtError::GoalUnreachable { stats } => assert_eq!(stats.iterations, 0),
+        other => panic!("{other}"),
+    }
     // A budget too small to connect the trees.
     let err = scene
         .planner(0, 20)
