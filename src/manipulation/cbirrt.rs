@@ -9,7 +9,8 @@
 //! Each iteration samples `q_rand` in the box, extends the tree `Ta` from its nearest node
 //! toward it with [`super::constrained_extend`] (step, project, check limits, continuity and
 //! validity), extends the other tree `Tb` from its nearest node toward the configuration `Ta`
-//! reached, and stops when the two meet; then the trees swap roles. The path is shortcut
+//! reached, and stops when the two meet; then the trees swap roles (nearest nodes from a
+//! bucket k-d tree, [`super::nearest`]). The path is shortcut
 //! smoothed under the same rules. Everything random comes from one ChaCha8 stream seeded by
 //! [`CbirrtParams::seed`], so a plan is reproducible unless the optional time budget cuts it.
 
@@ -20,6 +21,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::constrained_extend::{joint_distance, ExtendParams, Extender};
 use super::error::ManipulationError;
+use super::nearest::NearestIndex;
 use super::projection::Projector;
 use super::shortcut::{path_length, shortcut};
 use super::tsr::Tsr;
@@ -113,12 +115,14 @@ pub enum CbirrtError {
     NoPath { stats: CbirrtStats },
 }
 
-/// A tree of configurations stored flat (`dof` values a node) with parent links.
+/// A tree of configurations stored flat (`dof` values a node) with parent links and a
+/// nearest-neighbour index.
 #[derive(Debug, Clone)]
 struct Tree {
     dof: usize,
     q: Vec<f64>,
     parent: Vec<Option<usize>>,
+    index: NearestIndex,
 }
 
 impl Tree {
@@ -127,6 +131,7 @@ impl Tree {
             dof,
             q: Vec::new(),
             parent: Vec::new(),
+            index: NearestIndex::new(dof),
         }
     }
 
@@ -141,26 +146,16 @@ impl Tree {
     fn push(&mut self, q: &[f64], parent: Option<usize>) -> usize {
         self.q.extend_from_slice(q);
         self.parent.push(parent);
-        self.parent.len() - 1
+        let i = self.parent.len() - 1;
+        self.index.insert(&self.q, i as u32);
+        i
     }
 
-    /// The node nearest to `q`: a linear scan over squared distances, each sum abandoned as
-    /// soon as it exceeds the best so far.
-    fn nearest(&self, q: &[f64]) -> usize {
-        let mut best = (0, f64::INFINITY);
-        for (i, node) in self.q.chunks_exact(self.dof).enumerate() {
-            let mut d = 0.0;
-            for (a, b) in node.iter().zip(q) {
-                d += (a - b) * (a - b);
-                if d >= best.1 {
-                    break;
-                }
-            }
-            if d < best.1 {
-                best = (i, d);
-            }
-        }
-        best.0
+    /// The node nearest to `q` (the tree is never empty when asked).
+    fn nearest(&mut self, q: &[f64]) -> usize {
+        self.index
+            .nearest(&self.q, q)
+            .map_or(0, |(i, _)| i as usize)
     }
 
     /// Configurations from node `i` back to its root.

@@ -20,6 +20,7 @@ pub mod constrained_extend;
 pub mod door_regions;
 pub mod error;
 pub mod from_model;
+pub(crate) mod nearest;
 pub mod opening_step;
 pub mod projection;
 pub mod shortcut;
