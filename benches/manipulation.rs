@@ -3,7 +3,8 @@
 //! perturbed starts, and TSR distance evaluation (medians and p99 in microseconds, iteration
 //! counts as counts); a collision check of the HSR against obstacle boxes; and CBiRRT planning
 //! time on a reach-around problem (the hand under a shelf board, where the straight motion
-//! from the folded arm sweeps through the board): success rate, median and p90 over seeds.
+//! from the folded arm sweeps through the board), without and with a path constraint: success
+//! rate, median and p90 over seeds.
 
 use std::time::Instant;
 
@@ -148,9 +149,9 @@ fn palm_forward() -> UnitQuaternion<f64> {
     )))
 }
 
-/// CBiRRT from the folded arm to the hand under a shelf board, base held, 20 seeds.
+/// CBiRRT from the folded arm to the hand under a shelf board, base held, 20 seeds; then
+/// the same under a path constraint.
 fn reach_around(model: &RobotModel) {
-    const SEEDS: u64 = 20;
     let chain = KinematicChain::new(model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
     let q_rest = hsr::folded_configuration(model).unwrap();
     let mut q_start = vec![0.0; chain.dof()];
@@ -212,6 +213,85 @@ fn reach_around(model: &RobotModel) {
         samples,
     );
 
+    cbirrt_seeds(
+        "CBiRRT reach under a shelf (HSR arm, base held)",
+        &chain,
+        &q_start,
+        &bounds,
+        &goal,
+        None,
+        &mut checker,
+    );
+
+    // Under a path constraint (palm facing ahead, as with a tray) from under a higher board
+    // to above it: the hand has to back out first.
+    let mut world = CollisionWorld::new();
+    world
+        .add_box(
+            "high_board",
+            Isometry3::translation(0.75, 0.0, 0.9),
+            Vector3::new(0.6, 1.0, 0.03),
+        )
+        .unwrap();
+    checker.set_world(world);
+    let upright = Tsr::new(
+        Isometry3::from_parts(Translation3::new(0.5, 0.08, 0.7), palm_forward()),
+        Isometry3::identity(),
+        [
+            [-0.5, 0.5],
+            [-0.5, 0.5],
+            [-0.5, 0.5],
+            [0.0, 0.0],
+            [0.0, 0.0],
+            [-std::f64::consts::PI, std::f64::consts::PI],
+        ],
+    )
+    .unwrap();
+    let mut weights = vec![1.0; chain.dof()];
+    for name in hsr::BASE_JOINTS {
+        weights[chain.variable_index(name).unwrap()] = 0.0;
+    }
+    let mut projector = Projector::new(
+        chain.clone(),
+        ProjectionOptions {
+            joint_weights: weights,
+            ..ProjectionOptions::default()
+        },
+    )
+    .unwrap();
+    let under = goal.with_frame(Isometry3::from_parts(
+        Translation3::new(0.6, 0.08, 0.7),
+        palm_forward(),
+    ));
+    let mut q_under = q_start.clone();
+    assert!(projector.project(&under, &mut q_under).unwrap().converged);
+    let above = goal.with_frame(Isometry3::from_parts(
+        Translation3::new(0.5, 0.08, 1.1),
+        palm_forward(),
+    ));
+    cbirrt_seeds(
+        "CBiRRT under a path constraint, from under a board to above it",
+        &chain,
+        &q_under,
+        &bounds,
+        &above,
+        Some(&upright),
+        &mut checker,
+    );
+}
+
+/// Plans with seeds `0..20` and prints the success rate, median and p90 of the runs that
+/// succeeded.
+fn cbirrt_seeds(
+    name: &str,
+    chain: &KinematicChain,
+    q_start: &[f64],
+    bounds: &[[f64; 2]],
+    goal: &Tsr,
+    constraint: Option<&Tsr>,
+    checker: &mut ChainCollisionChecker,
+) {
+    const SEEDS: u64 = 20;
     let max_iterations = 5000;
     let mut planning = Vec::new();
     let mut total = Vec::new();
@@ -226,12 +306,12 @@ fn reach_around(model: &RobotModel) {
             CbirrtParams {
                 seed,
                 max_iterations,
-                sampling_bounds: bounds.clone(),
+                sampling_bounds: bounds.to_vec(),
                 ..CbirrtParams::default()
             },
         )
         .unwrap();
-        if let Ok(plan) = planner.plan(&q_start, &goal, None, &mut checker.validity()) {
+        if let Ok(plan) = planner.plan(q_start, goal, constraint, &mut checker.validity()) {
             let s = plan.stats;
             planning.push(s.planning_time.as_secs_f64() * 1e3);
             total.push((s.planning_time + s.smoothing_time).as_secs_f64() * 1e3);
@@ -242,8 +322,7 @@ fn reach_around(model: &RobotModel) {
         }
     }
     println!(
-        "CBiRRT reach under a shelf (HSR arm, base held, {max_iterations} iterations budget): \
-         {} of {SEEDS} seeds succeeded",
+        "{name} ({max_iterations} iterations budget): {} of {SEEDS} seeds succeeded",
         planning.len()
     );
     if planning.is_empty() {

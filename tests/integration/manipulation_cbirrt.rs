@@ -312,11 +312,25 @@ fn cbirrt_rejects_bad_input_with_typed_errors() {
         .is_err());
 }
 
+/// A board 0.9 m high from 0.45 m ahead.
+fn high_board() -> CollisionWorld {
+    let mut world = CollisionWorld::new();
+    world
+        .add_box(
+            "high_board",
+            Isometry3::translation(0.75, 0.0, 0.9),
+            Vector3::new(0.6, 1.0, 0.03),
+        )
+        .unwrap();
+    world
+}
+
 #[test]
-fn cbirrt_keeps_the_path_constraint_at_every_waypoint() {
+fn cbirrt_keeps_the_path_constraint_around_an_obstacle() {
     let scene = Scene::new();
-    let mut checker = scene.checker(CollisionWorld::new());
-    // Palm facing ahead (rolling about the approach axis allowed) anywhere in a box.
+    let mut checker = scene.checker(high_board());
+    // Palm facing ahead (rolling about the approach axis allowed) anywhere in a box, as when
+    // carrying a tray: from under the board to above it, the hand must back out first.
     let upright = Tsr::new(
         Isometry3::from_parts(Translation3::new(0.5, 0.08, 0.7), palm_forward()),
         Isometry3::identity(),
@@ -330,7 +344,7 @@ fn cbirrt_keeps_the_path_constraint_at_every_waypoint() {
         ],
     )
     .unwrap();
-    let mut planner = scene.planner(5, 2000);
+    let mut planner = scene.planner(0, 2000);
     let mut q_start = scene.q_start.clone();
     let mut projector = planner.projector().clone();
     let mut weights = vec![1.0; scene.chain.dof()];
@@ -338,8 +352,10 @@ fn cbirrt_keeps_the_path_constraint_at_every_waypoint() {
         weights[scene.chain.variable_index(name).unwrap()] = 0.0;
     }
     projector.set_joint_weights(&weights).unwrap();
-    assert!(projector.project(&upright, &mut q_start).unwrap().converged);
-    let goal = hand_region(Vector3::new(0.55, 0.08, 0.95));
+    let under = hand_region(Vector3::new(0.6, 0.08, 0.7));
+    assert!(projector.project(&under, &mut q_start).unwrap().converged);
+    assert!(checker.is_free(&q_start));
+    let goal = hand_region(Vector3::new(0.5, 0.08, 1.1));
     let plan = planner
         .plan(&q_start, &goal, Some(&upright), &mut checker.validity())
         .unwrap();
@@ -356,9 +372,20 @@ fn cbirrt_keeps_the_path_constraint_at_every_waypoint() {
     let end = scene.chain.forward(plan.path.last().unwrap()).unwrap();
     assert!(goal.distance(&end) <= tolerance);
     let bound = planner.params().extend.max_joint_step;
+    let mut fine = scene.checker(high_board());
     for w in plan.path.windows(2) {
         assert!(largest_step(&w[0], &w[1]) <= bound + 1e-9);
+        assert!(fine.segment_is_free(&w[0], &w[1]));
     }
+    // Rising straight up under the constraint runs into the board.
+    let mut straight = Vec::new();
+    let mut q = q_start.clone();
+    let lift = scene.chain.variable_index("arm_lift_joint").unwrap();
+    while q[lift] < q_start[lift] + 0.4 {
+        q[lift] += 0.01;
+        straight.push(q.clone());
+    }
+    assert!(straight.iter().any(|q| !fine.is_free(q)));
     // A start off the constraint is refused.
     assert!(matches!(
         planner.plan(
