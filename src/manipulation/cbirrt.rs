@@ -10,7 +10,7 @@
 //! toward it with [`super::constrained_extend`] (step, project, check limits, continuity and
 //! validity), extends the other tree `Tb` from its nearest node toward the configuration `Ta`
 //! reached, and stops when the two meet; then the trees swap roles (nearest nodes from a
-//! bucket k-d tree, [`super::nearest`]). The path is shortcut
+//! bucket k-d tree). The path is shortcut
 //! smoothed under the same rules. Everything random comes from one ChaCha8 stream seeded by
 //! [`CbirrtParams::seed`], so a plan is reproducible unless the optional time budget cuts it.
 
@@ -485,8 +485,8 @@ impl Cbirrt {
     }
 }
 
-/// Extends `tree` from its node nearest to `target` (`from` is scratch); returns the last node added (the
-/// nearest node when trapped).
+/// Extends `tree` from its node nearest to `target` (`from` is scratch); returns the last
+/// node added (the nearest node when trapped).
 #[allow(clippy::too_many_arguments)]
 fn extend_tree(
     extender: &mut Extender,

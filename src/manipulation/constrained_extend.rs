@@ -59,7 +59,7 @@ impl ExtendParams {
 
 /// How an extension ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Extension {
+pub(crate) enum Extension {
     /// The target was reached (the last accepted step is within the reach tolerance).
     Reached,
     /// At least one step was accepted before a step was rejected.

@@ -34,7 +34,7 @@ pub use cbirrt::{Cbirrt, CbirrtError, CbirrtParams, CbirrtPlan, CbirrtStats};
 pub use collision_world::{
     ChainCollisionChecker, CollisionCheckParams, CollisionWorld, ObstacleBox,
 };
-pub use constrained_extend::{ExtendParams, Extension};
+pub use constrained_extend::ExtendParams;
 pub use door_regions::{drawer_regions, hinged_door_regions, OpeningRegions};
 pub use error::ManipulationError;
 pub use from_model::regions_from_model;
