@@ -10,6 +10,7 @@ mod learning_synthetic;
 mod manipulation_cbirrt;
 mod manipulation_collision;
 mod manipulation_opening;
+mod manipulation_opening_obstacles;
 mod manipulation_projection;
 mod manipulation_unlatch;
 mod perception_cli;
