@@ -24,6 +24,10 @@ pub struct SteppingParams {
     pub base_joints: Vec<usize>,
     /// Mobility of the base joints once unlocked (default 0.25, the HSR's IK weighting).
     pub base_weight: f64,
+    /// A waypoint whose projection stalls this close to its region is taken (TSR distance,
+    /// default 1e-3: a millimetre, far below the compliant hand's deflection). Near joint
+    /// limits the damped iteration creeps and would otherwise refuse a reachable step.
+    pub accept_distance: f64,
 }
 
 impl Default for SteppingParams {
@@ -32,6 +36,7 @@ impl Default for SteppingParams {
             max_joint_step: 0.25,
             base_joints: Vec::new(),
             base_weight: 0.25,
+            accept_distance: 1e-3,
         }
     }
 }
@@ -189,7 +194,7 @@ impl SteppingPlanner {
             self.projector.set_joint_weights(weights)?;
             let mut q = previous.to_vec();
             let p = self.projector.project(tsr, &mut q)?;
-            if !p.converged {
+            if !(p.converged || p.distance <= self.params.accept_distance) {
                 last = SteppingError::Unreachable {
                     index,
                     distance: p.distance,

@@ -3,8 +3,8 @@
 //! watching the torque about the palm's z axis; past the threshold, turn back and try the
 //! other way. Success if a direction turns the full angle under the threshold, or if neither
 //! turns (a fixed handle, which is simply pulled). Then a short compliant pull confirms the
-//! door is free: the hand must move at least a minimum with the resisting force below a
-//! limit; a door that resists the pull with a large force opens by pushing.
+//! door is free: the handle must move at least a minimum; a door that resists the pull with
+//! a large force before moving that far opens by pushing.
 
 use nalgebra::Vector3;
 
@@ -242,6 +242,10 @@ pub async fn unlatch(
         let hand = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
         let palm = (hand.translation.vector - hand0.translation.vector).dot(&pull_dir);
         displacement = palm - wrench.force.z.abs() / k_pull;
+        // A door that already gave way is free, however stiff its hinge: stop pulling.
+        if force > params.pull_force_limit && displacement >= params.min_displacement {
+            break;
+        }
         if force > params.pull_force_limit {
             let report = UnlatchReport {
                 release,
