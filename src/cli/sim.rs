@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
+use crate::backends::sim::label_boxes::{label_boxes, panel_class};
 use crate::backends::sim::{output, SimBackend, WorldSpec};
 
 /// Arguments of `jamb sim`.
@@ -17,7 +18,8 @@ pub struct SimArgs {
 /// What to do with the simulator.
 #[derive(Debug, clap::Subcommand)]
 pub enum SimCommand {
-    /// Render one head-camera frame: rgb.png, depth.png, cloud.pcd and camera.json.
+    /// Render one head-camera frame: rgb.png, depth.png, cloud.pcd and camera.json (and
+    /// labels.txt with --labels).
     Render(RenderArgs),
 }
 
@@ -39,6 +41,13 @@ pub struct RenderArgs {
     /// Open a door before rendering, as NAME=OPENING (rad or m); repeatable.
     #[arg(long = "open", value_name = "NAME=OPENING")]
     pub open: Vec<String>,
+    /// Also write labels.txt: YOLO boxes (door, handle, cabinet door, refrigerator door) of
+    /// every door and handle in view, from the simulator's ground truth.
+    #[arg(long)]
+    pub labels: bool,
+    /// Write only rgb.png (and labels.txt): no depth image, cloud or camera file.
+    #[arg(long)]
+    pub rgb_only: bool,
 }
 
 /// Runs `jamb sim`.
@@ -54,6 +63,7 @@ fn render(args: RenderArgs) -> anyhow::Result<ExitCode> {
         None => WorldSpec::default_world(),
     };
     let name = spec.name.clone();
+    let panel_classes: Vec<usize> = spec.doors.iter().map(panel_class).collect();
     let sim = SimBackend::new(spec)?;
     let truth = sim.ground_truth();
     for item in &args.open {
@@ -83,9 +93,23 @@ fn render(args: RenderArgs) -> anyhow::Result<ExitCode> {
         std::fs::create_dir_all(&args.out)
             .with_context(|| format!("cannot create {}", args.out.display()))?;
         output::write_png(&frame, &args.out.join("rgb.png"))?;
-        output::write_depth_png(&frame, &args.out.join("depth.png"))?;
-        output::write_pcd(&frame, &args.out.join("cloud.pcd"))?;
-        output::write_camera_json(&frame, &name, &args.out.join("camera.json"))?;
+        if !args.rgb_only {
+            output::write_depth_png(&frame, &args.out.join("depth.png"))?;
+            output::write_pcd(&frame, &args.out.join("cloud.pcd"))?;
+            output::write_camera_json(&frame, &name, &args.out.join("camera.json"))?;
+        }
+        if args.labels {
+            let (w, h) = (frame.cloud.width, frame.cloud.height);
+            let rendered = truth.render_labelled(false, 0);
+            let mut text = String::new();
+            for b in label_boxes(&rendered.labels, w, h, &panel_classes) {
+                text.push_str(&b.yolo_line(w, h));
+                text.push('\n');
+            }
+            let path = args.out.join("labels.txt");
+            std::fs::write(&path, text)
+                .with_context(|| format!("cannot write {}", path.display()))?;
+        }
         println!(
             "world `{name}`: {}x{} frame, {} points with a return, written to {}",
             frame.cloud.width,
