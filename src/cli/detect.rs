@@ -28,6 +28,10 @@ pub struct DetectArgs {
     /// Directory of YOLO label files (`<image stem>.txt`); enables AP / mAP.
     #[arg(long)]
     pub labels: Option<PathBuf>,
+    /// Only the images named in this file (one file name a line, `#` comments), e.g. a
+    /// model's held-out split.
+    #[arg(long)]
+    pub list: Option<PathBuf>,
     /// Minimum score (default: the card's; 0.001 when evaluating).
     #[arg(long)]
     pub score_threshold: Option<f64>,
@@ -47,7 +51,10 @@ pub fn run(args: DetectArgs) -> anyhow::Result<ExitCode> {
     if let Some(t) = args.iou_threshold {
         detector.iou_threshold = t;
     }
-    let images = list_images(&args.images)?;
+    let mut images = list_images(&args.images)?;
+    if let Some(list) = &args.list {
+        images = select_listed(images, list)?;
+    }
     if images.is_empty() {
         bail!("no .jpg/.jpeg/.png images in {}", args.images.display());
     }
@@ -106,6 +113,35 @@ pub fn run(args: DetectArgs) -> anyhow::Result<ExitCode> {
 
 fn ms(d: Duration) -> f64 {
     (d.as_secs_f64() * 1e6).round() / 1e3
+}
+
+/// The images whose file names `list` names; a listed name with no image is an error, so a
+/// split is never scored on fewer images than it lists.
+fn select_listed(images: Vec<PathBuf>, list: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let text =
+        std::fs::read_to_string(list).with_context(|| format!("reading {}", list.display()))?;
+    let wanted: std::collections::BTreeSet<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .collect();
+    let selected: Vec<PathBuf> = images
+        .into_iter()
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| wanted.contains(n))
+        })
+        .collect();
+    if selected.len() != wanted.len() {
+        bail!(
+            "{} names {} images, {} of them found",
+            list.display(),
+            wanted.len(),
+            selected.len()
+        );
+    }
+    Ok(selected)
 }
 
 fn list_images(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {

@@ -1,10 +1,13 @@
 //! The detector runtime end to end through tract on a tiny ONNX graph with the YOLOv8/YOLO11
 //! output layout (tests/fixtures/tiny_yolo.onnx, built by models/tools/make_tiny_yolo_fixture.py):
-//! 8×8 anchors on a 64×64 input, 24×24 boxes, class scores from the cell colour.
+//! 8×8 anchors on a 64×64 input, 24×24 boxes, class scores from the cell colour; and the
+//! shipped model (models/door_detector.onnx) on a simulator frame of the default world.
 
 use std::path::PathBuf;
 
 use image::{Rgb, RgbImage};
+use jamb::backends::sim::label_boxes::{label_boxes, panel_class, HANDLE_CLASS_ID};
+use jamb::backends::sim::{SimBackend, WorldSpec};
 use jamb::perception::detection::BoundingBox;
 use jamb::perception::letterbox::{letterbox_into, Letterbox};
 use jamb::perception::model_card::ModelCard;
@@ -188,4 +191,54 @@ fn nms_is_per_class() {
         non_max_suppression(vec![d(0, 0.9, 0.0), d(0, 0.8, 50.0)], 0.45, 1).len(),
         1
     );
+}
+
+/// What the door-opening skills rely on: the robot starts in front of the room door of the
+/// default world; with the head pointed at the door, the shipped model finds the door and its
+/// handle, each with IoU > 0.5 against the simulator's ground-truth boxes.
+#[test]
+fn shipped_model_finds_the_room_door_and_its_handle_in_the_sim() {
+    let model = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/door_detector.onnx"
+    ));
+    let detector = Detector::load(&model).unwrap();
+    let sim = SimBackend::default_home().unwrap();
+    let robot = sim.robot();
+    let frame = futures::executor::block_on(async {
+        robot.camera.point_head(0.0, -0.2).await.unwrap();
+        robot.camera.capture().await.unwrap()
+    });
+    let (w, h) = (frame.cloud.width, frame.cloud.height);
+    let image = RgbImage::from_fn(w, h, |x, y| Rgb(frame.cloud.colours[(y * w + x) as usize]));
+
+    let spec = WorldSpec::default_world();
+    let classes: Vec<usize> = spec.doors.iter().map(panel_class).collect();
+    let room = spec.doors.iter().position(|d| d.name == "room_door").unwrap();
+    let truth = label_boxes(&sim.ground_truth().render_labelled(false, 0).labels, w, h, &classes);
+    let truth_box = |class_id: usize| {
+        let b = truth
+            .iter()
+            .find(|b| b.door == room && b.class_id == class_id)
+            .unwrap_or_else(|| panic!("class {class_id} not in view: {truth:?}"));
+        BoundingBox {
+            x1: b.x1 as f64,
+            y1: b.y1 as f64,
+            x2: b.x2 as f64,
+            y2: b.y2 as f64,
+        }
+    };
+
+    let found = detector.detect(&image).unwrap();
+    for (class, truth) in [("door", truth_box(0)), ("handle", truth_box(HANDLE_CLASS_ID))] {
+        let best = found
+            .iter()
+            .filter(|d| d.class == class)
+            .map(|d| d.bbox.iou(&truth))
+            .fold(0.0, f64::max);
+        assert!(
+            best > 0.5,
+            "{class}: best IoU {best:.2} with {truth:?}; detections {found:?}"
+        );
+    }
 }
