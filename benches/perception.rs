@@ -227,4 +227,15 @@ fn main() {
         detector.detect(&image).unwrap()
     });
     println!("   (the fixture is not a trained model: this is the runtime's overhead, not a network's latency)");
+    let shipped = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/door_detector.onnx"
+    ));
+    let detector = Detector::load(&shipped).unwrap();
+    let (w, h) = detector.input_size();
+    time(
+        &format!("shipped door detector ({w}x{h}), 640x480 frame"),
+        30,
+        || detector.detect(&image).unwrap(),
+    );
 }

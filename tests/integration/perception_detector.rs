@@ -214,8 +214,17 @@ fn shipped_model_finds_the_room_door_and_its_handle_in_the_sim() {
 
     let spec = WorldSpec::default_world();
     let classes: Vec<usize> = spec.doors.iter().map(panel_class).collect();
-    let room = spec.doors.iter().position(|d| d.name == "room_door").unwrap();
-    let truth = label_boxes(&sim.ground_truth().render_labelled(false, 0).labels, w, h, &classes);
+    let room = spec
+        .doors
+        .iter()
+        .position(|d| d.name == "room_door")
+        .unwrap();
+    let truth = label_boxes(
+        &sim.ground_truth().render_labelled(false, 0).labels,
+        w,
+        h,
+        &classes,
+    );
     let truth_box = |class_id: usize| {
         let b = truth
             .iter()
@@ -230,7 +239,10 @@ fn shipped_model_finds_the_room_door_and_its_handle_in_the_sim() {
     };
 
     let found = detector.detect(&image).unwrap();
-    for (class, truth) in [("door", truth_box(0)), ("handle", truth_box(HANDLE_CLASS_ID))] {
+    for (class, truth) in [
+        ("door", truth_box(0)),
+        ("handle", truth_box(HANDLE_CLASS_ID)),
+    ] {
         let best = found
             .iter()
             .filter(|d| d.class == class)
