@@ -144,10 +144,10 @@ mod tests {
 
     #[test]
     fn boxes_cover_panel_and_handle_pixels() {
-        // Door 0's panel in x 2..10, y 1..9 with its handle at x 10..14, y 4..6 (beyond the
+        // Door 0's panel in x 2..10, y 1..9 with its handle at x 10..14, y 4..7 (beyond the
         // panel's edge, as a protruding handle would look); door 1 hidden.
         let labels = image(20, 12, |u, v| {
-            if (10..14).contains(&u) && (4..6).contains(&v) {
+            if (10..14).contains(&u) && (4..7).contains(&v) {
                 Label::Handle(0)
             } else if (2..10).contains(&u) && (1..9).contains(&v) {
                 Label::Panel(0)
@@ -175,11 +175,11 @@ mod tests {
                 boxes[1].x2,
                 boxes[1].y2
             ),
-            (HANDLE_CLASS_ID, 10, 4, 14, 6)
+            (HANDLE_CLASS_ID, 10, 4, 14, 7)
         );
         assert_eq!(
             boxes[1].yolo_line(20, 12),
-            "1 0.600000 0.416667 0.200000 0.166667"
+            "1 0.600000 0.458333 0.200000 0.250000"
         );
     }
 
