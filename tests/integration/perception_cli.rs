@@ -230,5 +230,35 @@ fn detect_prints_detections_and_voc_scores() {
         labels.to_str().unwrap(),
     ]);
     assert!(!ok && err.contains("b.txt"), "{err}");
+
+    // --list takes only the named images (b.txt is gone, so b.png must be skipped), and a
+    // listed image that is not there is an error.
+    let list = dir.join("split.txt");
+    std::fs::write(&list, "# held out\na.png\n").unwrap();
+    let (ok, out, err) = jamb(&[
+        "detect",
+        "--model",
+        model,
+        "--images",
+        images.to_str().unwrap(),
+        "--labels",
+        labels.to_str().unwrap(),
+        "--list",
+        list.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert_eq!(out["images"].as_array().unwrap().len(), 1);
+    assert_eq!(out["evaluation"]["map"], 1.0);
+    std::fs::write(&list, "a.png\nmissing.png\n").unwrap();
+    let (ok, _, err) = jamb(&[
+        "detect",
+        "--model",
+        model,
+        "--images",
+        images.to_str().unwrap(),
+        "--list",
+        list.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("2 images, 1 of them found"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
