@@ -11,6 +11,7 @@ parameters:
   voxel_m: { type: float, default: 0.015, description: voxel grid leaf size (thesis) }
   plane_threshold_m: { type: float, default: 0.01, description: RANSAC inlier distance to the door plane }
   grasp_depth_m: { type: float, default: 0.05, description: "distance from the palm to the centre of the closed fingers: the grasp pose stands this far back from the handle along the door normal (thesis 5.1.2: the hand's offset)" }
+  handle_box_margin: { type: float, default: 0.4, description: "handle boxes are grown by this fraction of their size on each side, so the plane fit sees the door around the handle" }
 failures:
   StaleFrame: the detections are not of the latest captured frame
   NoHandleFound: no handle points stand out of the door plane

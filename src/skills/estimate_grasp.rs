@@ -9,6 +9,7 @@ use nalgebra::{Point3, Vector3};
 use crate::bt::{LeafContext, LeafFuture, Value};
 use crate::perception::outlier_removal::OutlierRemovalParams;
 use crate::perception::pipeline::{estimate_grasps, HandleEstimate, PipelineParams};
+use crate::perception::{BoundingBox, Detection};
 
 use super::detector::perception_cloud;
 use super::failures::fail;
@@ -28,6 +29,7 @@ pub const DEF: SkillDef = SkillDef {
         "voxel_m",
         "plane_threshold_m",
         "grasp_depth_m",
+        "handle_box_margin",
     ],
     defaults,
     run,
@@ -41,6 +43,7 @@ fn defaults() -> Vec<(&'static str, Value)> {
         ("voxel_m", p.voxel_leaf.into()),
         ("plane_threshold_m", p.door_ransac.distance_threshold.into()),
         ("grasp_depth_m", GRASP_DEPTH.into()),
+        ("handle_box_margin", 0.4.into()),
     ]
 }
 
@@ -79,7 +82,13 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             }
         };
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
-        let estimate = estimate_grasps(&cloud, &detections.boxes, &params)
+        let margin: f64 = ctx.input("handle_box_margin")?;
+        let boxes: Vec<Detection> = detections
+            .boxes
+            .iter()
+            .map(|d| grown_handle_box(d, margin, cloud.width() as f64, cloud.height() as f64))
+            .collect();
+        let estimate = estimate_grasps(&cloud, &boxes, &params)
             .map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let camera = Point3::from(frame.camera_pose().translation.vector);
         let handle =
@@ -112,6 +121,28 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         ctx.set_output("grasp", value.grasp)?;
         ctx.set_output("handle", value)
     })
+}
+
+/// A handle box grown by `margin` of its size on every side (at least 4 pixels), so that
+/// it holds door surface around the handle for the plane fit: detectors draw handle boxes
+/// tight around the bar. Door boxes are returned as they are.
+fn grown_handle_box(d: &Detection, margin: f64, width: f64, height: f64) -> Detection {
+    if !d.is_handle() {
+        return d.clone();
+    }
+    let b = d.bbox;
+    let mx = (margin * b.width()).max(4.0);
+    let my = (margin * b.height()).max(4.0);
+    Detection {
+        bbox: BoundingBox {
+            x1: b.x1 - mx,
+            y1: b.y1 - my,
+            x2: b.x2 + mx,
+            y2: b.y2 + my,
+        }
+        .clipped(width, height),
+        ..d.clone()
+    }
 }
 
 /// The handle to grasp: nearest `near` when given, else nearest the camera.
