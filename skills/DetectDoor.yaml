@@ -5,6 +5,7 @@ ports:
   detections: { direction: output, type: Detections, description: "boxes with classes and scores, and the frame they came from" }
 parameters:
   score_threshold: { type: float, default: 0.25, description: minimum detection confidence }
+  any_door_class: { type: bool, default: true, description: "when no box of the wanted class is in view, take boxes of the other door classes (the detector confuses door classes more than it misses doors)" }
 failures:
   DetectorFailed: the detector could not run on the frame
   NoDoorFound: no box of the wanted door class in view

@@ -14,13 +14,21 @@ use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "DetectDoor",
-    ports: &["door_class", "detections", "score_threshold"],
+    ports: &[
+        "door_class",
+        "detections",
+        "score_threshold",
+        "any_door_class",
+    ],
     defaults,
     run,
 };
 
 fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("score_threshold", 0.25.into())]
+    vec![
+        ("score_threshold", 0.25.into()),
+        ("any_door_class", true.into()),
+    ]
 }
 
 /// Whether a detector class is the door class a tree asks for. Drawer fronts are detected
@@ -45,13 +53,19 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let boxes = detector
             .detect(&frame)
             .map_err(|e| fail("DetectorFailed", e.to_string()))?;
-        let keep = |d: &Detection| {
-            d.score >= threshold
-                && (d.is_handle()
-                    || !detector.knows_classes()
-                    || class_matches(&d.class, &door_class))
+        let any_class: bool = ctx.input("any_door_class")?;
+        let boxes: Vec<Detection> = boxes.into_iter().filter(|d| d.score >= threshold).collect();
+        let wanted = |d: &Detection| {
+            d.is_handle() || !detector.knows_classes() || class_matches(&d.class, &door_class)
         };
-        let boxes: Vec<Detection> = boxes.into_iter().filter(keep).collect();
+        // Door classes are the detector's weakest distinction (a cabinet front looks like a
+        // small door): when none of the wanted class is in view, any door-like box will do.
+        let any_wanted = boxes.iter().any(|d| !d.is_handle() && wanted(d));
+        let boxes: Vec<Detection> = if any_wanted || !any_class {
+            boxes.into_iter().filter(|d| wanted(d)).collect()
+        } else {
+            boxes
+        };
         let doors = boxes.iter().filter(|d| !d.is_handle()).count();
         let handles = boxes.len() - doors;
         let id = {
