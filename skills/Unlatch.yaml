@@ -2,6 +2,7 @@ name: Unlatch
 description: "Unlatches the grasped handle without knowing its mechanism (thesis 5.2.2, 'if it moves, it works'): turns the wrist one way while watching the torque about the hand z axis, turns back and tries the other way if it passes the threshold, then pulls a little to confirm the door is free."
 ports:
   turn: { direction: output, type: float, description: "the wrist turn that released the latch (rad, 0 for a fixed handle)" }
+  trajectory: { direction: output, type: Trajectory, description: "the handle's path so far: the grasp and where the confirming pull left it" }
 parameters:
   turn_angle_rad: { type: float, default: 0.7853981633974483, description: "target wrist turn (45 degrees)" }
   torque_threshold_nm: { type: float, default: 0.8, description: "torque about the hand z axis that stops a turn (below the grip's 1.2 N m slip torque)" }

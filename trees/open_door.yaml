@@ -19,7 +19,7 @@ trees:
         - ForceSuccess:
             Script: { code: "model := prior" }
         - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", handle: "{handle}" }
-        - Unlatch: { turn: "{turn}" }
+        - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
         - RetryUntilSuccessful:
             name: recover_slips
             num_attempts: "{open_attempts}"

@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use crate::bt::{LeafContext, LeafFuture, Value};
 use crate::manipulation::Tare;
+use crate::robot::interface::frames;
 
 use super::failures::{fail, robot_failure};
 use super::services::Services;
@@ -34,8 +35,13 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             return Err(fail("GraspMissed", "the gripper closed on nothing"));
         }
         let tare = Tare::take(robot).await.map_err(robot_failure)?;
+        let palm = robot
+            .frames
+            .pose_of(frames::HAND_PALM, frames::ODOM)
+            .map_err(robot_failure)?;
         let mut session = services.session();
         session.tare = Some(tare);
+        session.grasp_point = Some(palm.translation.vector);
         if session.first_handle.is_none() {
             session.first_handle = session.last_handle.clone();
         }

@@ -17,6 +17,8 @@ pub struct Session {
     pub frames_taken: u64,
     /// Wrench zero of the current grasp.
     pub tare: Option<Tare>,
+    /// The palm position (odom) when the handle was grasped: where its trajectory starts.
+    pub grasp_point: Option<nalgebra::Vector3<f64>>,
     /// The handle `EstimateGrasp` found last, and its frame in `odom`.
     pub last_handle: Option<(HandleValue, Isometry3<f64>)>,
     /// The handle as first grasped in this mission: its frame anchors the priors.
@@ -45,6 +47,7 @@ impl Session {
             frame: None,
             frames_taken: 0,
             tare: None,
+            grasp_point: None,
             last_handle: None,
             first_handle: None,
             known_door: None,

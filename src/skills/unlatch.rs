@@ -6,7 +6,7 @@ use std::sync::Arc;
 use crate::bt::{LeafContext, LeafFuture, Value};
 use crate::manipulation::unlatch::WRIST_ROLL;
 use crate::manipulation::{unlatch, Release, Tare, UnlatchError, UnlatchParams};
-use crate::robot::interface::{JointTrajectory, TrajectoryPoint};
+use crate::robot::interface::{frames, JointTrajectory, TrajectoryPoint};
 
 use super::failures::{fail, robot_failure};
 use super::services::Services;
@@ -16,6 +16,7 @@ pub const DEF: SkillDef = SkillDef {
     name: "Unlatch",
     ports: &[
         "turn",
+        "trajectory",
         "turn_angle_rad",
         "torque_threshold_nm",
         "pull_distance_m",
@@ -78,12 +79,30 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 .await
                 .map_err(robot_failure)?;
         }
+        // The handle's path so far: the grasp, and where the confirming pull left it (the
+        // palm plus its compliant deflection), so the opening is counted from the grasp.
+        let (grasp_tare, grasp_point) = {
+            let s = services.session();
+            (s.tare, s.grasp_point)
+        };
+        let mut trajectory = Vec::new();
+        if let (Some(tare), Some(start)) = (grasp_tare, grasp_point) {
+            let palm = robot
+                .frames
+                .pose_of(frames::HAND_PALM, frames::ODOM)
+                .map_err(robot_failure)?;
+            let f = tare.read(robot).await.map_err(robot_failure)?.force;
+            let now = palm.translation.vector
+                + palm.rotation * f.component_div(&params.compliance.linear);
+            trajectory = vec![[start.x, start.y, start.z], [now.x, now.y, now.z]];
+        }
         let tare = Tare::take(robot).await.map_err(robot_failure)?;
         services.session().tare = Some(tare);
         let turn = match report.release {
             Release::Turned { direction } => direction * params.turn_angle,
             Release::FixedHandle => 0.0,
         };
+        ctx.set_output("trajectory", trajectory)?;
         ctx.set_output("turn", turn)
     })
 }

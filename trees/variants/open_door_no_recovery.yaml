@@ -22,7 +22,7 @@ trees:
         - ReachIK: { target: "{grasp}", standoff_m: 0.07 }
         - ReachIK: { target: "{grasp}" }
         - Grasp: {}
-        - Unlatch: { turn: "{turn}" }
+        - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
         - Script: { code: "opening := 0.0" }
         # Step until open; any fault stops the steps, and the door is then not open.
         - ForceSuccess:
