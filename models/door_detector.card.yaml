@@ -2,7 +2,7 @@
 # jamb (src/perception/model_card.rs); the rest is for people.
 name: jamb-door-detector
 classes: [door, handle, cabinet door, refrigerator door]
-input_size: [320, 320]
+input_size: [416, 416]
 score_threshold: 0.25
 iou_threshold: 0.45
 
@@ -14,8 +14,8 @@ architecture:
     anchor-free decoupled head per stride (2 depthwise-separable convs per branch).
   parameters: 1022808
   file_size_mb: 4.2
-  input: "images [1, 3, 320, 320], RGB in [0, 1], letterboxed with grey 114 (ImageNet normalisation is inside the graph)"
-  output: "output0 [1, 8, 2100]: centre-xywh in input pixels, then 4 sigmoid class scores (the YOLOv8/YOLO11 export layout)"
+  input: "images [1, 3, 416, 416], RGB in [0, 1], letterboxed with grey 114 (ImageNet normalisation is inside the graph)"
+  output: "output0 [1, 8, 3549]: centre-xywh in input pixels, then 4 sigmoid class scores (the YOLOv8/YOLO11 export layout)"
   boxes: "distances left/top/right/bottom from each anchor point, softplus x stride"
   onnx: "opset 13, torch.onnx.export(dynamo=False), fp32"
 
@@ -23,10 +23,10 @@ training:
   script: models/tools/train_detector.py
   assignment: "YOLOv8 task-aligned (s^0.5 * IoU^6, top 10 anchors inside each box)"
   losses: "BCE on class scores (targets = normalised alignment), GIoU on boxes"
-  optimiser: "AdamW, one-cycle lr 3e-3, weight decay 5e-4, batch 32, 16 epochs"
+  optimiser: "AdamW, one-cycle lr 3e-3, weight decay 5e-4, batch 32, 14 epochs"
   augmentation: "one extra copy of each real image: scale x0.55-1.35, random placement, horizontal flip, brightness/contrast/saturation +-35%"
   hardware: "one CPU thread (OMP_NUM_THREADS=1), another build sharing the machine"
-  time_min: { feature_cache: 7.0, head_training: 17.4, total: 24.5 }
+  time_min: { feature_cache: 12.7, head_training: 26.6, total: 39.3 }
 
 data:
   real: >-
@@ -43,23 +43,25 @@ evaluation:
   method: "jamb detect --labels: PASCAL VOC 2012 AP per class, IoU > 0.5, monotone precision, area under the curve; score threshold 0.001"
   real_held_out:
     images: 182
-    map: 0.302
-    ap: { door: 0.255, handle: 0.078, cabinet door: 0.399, refrigerator door: 0.477 }
+    map: 0.357
+    ap: { door: 0.303, handle: 0.173, cabinet door: 0.444, refrigerator door: 0.509 }
     ground_truth: { door: 87, handle: 607, cabinet door: 651, refrigerator door: 106 }
     reference: "thesis YOLOv3 at 608x608 on its own 200-image test split: 0.45"
   sim_held_out:
     images: 150
-    map: 0.875
-    ap: { door: 0.936, handle: 0.763, cabinet door: 0.901, refrigerator door: 0.902 }
+    map: 0.894
+    ap: { door: 0.912, handle: 0.901, cabinet door: 0.898, refrigerator door: 0.866 }
   latency_ms:
-    source: "jamb detect (release build, one thread, letterbox + inference + decode + NMS)"
-    real_images_median: 53.2
-    sim_640x480_median: 41.8
+    note: "letterbox + inference + decode + NMS, release build, measured while other builds shared the machine's two cores"
+    bench_640x480: "cargo bench --bench perception: median 88 ms wall, 98 ms CPU a run"
+    jamb_detect_real_median: 72.8
+    jamb_detect_sim_640x480_median: 81.7
+    alternative: "the same recipe at --size 320 --epochs 16 (25 min) gave mAP 0.302 real (handle 0.078), 0.875 sim, 47 ms CPU a frame"
 
 limitations: >-
-  Handles in real photographs are small and thin; at 320x320 input and with a frozen
-  backbone their AP is low (0.08), so on real images trust door-class boxes more than
-  handle boxes. In the simulator handles are found well (AP 0.76).
+  Handles in real photographs are small and thin; with a frozen backbone their AP is low
+  (0.17), so on real images trust door-class boxes more than handle boxes. In the
+  simulator handles are found well (AP 0.90).
 
 reproduce: |
   python3 -m venv /tmp/venv && /tmp/venv/bin/pip install -r models/tools/requirements.txt
