@@ -25,7 +25,7 @@ pub struct SteppingParams {
     /// Mobility of the base joints once unlocked (default 0.25, the HSR's IK weighting).
     pub base_weight: f64,
     /// A waypoint whose projection stalls this close to its region is taken (TSR distance,
-    /// default 1e-3: a millimetre, far below the compliant hand's deflection). Near joint
+    /// default 5e-3: 5 mm or 0.3°, which the compliant hand absorbs with 1.5 N). Near joint
     /// limits the damped iteration creeps and would otherwise refuse a reachable step.
     pub accept_distance: f64,
 }
@@ -36,7 +36,7 @@ impl Default for SteppingParams {
             max_joint_step: 0.25,
             base_joints: Vec::new(),
             base_weight: 0.25,
-            accept_distance: 1e-3,
+            accept_distance: 5e-3,
         }
     }
 }

@@ -20,7 +20,10 @@ trees:
                 - ForceSuccess:
                     Retreat: { distance_m: 0.1, _skipIf: "tries == 0" }
                 - Script: { code: "tries += 1" }
-                - LookAt: { target: "{near}" }
+                # Each attempt looks from another head tilt, so a handle missed in one view
+                # (too low, too small, occluded) gets another chance.
+                - Script: { code: "tilt := tries == 1 ? -0.35 : (tries == 2 ? -0.6 : -0.15)" }
+                - LookAt: { target: "{near}", tilt_default_rad: "{tilt}" }
                 - DetectDoor: { door_class: "{door_class}", detections: "{detections}" }
                 - EstimateGrasp: { detections: "{detections}", near: "{near}", grasp: "{grasp}", handle: "{handle}" }
                 - Release: {}
