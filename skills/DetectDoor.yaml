@@ -6,6 +6,7 @@ ports:
 parameters:
   score_threshold: { type: float, default: 0.25, description: minimum detection confidence }
   any_door_class: { type: bool, default: true, description: "when no box of the wanted class is in view, take boxes of the other door classes (the detector confuses door classes more than it misses doors)" }
+  need_handle: { type: bool, default: true, description: "fail with NoHandleFound when no handle is in view (false when only the door is wanted, e.g. to approach it)" }
 failures:
   DetectorFailed: the detector could not run on the frame
   NoDoorFound: no box of the wanted door class in view

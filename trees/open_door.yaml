@@ -13,11 +13,17 @@ trees:
       open_attempts: { type: int, default: 5, description: "attempts at the opening loop; each after the first starts by re-grasping (4 slips recovered)" }
     root:
       Sequence:
-        - ForceSuccess:
-            RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
+        - Fallback:
+            - Sequence:
+                - RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
+                - Script: { code: "known := true" }
+            - Script: { code: "known := false" }
         # A known door's stored model is the first hypothesis.
         - ForceSuccess:
             Script: { code: "model := prior" }
+        # An unknown door is searched for (ahead, then left and right) and approached.
+        - ForceSuccess:
+            FindDoor: { door_class: "{door_class}", _skipIf: "known" }
         - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", handle: "{handle}" }
         - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
         - RetryUntilSuccessful:

@@ -168,9 +168,9 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             let config = super::run::mission_config(config.as_deref())?;
             let detector = std::sync::Arc::new(crate::mission::executive::load_detector(&config)?);
             eprintln!("detector: {}", detector.name());
-            let mut trees = vec![tree];
-            trees.extend(compare);
-            let mut last = None;
+            // The comparison first, so the primary tree's `success:` line ends the output.
+            let mut trees: Vec<PathBuf> = compare.into_iter().collect();
+            trees.push(tree);
             for t in &trees {
                 let results = crate::mission::bench::run_episodes(
                     episodes,
@@ -186,28 +186,8 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                     },
                 )?;
                 let summary = crate::mission::bench::summarize(&results);
-                last = Some(summary.text(&t.display().to_string()));
-                if t != trees.last().unwrap_or(t) {
-                    print!("{}", last.take().unwrap_or_default());
-                }
+                print!("{}", summary.text(&t.display().to_string()));
             }
-            // The primary tree's line ends the output, so scripts can read it last.
-            if trees.len() > 1 {
-                let results = crate::mission::bench::run_episodes(
-                    episodes,
-                    seed,
-                    jobs,
-                    &config,
-                    &detector,
-                    &trees[0],
-                    |_| {},
-                )?;
-                last = Some(
-                    crate::mission::bench::summarize(&results)
-                        .text(&trees[0].display().to_string()),
-                );
-            }
-            print!("{}", last.unwrap_or_default());
             Ok(ExitCode::SUCCESS)
         }
         BenchWhat::Tree {

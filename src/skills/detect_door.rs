@@ -19,6 +19,7 @@ pub const DEF: SkillDef = SkillDef {
         "detections",
         "score_threshold",
         "any_door_class",
+        "need_handle",
     ],
     defaults,
     run,
@@ -28,6 +29,7 @@ fn defaults() -> Vec<(&'static str, Value)> {
     vec![
         ("score_threshold", 0.25.into()),
         ("any_door_class", true.into()),
+        ("need_handle", true.into()),
     ]
 }
 
@@ -54,6 +56,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             .detect(&frame)
             .map_err(|e| fail("DetectorFailed", e.to_string()))?;
         let any_class: bool = ctx.input("any_door_class")?;
+        let need_handle: bool = ctx.input("need_handle")?;
         let boxes: Vec<Detection> = boxes.into_iter().filter(|d| d.score >= threshold).collect();
         let wanted = |d: &Detection| {
             d.is_handle() || !detector.knows_classes() || class_matches(&d.class, &door_class)
@@ -81,7 +84,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 format!("no '{door_class}' in view ({} detector)", detector.name()),
             ));
         }
-        if handles == 0 {
+        if handles == 0 && need_handle {
             return Err(fail(
                 "NoHandleFound",
                 format!("{doors} '{door_class}' box(es) but no handle"),

@@ -7,6 +7,7 @@
 //! Skills see the world only through [`crate::robot::interface::Robot`]. Halting a skill
 //! drops its future, which stops the motion it commanded (a guarantee of the interface).
 
+pub mod approach_door;
 pub mod detect_door;
 pub mod detector;
 pub mod estimate_grasp;
@@ -46,7 +47,8 @@ pub struct SkillDef {
 }
 
 /// Every skill implemented in Rust.
-pub const ALL: [&SkillDef; 15] = [
+pub const ALL: [&SkillDef; 16] = [
+    &approach_door::DEF,
     &look_at::DEF,
     &detect_door::DEF,
     &estimate_grasp::DEF,

@@ -31,6 +31,29 @@ trees:
                 - ReachIK: { target: "{grasp}" }
                 - Grasp: {}
 
+  # Find a door of the class: straight ahead first; else look to the left and to the right,
+  # and drive in front of the first one seen there.
+  FindDoor:
+    ports:
+      door_class: { type: string, default: door }
+      left: { type: float, default: 1.5, description: head pan of the look to the left (rad) }
+      right: { type: float, default: -1.7, description: head pan of the look to the right (rad) }
+    root:
+      Fallback:
+        - Sequence:
+            - LookAt: { pan_rad: 0.0 }
+            - DetectDoor: { door_class: "{door_class}", any_door_class: false, need_handle: false, detections: "{seen}" }
+        - Sequence:
+            - LookAt: { pan_rad: "{left}" }
+            - DetectDoor: { door_class: "{door_class}", any_door_class: false, need_handle: false, detections: "{seen}" }
+            - ApproachDoor: { detections: "{seen}", goal: "{goal}" }
+            - MoveBase: { goal: "{goal}" }
+        - Sequence:
+            - LookAt: { pan_rad: "{right}" }
+            - DetectDoor: { door_class: "{door_class}", any_door_class: false, need_handle: false, detections: "{seen}" }
+            - ApproachDoor: { detections: "{seen}", goal: "{goal}" }
+            - MoveBase: { goal: "{goal}" }
+
   # After a slip: open the hand, back out, and grasp the handle again where the door is now.
   Regrasp:
     ports:
