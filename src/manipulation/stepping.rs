@@ -190,17 +190,13 @@ impl SteppingPlanner {
             distance: f64::INFINITY,
         };
         let weight_sets = [self.arm_weights.clone(), self.body_weights.clone()];
+        // A converged projection first (the arm alone, then with the base); only when none
+        // converges is one that stalled within `accept_distance` taken.
+        let mut stalled: Option<Vec<f64>> = None;
         for weights in &weight_sets {
             self.projector.set_joint_weights(weights)?;
             let mut q = previous.to_vec();
             let p = self.projector.project(tsr, &mut q)?;
-            if !(p.converged || p.distance <= self.params.accept_distance) {
-                last = SteppingError::Unreachable {
-                    index,
-                    distance: p.distance,
-                };
-                continue;
-            }
             let step = q
                 .iter()
                 .zip(previous)
@@ -210,6 +206,18 @@ impl SteppingPlanner {
                 last = SteppingError::Discontinuous { index, step };
                 continue;
             }
+            if p.converged {
+                return Ok(q);
+            }
+            if p.distance <= self.params.accept_distance && stalled.is_none() {
+                stalled = Some(q);
+            }
+            last = SteppingError::Unreachable {
+                index,
+                distance: p.distance,
+            };
+        }
+        if let Some(q) = stalled {
             return Ok(q);
         }
         Err(last)

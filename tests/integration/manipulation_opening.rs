@@ -146,7 +146,7 @@ fn the_true_prismatic_model_opens_the_drawer_30_cm() {
 #[test]
 fn a_straight_pull_on_a_hinged_door_is_a_mismatch_within_a_few_steps() {
     let sim = sim(&lever_door_world(None, 5));
-    let records = open(&sim, "door", None, 6);
+    let records = open(&sim, "door", None, 12);
     let last = records.last().unwrap();
     eprintln!(
         "mismatch after {} steps, constraint force {:.2} N, door at {:.1}°",
@@ -161,10 +161,11 @@ fn a_straight_pull_on_a_hinged_door_is_a_mismatch_within_a_few_steps() {
     assert!(last.mismatch, "the straight pull is reported as a mismatch");
     // Each step starts from where the handle is across the motion, so only the deviation
     // within one 5 cm step counts: the mismatch comes once the door has turned enough that
-    // a straight 5 cm pull leaves its arc by 2 cm (about 20 degrees).
-    assert!(records.len() <= 6, "{} steps", records.len());
+    // a straight 5 cm pull leaves its arc by the 10 N / 300 N/m = 3.3 cm the force limit
+    // allows (sin θ > 3.3 / 5, θ ≈ 40°), well before the slip limit.
+    assert!(records.len() <= 10, "{} steps", records.len());
     let door = sim.ground_truth().door("door").unwrap();
-    assert!(door.position.to_degrees() < 30.0);
+    assert!(door.position.to_degrees() < 50.0);
     assert!(last.max_constraint_force < SLIP_LIMIT);
     assert!(
         sim.ground_truth().slips().is_empty(),

@@ -125,7 +125,18 @@ fn check(case: &Case, est: &FrameEstimate) {
         let n_odom = odom.rotation * case.scene.doors[*door].1;
         let n_floor = Vector3::new(n_odom.x, n_odom.y, 0.0).normalize();
         assert!(angle_deg(&(rot * Vector3::z()), &n_floor) < 1.0);
-        assert!((h.frame_odom.translation.vector - (odom * h.centroid).coords).norm() < 1e-9);
+        // The frame sits at the grip point: the centroid moved along the door normal, less
+        // than the handle's thickness behind the visible front.
+        assert!((h.frame_odom.translation.vector - (odom * h.grip).coords).norm() < 1e-9);
+        let shift = h.grip - h.centroid;
+        assert!(
+            shift.norm() < 0.03,
+            "grip {:.3} m from the centroid",
+            shift.norm()
+        );
+        // ... along the normal of the door surface around the handle (within 10°).
+        let along = shift.cross(&(odom.rotation.inverse() * n_odom)).norm();
+        assert!(along <= 10f64.to_radians().sin() * shift.norm() + 1e-9);
         // Grasp: 7 cm back along z, rolled 90° about z for a horizontal handle.
         let g = h.grasp_odom;
         let back = h.frame_odom.translation.vector - rot * Vector3::z() * GRASP_STANDOFF;

@@ -19,4 +19,4 @@ mocks:
   OpenWithTSR: [{ script: "opening = opening + 0.5" }]
 expect:
   status: success
-  calls: { DetectDoor: 2, EstimateGrasp: 2, Grasp: 2, Retreat: 2, OpenWithTSR: 3 }
+  calls: { DetectDoor: 3, EstimateGrasp: 2, Grasp: 2, Retreat: 2, OpenWithTSR: 3 }

@@ -20,5 +20,5 @@ mocks:
   OpenWithTSR: [{ script: "opening = opening + 0.5" }, { failure: GripperSlipped }, { script: "opening = opening + 0.5" }]
 expect:
   status: success
-  calls: { DetectDoor: 2, Grasp: 2, Unlatch: 1, OpenWithTSR: 4, Release: 4, RecordSemanticMap: 1 }
+  calls: { DetectDoor: 3, Grasp: 2, Unlatch: 1, OpenWithTSR: 4, Release: 4, RecordSemanticMap: 1 }
   blackboard: { opening: 1.5 }

@@ -19,5 +19,5 @@ mocks:
   OpenWithTSR: [{ script: "opening = opening + 0.5" }, { failure: ModelMismatch }, { script: "opening = opening + 0.5" }]
 expect:
   status: success
-  calls: { DetectDoor: 1, Grasp: 1, OpenWithTSR: 4, UpdateModel: 4 }
+  calls: { DetectDoor: 2, Grasp: 1, OpenWithTSR: 4, UpdateModel: 4 }
   blackboard: { opening: 1.5 }

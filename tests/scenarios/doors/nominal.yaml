@@ -1,5 +1,5 @@
 description: >
-  The door tree without faults - an unknown door, one grasp, unlatching, three opening
+  The door tree without faults - an unknown door found straight ahead, one grasp, unlatching, three opening
   steps of 0.5 rad to the 1.4 rad target, each followed by a model update, then release,
   retreat and recording.
 tree: ../../../trees/open_door.yaml
@@ -20,5 +20,5 @@ mocks:
   OpenWithTSR: [{ script: "opening = opening + 0.5" }]
 expect:
   status: success
-  calls: { DetectDoor: 1, Grasp: 1, Unlatch: 1, OpenWithTSR: 3, UpdateModel: 3, Retreat: 1, RecordSemanticMap: 1 }
+  calls: { DetectDoor: 2, Grasp: 1, Unlatch: 1, OpenWithTSR: 3, UpdateModel: 3, Retreat: 1, RecordSemanticMap: 1 }
   blackboard: { opening: 1.5 }
