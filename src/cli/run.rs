@@ -202,9 +202,14 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         });
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        // A reader that went away (`| head`) is not an error of the run.
+        let _ = writeln!(
+            std::io::stdout(),
+            "{}",
+            serde_json::to_string_pretty(&report)?
+        );
     } else {
-        print!("{}", report.summary());
+        let _ = write!(std::io::stdout(), "{}", report.summary());
         let result = match report.outcome {
             Outcome::Success => format!(
                 "result: success in {:.3} s ({} ticks)",
@@ -231,7 +236,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
                     .unwrap_or_default()
             ),
         };
-        println!("{result}");
+        let _ = writeln!(std::io::stdout(), "{result}");
     }
     Ok(if report.outcome == Outcome::Success {
         ExitCode::SUCCESS
