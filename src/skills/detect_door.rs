@@ -33,6 +33,32 @@ fn defaults() -> Vec<(&'static str, Value)> {
     ]
 }
 
+/// Handles found in the cloud alone (the geometric detector) inside the doors a trained
+/// detector saw without a handle: small, thin handles are its weakest class, and the cloud
+/// shows them as protrusions from the door plane.
+fn geometric_handles(
+    frame: &crate::robot::interface::CameraFrame,
+    doors: &[Detection],
+) -> Vec<Detection> {
+    use crate::perception::geometric_detector::{detect_geometric, GeometricDetectorParams};
+    let Ok(cloud) = super::detector::perception_cloud(frame) else {
+        return Vec::new();
+    };
+    let Ok(found) = detect_geometric(&cloud, &GeometricDetectorParams::default()) else {
+        return Vec::new();
+    };
+    found
+        .into_iter()
+        .filter(|h| {
+            let (cx, cy) = h.bbox.center();
+            h.is_handle()
+                && doors
+                    .iter()
+                    .any(|d| !d.is_handle() && d.bbox.contains(cx, cy))
+        })
+        .collect()
+}
+
 /// Whether a detector class is the door class a tree asks for. Drawer fronts are detected
 /// as cabinet doors (the detector's classes have no drawer).
 pub fn class_matches(detected: &str, wanted: &str) -> bool {
@@ -69,6 +95,10 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         } else {
             boxes
         };
+        let mut boxes = boxes;
+        if !boxes.iter().any(|d| d.is_handle()) && detector.knows_classes() {
+            boxes.extend(geometric_handles(&frame, &boxes));
+        }
         let doors = boxes.iter().filter(|d| !d.is_handle()).count();
         let handles = boxes.len() - doors;
         let id = {
