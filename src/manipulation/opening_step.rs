@@ -17,7 +17,7 @@ use nalgebra::{Isometry3, Vector3, Vector6};
 use super::error::ManipulationError;
 use super::from_model::regions_from_model;
 use super::stepping::{waypoint_regions, SteppingError, SteppingPlanner};
-use super::wrench::Tare;
+use super::wrench::{held_point as deflected, Tare};
 use crate::learning::ArticulationModel;
 use crate::robot::interface::{
     frames, Compliance, JointTrajectory, Robot, RobotError, TrajectoryPoint,
@@ -103,12 +103,6 @@ fn compliance_for(tangent_palm: &Vector3<f64>, p: &OpeningStepParams) -> Complia
     }
 }
 
-/// The held point under impedance control: palm position plus the deflection the contact
-/// force `f_palm` (environment on hand, palm axes) causes at stiffness `k`, `p + R (f ⊘ k)`.
-fn deflected(palm: &Isometry3<f64>, f_palm: &Vector3<f64>, k: &Compliance) -> Vector3<f64> {
-    palm.translation.vector + palm.rotation * f_palm.component_div(&k.linear)
-}
-
 /// The unit direction the hand moves in along `model` at `p`, signed towards `pull`.
 fn motion_tangent(
     model: &ArticulationModel,
@@ -184,14 +178,7 @@ pub async fn opening_step(
     let chain = planner.projector().chain();
     let names = chain.names.clone();
     let state = robot.arm.joint_state().await?;
-    let q0: Vec<f64> = names
-        .iter()
-        .map(|n| {
-            state
-                .position(n)
-                .ok_or_else(|| RobotError::UnknownJoint(n.clone()))
-        })
-        .collect::<Result<_, _>>()?;
+    let q0 = state.positions_of(&names)?;
     let path = planner.plan(&q0, &waypoints, &mut |_| true)?;
     let planned: Vec<Vector3<f64>> = path
         .iter()

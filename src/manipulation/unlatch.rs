@@ -133,7 +133,8 @@ impl UnlatchParams {
     }
 }
 
-async fn wrist_roll(robot: &Robot) -> Result<f64, RobotError> {
+/// The wrist roll joint's position.
+pub async fn wrist_roll(robot: &Robot) -> Result<f64, RobotError> {
     robot
         .arm
         .joint_state()
@@ -142,7 +143,8 @@ async fn wrist_roll(robot: &Robot) -> Result<f64, RobotError> {
         .ok_or_else(|| RobotError::UnknownJoint(WRIST_ROLL.into()))
 }
 
-async fn command_roll(robot: &Robot, roll: f64, seconds: f64) -> Result<(), RobotError> {
+/// Drives the wrist roll joint alone to `roll` in `seconds`.
+pub async fn command_roll(robot: &Robot, roll: f64, seconds: f64) -> Result<(), RobotError> {
     robot
         .arm
         .follow_trajectory(JointTrajectory {
@@ -211,14 +213,7 @@ pub async fn unlatch(
     let mut displacement = 0.0;
     for k in 1..=params.pull_steps {
         let state = robot.arm.joint_state().await?;
-        let seed: Vec<f64> = names
-            .iter()
-            .map(|n| {
-                state
-                    .position(n)
-                    .ok_or_else(|| RobotError::UnknownJoint(n.clone()))
-            })
-            .collect::<Result<_, _>>()?;
+        let seed = state.positions_of(&names)?;
         let s = params.pull_distance * k as f64 / params.pull_steps as f64;
         let mut target = hand0;
         target.translation.vector += pull_dir * s;

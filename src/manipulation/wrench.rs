@@ -1,8 +1,8 @@
 //! Wrist wrench readings moved to the palm frame, relative to a tare taken at rest.
 
-use nalgebra::Vector3;
+use nalgebra::{Isometry3, Vector3};
 
-use crate::robot::interface::{frames, Robot, RobotError, Wrench};
+use crate::robot::interface::{frames, Compliance, Robot, RobotError, Wrench};
 
 /// The wrench on the hand expressed at the palm origin in palm axes:
 /// `f_h = R f_s`, `τ_h = R τ_s + p × f_h` with `(R, p)` the sensor pose in the palm frame.
@@ -17,6 +17,12 @@ pub async fn palm_wrench(robot: &Robot) -> Result<Wrench, RobotError> {
         force: f,
         torque: tau,
     })
+}
+
+/// The held point under impedance control: palm position plus the deflection the contact
+/// force `f_palm` (environment on hand, palm axes) causes at stiffness `k`, `p + R (f ⊘ k)`.
+pub fn held_point(palm: &Isometry3<f64>, f_palm: &Vector3<f64>, k: &Compliance) -> Vector3<f64> {
+    palm.translation.vector + palm.rotation * f_palm.component_div(&k.linear)
 }
 
 /// A palm wrench relative to a tare (bias and static load removed).

@@ -18,14 +18,7 @@ const MIN_DURATION: f64 = 0.8;
 /// The current positions of `names`.
 pub async fn current_joints(robot: &Robot, names: &[String]) -> Result<Vec<f64>, Failure> {
     let state = robot.arm.joint_state().await.map_err(robot_failure)?;
-    names
-        .iter()
-        .map(|n| {
-            state
-                .position(n)
-                .ok_or_else(|| fail("RobotFailure", format!("joint `{n}` is not reported")))
-        })
-        .collect()
+    state.positions_of(names).map_err(robot_failure)
 }
 
 /// Seconds to move between two configurations at [`JOINT_SPEED`].

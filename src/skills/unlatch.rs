@@ -4,9 +4,10 @@
 use std::sync::Arc;
 
 use crate::bt::{LeafContext, LeafFuture, Value};
-use crate::manipulation::unlatch::WRIST_ROLL;
+use crate::manipulation::unlatch::{command_roll, wrist_roll};
+use crate::manipulation::wrench::held_point;
 use crate::manipulation::{unlatch, Release, Tare, UnlatchError, UnlatchParams};
-use crate::robot::interface::{frames, JointTrajectory, TrajectoryPoint};
+use crate::robot::interface::frames;
 
 use super::failures::{fail, robot_failure};
 use super::services::Services;
@@ -63,19 +64,8 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         // The door is ajar and cannot latch again: let the handle turn back so its spring
         // does not load the grasp while opening, then zero the wrench there.
         if let Release::Turned { direction } = report.release {
-            let state = robot.arm.joint_state().await.map_err(robot_failure)?;
-            let roll = state
-                .position(WRIST_ROLL)
-                .ok_or_else(|| fail("RobotFailure", "wrist roll is not reported"))?;
-            robot
-                .arm
-                .follow_trajectory(JointTrajectory {
-                    joint_names: vec![WRIST_ROLL.to_string()],
-                    points: vec![TrajectoryPoint {
-                        positions: vec![roll - direction * params.turn_angle],
-                        time_from_start: 1.0,
-                    }],
-                })
+            let roll = wrist_roll(robot).await.map_err(robot_failure)?;
+            command_roll(robot, roll - direction * params.turn_angle, 1.0)
                 .await
                 .map_err(robot_failure)?;
         }
@@ -92,8 +82,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 .pose_of(frames::HAND_PALM, frames::ODOM)
                 .map_err(robot_failure)?;
             let f = tare.read(robot).await.map_err(robot_failure)?.force;
-            let now = palm.translation.vector
-                + palm.rotation * f.component_div(&params.compliance.linear);
+            let now = held_point(&palm, &f, &params.compliance);
             trajectory = vec![[start.x, start.y, start.z], [now.x, now.y, now.z]];
         }
         let tare = Tare::take(robot).await.map_err(robot_failure)?;

@@ -21,6 +21,18 @@ impl JointState {
             .position(|n| n == name)
             .map(|i| self.positions[i])
     }
+
+    /// The positions of `names`, in that order; an unreported joint is
+    /// [`RobotError::UnknownJoint`](super::RobotError::UnknownJoint).
+    pub fn positions_of(&self, names: &[String]) -> Result<Vec<f64>, super::RobotError> {
+        names
+            .iter()
+            .map(|n| {
+                self.position(n)
+                    .ok_or_else(|| super::RobotError::UnknownJoint(n.clone()))
+            })
+            .collect()
+    }
 }
 
 /// One waypoint of a joint trajectory: positions reached `time_from_start` seconds after the
