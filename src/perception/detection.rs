@@ -74,6 +74,18 @@ impl BoundingBox {
         }
     }
 
+    /// The box grown on every side by `fraction` of its size, at least `min_px` pixels.
+    pub fn grown(&self, fraction: f64, min_px: f64) -> Self {
+        let mx = (fraction * self.width()).max(min_px);
+        let my = (fraction * self.height()).max(min_px);
+        Self {
+            x1: self.x1 - mx,
+            y1: self.y1 - my,
+            x2: self.x2 + mx,
+            y2: self.y2 + my,
+        }
+    }
+
     /// The box clipped to a `width × height` image.
     pub fn clipped(&self, width: f64, height: f64) -> Self {
         Self {

@@ -250,15 +250,9 @@ fn handles_on(
             continue;
         }
         let bbox = pixel_box(members.iter().map(|s| (s.u, s.v)), stride);
-        let mx = (params.box_margin * bbox.width()).max(params.min_margin_px);
-        let my = (params.box_margin * bbox.height()).max(params.min_margin_px);
-        let handle_box = BoundingBox {
-            x1: bbox.x1 - mx,
-            y1: bbox.y1 - my,
-            x2: bbox.x2 + mx,
-            y2: bbox.y2 + my,
-        }
-        .clipped(w, h);
+        let handle_box = bbox
+            .grown(params.box_margin, params.min_margin_px)
+            .clipped(w, h);
         let door_pixels = plane
             .inliers
             .iter()

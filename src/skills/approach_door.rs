@@ -8,6 +8,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::learning::DoorClass;
 use crate::perception::pipeline::estimate_grasps;
 
 use super::detect_door::class_matches;
@@ -35,21 +36,13 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         if !standoff.is_finite() || standoff <= 0.0 {
             return Err(fail("PortType", "standoff_m must be positive"));
         }
-        let frame = match &services.session().frame {
-            Some((id, f)) if *id == detections.frame => f.clone(),
-            _ => {
-                return Err(fail(
-                    "StaleFrame",
-                    "the detections are not of the latest frame",
-                ))
-            }
-        };
+        let frame = services.session().frame_of(&detections)?;
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let estimate = estimate_grasps(&cloud, &detections.boxes, &services.perception)
             .map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         // The wanted class first; among drawers and cabinet doors (one detector class) a
         // drawer front is wider than tall and a cabinet door is not; then the best plane.
-        let drawer = detections.door_class.trim().eq_ignore_ascii_case("drawer");
+        let drawer = DoorClass::from_name(&detections.door_class) == Some(DoorClass::Drawer);
         let rank = |i: usize| {
             let d = &detections.boxes[estimate.doors[i].detection];
             let class = class_matches(&d.class, &detections.door_class);

@@ -9,7 +9,7 @@ use nalgebra::{Point3, Vector3};
 use crate::bt::{LeafContext, LeafFuture, Value};
 use crate::perception::outlier_removal::OutlierRemovalParams;
 use crate::perception::pipeline::{estimate_grasps, HandleEstimate, PipelineParams};
-use crate::perception::{BoundingBox, Detection};
+use crate::perception::Detection;
 
 use super::detector::perception_cloud;
 use super::failures::fail;
@@ -69,18 +69,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let detections: DetectionsValue = ctx.input("detections")?;
         let near: Option<[f64; 3]> = ctx.input_opt("near")?;
         let params = params(&ctx, &services.perception)?;
-        let frame = match &services.session().frame {
-            Some((id, frame)) if *id == detections.frame => frame.clone(),
-            _ => {
-                return Err(fail(
-                    "StaleFrame",
-                    format!(
-                        "the detections are of frame {}, which is no longer the latest",
-                        detections.frame
-                    ),
-                ))
-            }
-        };
+        let frame = services.session().frame_of(&detections)?;
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let margin: f64 = ctx.input("handle_box_margin")?;
         let boxes: Vec<Detection> = detections
@@ -130,17 +119,8 @@ fn grown_handle_box(d: &Detection, margin: f64, width: f64, height: f64) -> Dete
     if !d.is_handle() {
         return d.clone();
     }
-    let b = d.bbox;
-    let mx = (margin * b.width()).max(4.0);
-    let my = (margin * b.height()).max(4.0);
     Detection {
-        bbox: BoundingBox {
-            x1: b.x1 - mx,
-            y1: b.y1 - my,
-            x2: b.x2 + mx,
-            y2: b.y2 + my,
-        }
-        .clipped(width, height),
+        bbox: d.bbox.grown(margin, 4.0).clipped(width, height),
         ..d.clone()
     }
 }

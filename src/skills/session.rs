@@ -8,7 +8,7 @@ use crate::learning::{ExperienceStore, ModelKind, Selection};
 use crate::manipulation::Tare;
 use crate::robot::interface::CameraFrame;
 
-use super::values::HandleValue;
+use super::values::{DetectionsValue, HandleValue};
 
 /// Mission state shared by the skills.
 pub struct Session {
@@ -58,6 +58,24 @@ impl Session {
             model_history: Vec::new(),
             mismatches: 0,
             slips: 0,
+        }
+    }
+
+    /// The captured frame the boxes of `detections` came from; `StaleFrame` when a newer
+    /// frame has replaced it.
+    pub fn frame_of(
+        &self,
+        detections: &DetectionsValue,
+    ) -> Result<CameraFrame, crate::bt::Failure> {
+        match &self.frame {
+            Some((id, frame)) if *id == detections.frame => Ok(frame.clone()),
+            _ => Err(crate::bt::Failure::new(
+                "StaleFrame",
+                format!(
+                    "the detections are of frame {}, which is no longer the latest",
+                    detections.frame
+                ),
+            )),
         }
     }
 
