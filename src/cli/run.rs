@@ -15,8 +15,7 @@ use crate::bt::visual::TRACE_HEADER_KEY;
 use crate::bt::{Observer, Status, Value};
 use crate::mission::progress::EventSink;
 use crate::mission::{
-    executive::load_detector, Executive, MissionConfig, MissionError, Outcome, Params, Progress,
-    RunOptions,
+    Executive, MissionConfig, MissionError, Outcome, Params, Progress, RunOptions,
 };
 
 /// Run a tree until it finishes.
@@ -121,12 +120,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     if let Some(skills) = &args.skills {
         config.skills = skills.clone();
     }
-    let sim = match &config.world {
-        Some(w) => crate::backends::sim::SimBackend::from_file(w)?,
-        None => crate::backends::sim::SimBackend::default_home()?,
-    };
-    let detector = std::sync::Arc::new(load_detector(&config)?);
-    let executive = Executive::with_sim(config, sim, detector)?;
+    let executive = Executive::from_mission_config(config)?;
 
     let mut mocks = Vec::new();
     for m in &args.mock {

@@ -74,7 +74,11 @@ pub struct Executive {
 impl Executive {
     /// Sets up the robot, skills, detector and semantic map a config file describes.
     pub fn from_config(path: impl AsRef<Path>) -> anyhow::Result<Self> {
-        let config = MissionConfig::load(path)?;
+        Self::from_mission_config(MissionConfig::load(path)?)
+    }
+
+    /// Sets up what an already read (and perhaps amended) configuration describes.
+    pub fn from_mission_config(config: MissionConfig) -> anyhow::Result<Self> {
         let sim = match &config.world {
             Some(world) => SimBackend::from_file(world)?,
             None => SimBackend::default_home()?,
