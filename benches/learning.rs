@@ -3,7 +3,8 @@
 //! - `timing`: fitting time for 100 observations, per model and for the full selection;
 //! - `accuracy`: model-selection accuracy and radius error on synthetic trajectories
 //!   (revolute radii 0.2–1.0 m, arcs 10°–90°, prismatic 5–50 cm, σ 1–10 mm,
-//!   0–20 % outliers) against the number of observations;
+//!   0–20 % outliers) against the number of observations, from positions and from
+//!   poses (orientation noise 1°, 2°, 5°; `-- poses` runs only these);
 //! - `priors`: the prior experiments of thesis 6.7.2 (Algorithm 6.2) on synthetic doors;
 //! - `real`: the 20 real trajectories of `../shared/data/articulation/`.
 //!
@@ -12,11 +13,11 @@
 
 use std::time::Instant;
 
-use jamb::learning::synthetic::{observe, random_pose, Mechanism, Observation};
+use jamb::learning::synthetic::{observe, observe_poses, random_pose, Mechanism, Observation};
 use jamb::learning::trajectory::read_trajectory;
 use jamb::learning::{
-    fit_model, learn, ArticulationModel, DoorClass, ExperienceStore, FitParams, IncrementalLearner,
-    ModelKind, ParameterCount,
+    fit_model, learn, learn_poses, ArticulationModel, DoorClass, ExperienceStore, FitParams,
+    IncrementalLearner, ModelKind, ParameterCount,
 };
 use nalgebra::{Isometry3, Vector3};
 use rand::{Rng, SeedableRng};
@@ -138,7 +139,7 @@ struct Case {
     n: usize,
 }
 
-fn accuracy(parameter_count: ParameterCount) {
+fn accuracy(parameter_count: ParameterCount, sigma_rotation: Option<f64>) {
     const COUNTS: [usize; 7] = [5, 10, 15, 20, 30, 50, 100];
     const SIGMAS: [f64; 4] = [0.001, 0.002, 0.005, 0.010];
     const OUTLIERS: [f64; 3] = [0.0, 0.1, 0.2];
@@ -205,14 +206,21 @@ fn accuracy(parameter_count: ParameterCount) {
             ),
             _ => (Mechanism::Prismatic.model(&pose), c.length),
         };
-        let pts = observe(&model, q_end, &obs, &mut rng);
+        let (pts, orientations) = match sigma_rotation {
+            None => (observe(&model, q_end, &obs, &mut rng), None),
+            Some(sr) => {
+                let (p, o) = observe_poses(&model, q_end, &obs, pose.rotation, sr, &mut rng);
+                (p, Some(o))
+            }
+        };
         let params = FitParams {
             sigma: c.sigma,
+            sigma_rotation: sigma_rotation.unwrap_or(FitParams::default().sigma_rotation),
             seed: rng.random(),
             parameter_count,
             ..FitParams::default()
         };
-        let sel = learn(&pts, &params).expect("fit");
+        let sel = learn_poses(&pts, orientations.as_deref(), &params, &[]).expect("fit");
         let err = sel
             .candidate(ModelKind::Revolute)
             .and_then(|cand| radius_of(&cand.fit.model))
@@ -220,8 +228,12 @@ fn accuracy(parameter_count: ParameterCount) {
         results.push((sel.best, err));
     }
     let secs = start.elapsed().as_secs_f64();
+    let observed = match sigma_rotation {
+        None => "positions only".to_string(),
+        Some(sr) => format!("poses, orientation σ {:.1}°", sr.to_degrees()),
+    };
     println!(
-        "## accuracy, BIC k {:?}: {} synthetic trajectories ({:.1} s, {:.0} µs per fit on average)\n",
+        "## accuracy, {observed}, BIC k {:?}: {} synthetic trajectories ({:.1} s, {:.0} µs per fit on average)\n",
         parameter_count,
         cases.len(),
         secs,
@@ -569,8 +581,13 @@ fn main() {
         timing();
     }
     if run("accuracy") {
-        accuracy(ParameterCount::Intrinsic);
-        accuracy(ParameterCount::Thesis);
+        accuracy(ParameterCount::Intrinsic, None);
+        accuracy(ParameterCount::Thesis, None);
+    }
+    if run("accuracy") || run("poses") {
+        for degrees in [1.0f64, 2.0, 5.0] {
+            accuracy(ParameterCount::Intrinsic, Some(degrees.to_radians()));
+        }
     }
     if run("priors") {
         priors();

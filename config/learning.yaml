@@ -8,8 +8,8 @@ data_dir: data
 # MLESAC + EM fitting (thesis 6.4) and the observation model.
 fit:
   sigma: 0.005            # Gaussian noise of a handle observation, m (eq. 6.4)
+  sigma_rotation: 0.035   # orientation noise, rad per axis (~2 deg), when poses are given
   e_max: 0.5              # outliers uniform within ±e_max of the model, m (eq. 6.5)
-  nominal_travel: 1.0     # a priori travel of a door, m: q uniform over it
   max_hypotheses: 24      # MLESAC hypotheses per model, at most (99 % for 40 % outliers, s = 3)
   min_hypotheses: 8       # ... and at least
   confidence: 0.99        # stop sampling once an outlier-free sample is this likely

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Context;
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::{json, Map, Value};
 
 use crate::learning::config::LearningConfig;
@@ -22,6 +22,8 @@ use crate::semantic_map::SemanticMap;
 /// Each FILE holds one observation a line (`x y z` or `x y z qx qy qz qw`, `#`
 /// comments). Prints per file: the selected model, every candidate's parameters,
 /// log-likelihood, BIC and posterior, the inlier ratio γ and the fitting time.
+/// Orientations, when every line has them, are evidence too (a turning handle is
+/// a hinge) unless --positions-only; stored priors use positions.
 #[derive(Debug, clap::Args)]
 pub struct LearnArgs {
     /// Trajectory files.
@@ -54,6 +56,12 @@ pub struct LearnArgs {
     /// Sampler seed (overrides the settings).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Orientation noise in radians (overrides the settings).
+    #[arg(long)]
+    pub sigma_rotation: Option<f64>,
+    /// Ignore the orientations of 7-column trajectories.
+    #[arg(long)]
+    pub positions_only: bool,
 }
 
 fn vec_json(v: &Vector3<f64>) -> Value {
@@ -173,6 +181,7 @@ fn load_priors(
 /// store index it merged with.
 fn fit(
     points: &[Vector3<f64>],
+    orientations: Option<&[UnitQuaternion<f64>]>,
     params: &FitParams,
     priors: Option<(&ExperienceStore, DoorClass)>,
     seeds: &[ArticulationModel],
@@ -183,7 +192,7 @@ fn fit(
             (d.selection, d.merged_with, d.bic_gain)
         }
         None => (
-            crate::learning::learn_with_seeds(points, params, seeds)?,
+            crate::learning::learn_poses(points, orientations, params, seeds)?,
             None,
             0.0,
         ),
@@ -205,6 +214,9 @@ pub fn run(args: LearnArgs) -> anyhow::Result<ExitCode> {
     if let Some(seed) = args.seed {
         params.seed = seed;
     }
+    if let Some(s) = args.sigma_rotation {
+        params.sigma_rotation = s;
+    }
     params.validate()?;
     let class = DoorClass::from_name(&args.class)
         .with_context(|| format!("unknown door class {:?}", args.class))?;
@@ -219,11 +231,22 @@ pub fn run(args: LearnArgs) -> anyhow::Result<ExitCode> {
         let name = file.display().to_string();
         let trajectory = read_trajectory(file)?;
         let points = &trajectory.positions;
+        let orientations = if args.positions_only || priors.is_some() {
+            None
+        } else {
+            trajectory.orientations.as_deref()
+        };
         if args.incremental {
             let mut seeds: Vec<ArticulationModel> = Vec::new();
             for n in 1..=points.len() {
                 let start = Instant::now();
-                let (sel, merged, _) = fit(&points[..n], &params, priors, &seeds)?;
+                let (sel, merged, _) = fit(
+                    &points[..n],
+                    orientations.map(|o| &o[..n]),
+                    &params,
+                    priors,
+                    &seeds,
+                )?;
                 let micros = start.elapsed().as_secs_f64() * 1e6;
                 let posterior: Map<String, Value> = ModelKind::ALL
                     .iter()
@@ -244,9 +267,10 @@ pub fn run(args: LearnArgs) -> anyhow::Result<ExitCode> {
             }
         }
         let start = Instant::now();
-        let (sel, merged, gain) = fit(points, &params, priors, &[])?;
+        let (sel, merged, gain) = fit(points, orientations, &params, priors, &[])?;
         let micros = start.elapsed().as_secs_f64() * 1e6;
         let mut report = selection_json(&name, &sel, micros);
+        report["orientation"] = json!(orientations.is_some());
         if priors.is_some() {
             report["prior"] = json!({ "merged_with": merged, "bic_gain": gain });
         }

@@ -2,15 +2,18 @@
 //! samples, each scored by the EM-fitted mixture log-likelihood; the best is
 //! refined by weighted least squares on its soft inliers.
 
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::hypotheses::{circle_through, line_through, rigid_from};
-use super::mixture::{fit_mixture, MixtureFit};
+use super::mixture::{fit_mixture_log, log_gaussian_normaliser, log_uniform_blurred, MixtureFit};
 use super::models::{
     any_perpendicular, unwrap_angle, wrap_angle, ArticulationModel, ModelKind, TravelledRange,
+};
+use super::orientation::{
+    orientation_residuals, revolute_from_poses, revolute_pose_log_densities, SO3_VOLUME,
 };
 use super::params::FitParams;
 use super::refine::{refine_prismatic, refine_revolute, refine_rigid};
@@ -33,6 +36,10 @@ pub struct ModelFit {
     /// Observations used, and how many of them are inliers (`zᵢ > ½`).
     pub observations: usize,
     pub inliers: usize,
+    /// Separate travelled stretches (openings) the observations cover: 1 for one
+    /// opening, more for trajectories merged from several; 0 for the rigid model.
+    #[serde(default)]
+    pub stretches: usize,
 }
 
 /// Checks that every observation is finite.
@@ -49,115 +56,228 @@ struct Scratch {
     density: Vec<f64>,
     weights: Vec<f64>,
     raw: Vec<f64>,
+    steps: Vec<f64>,
+    rotation: Vec<f64>,
+    trusted: Vec<f64>,
+    log_density: Vec<f64>,
+    half_widths: Vec<f64>,
+    ranges: RangeScratch,
+}
+
+/// The travelled stretches of a hypothesis and the buffers that find them.
+#[derive(Default)]
+struct RangeScratch {
+    segments: Vec<TravelledRange>,
+    segment_of: Vec<usize>,
     configs: Vec<f64>,
+    indices: Vec<usize>,
     steps: Vec<f64>,
 }
 
-/// The travelled range of a 1-DOF hypothesis. Candidates are the observations
+/// The travelled stretches of a 1-DOF hypothesis. Candidates are the observations
 /// within 3σ of the model, in time order; one counts when its configuration is
 /// within a step of its predecessor's or successor's candidate — a door moves
 /// continuously, so an outlier that merely lies near the model's continuation is
 /// isolated and does not stretch the range. A step is at most
-/// `max(5 cm, 2.5 × median step)` of travel. The range spans the counted
-/// configurations, widened by 3σ; trajectories merged from several openings
-/// each contribute their own stretch.
-fn travelled_range(
+/// `max(5 cm, 2.5 × median step)` of travel. A jump larger than a step that the
+/// next candidate confirms starts a new stretch: trajectories merged from several
+/// openings each keep their own. Fills `segments` and, for every observation, the
+/// stretch it belongs to (that of the latest candidate up to it).
+fn travelled_ranges(
     model: &ArticulationModel,
     raw_configs: &[f64],
     residuals: &[f64],
     sigma: f64,
-    configs: &mut Vec<f64>,
-    steps: &mut Vec<f64>,
-) -> Option<TravelledRange> {
+    s: &mut RangeScratch,
+) {
+    s.segments.clear();
+    s.segment_of.clear();
     let near = 3.0 * sigma;
     let metres_per_unit = match model {
-        ArticulationModel::Rigid { .. } => return None,
+        ArticulationModel::Rigid { .. } => return,
         ArticulationModel::Prismatic { .. } => 1.0,
         ArticulationModel::Revolute { radius, .. } => radius.max(1e-9),
     };
     let revolute = model.kind() == ModelKind::Revolute;
-    configs.clear();
+    s.configs.clear();
+    s.indices.clear();
     let mut base = None;
-    for (&q, &e) in raw_configs.iter().zip(residuals) {
+    for (i, (&q, &e)) in raw_configs.iter().zip(residuals).enumerate() {
         if e < near {
             let b = *base.get_or_insert(q);
-            configs.push(if revolute { wrap_angle(q - b) } else { q - b });
+            s.configs
+                .push(if revolute { wrap_angle(q - b) } else { q - b });
+            s.indices.push(i);
         }
     }
-    let base = base?;
-    if configs.len() < 2 {
-        return None;
+    let Some(base) = base else { return };
+    let n = s.configs.len();
+    if n < 2 {
+        return;
     }
-    steps.clear();
-    steps.extend(configs.windows(2).map(|w| (w[1] - w[0]).abs()));
-    let mid = steps.len() / 2;
-    let median_step = *steps.select_nth_unstable_by(mid, |a, b| a.total_cmp(b)).1;
+    s.steps.clear();
+    s.steps
+        .extend(s.configs.windows(2).map(|w| (w[1] - w[0]).abs()));
+    let mid = s.steps.len() / 2;
+    let median_step = *s.steps.select_nth_unstable_by(mid, |a, b| a.total_cmp(b)).1;
     let max_step = (0.05 / metres_per_unit).max(2.5 * median_step);
+    let configs = &s.configs;
+    let near_step = |a: usize, b: usize| (configs[a] - configs[b]).abs() <= max_step;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    let n = configs.len();
-    for i in 0..n {
-        let q = configs[i];
-        let joined = (i > 0 && (q - configs[i - 1]).abs() <= max_step)
-            || (i + 1 < n && (configs[i + 1] - q).abs() <= max_step);
+    // Stretch of each candidate, then of each observation.
+    let mut candidate_segment = Vec::with_capacity(n);
+    let close = |lo: f64, hi: f64, segments: &mut Vec<TravelledRange>| {
+        if lo <= hi {
+            segments.push(TravelledRange {
+                centre: base + 0.5 * (lo + hi),
+                half_width: 0.5 * (hi - lo),
+            });
+        }
+    };
+    for (i, &q) in configs.iter().enumerate() {
+        let restart = i > 0 && !near_step(i, i - 1) && i + 1 < n && near_step(i + 1, i);
+        if restart && lo <= hi {
+            close(lo, hi, &mut s.segments);
+            lo = f64::INFINITY;
+            hi = f64::NEG_INFINITY;
+        }
+        let joined = (i > 0 && near_step(i, i - 1)) || (i + 1 < n && near_step(i + 1, i));
         if joined {
             lo = lo.min(q);
             hi = hi.max(q);
         }
+        candidate_segment.push(s.segments.len());
     }
-    if lo > hi {
-        return None;
+    close(lo, hi, &mut s.segments);
+    if s.segments.is_empty() {
+        return;
     }
-    let margin = near / metres_per_unit;
-    Some(TravelledRange {
-        centre: base + 0.5 * (lo + hi),
-        half_width: 0.5 * (hi - lo) + margin,
-    })
+    let last = s.segments.len() - 1;
+    let mut next = 0;
+    let mut current = 0;
+    for i in 0..raw_configs.len() {
+        while next < n && s.indices[next] <= i {
+            current = candidate_segment[next].min(last);
+            next += 1;
+        }
+        s.segment_of.push(current);
+    }
 }
 
+/// Scores a hypothesis: per-observation inlier log-densities, then EM.
+///
+/// Rigid: `N₃(e; σ)`. One degree of freedom: the configuration is uniform over the
+/// travelled stretch (length `L`, found by [`travelled_range`]) and observed with
+/// isotropic noise, so the density factors into the cross-track `N₂(e⊥; σ)` and the
+/// along-track `(Φ((t + L/2)/σ) − Φ((t − L/2)/σ)) / L` at offset `t` from the
+/// stretch's middle. With orientations, `N₃(α; σ_rot)` of the orientation residual.
 fn score(
     model: &ArticulationModel,
     points: &[Vector3<f64>],
+    orientations: Option<&[UnitQuaternion<f64>]>,
     params: &FitParams,
     s: &mut Scratch,
     want_weights: bool,
 ) -> MixtureFit {
+    let inv_two_var = 0.5 / (params.sigma * params.sigma);
     s.residuals.clear();
     s.residuals.extend(points.iter().map(|p| model.residual(p)));
-    if model.kind() != ModelKind::Rigid {
-        s.raw.clear();
+    s.raw.clear();
+    if model.kind() == ModelKind::Rigid {
+        s.raw.resize(points.len(), 0.0);
+        let log_norm = log_gaussian_normaliser(3, params.sigma);
+        s.log_density.clear();
+        s.log_density
+            .extend(s.residuals.iter().map(|e| log_norm - e * e * inv_two_var));
+    } else {
         s.raw.extend(points.iter().map(|p| model.configuration(p)));
-        if let Some(range) = travelled_range(
-            model,
-            &s.raw,
-            &s.residuals,
-            params.sigma,
-            &mut s.configs,
-            &mut s.steps,
-        ) {
-            // Same as `residual_in_range`, reusing the configurations computed above.
-            let revolute = model.kind() == ModelKind::Revolute;
-            let ends = [
-                model.point_at(range.centre - range.half_width),
-                model.point_at(range.centre + range.half_width),
-            ];
-            for ((p, e), &q) in points.iter().zip(s.residuals.iter_mut()).zip(&s.raw) {
-                let offset = if revolute {
-                    wrap_angle(q - range.centre)
-                } else {
-                    q - range.centre
-                };
-                if offset.abs() > range.half_width {
-                    *e = (p - ends[usize::from(offset > 0.0)]).norm();
-                }
-            }
+        travelled_ranges(model, &s.raw, &s.residuals, params.sigma, &mut s.ranges);
+        let metres_per_unit = match model {
+            ArticulationModel::Revolute { radius, .. } => *radius,
+            _ => 1.0,
+        };
+        let revolute = model.kind() == ModelKind::Revolute;
+        // Offsets from the middle of each observation's stretch and the stretch's
+        // half-width, in configuration units.
+        s.steps.clear();
+        s.half_widths.clear();
+        for (i, &q) in s.raw.iter().enumerate() {
+            let range = s
+                .ranges
+                .segment_of
+                .get(i)
+                .and_then(|&k| s.ranges.segments.get(k))
+                .copied()
+                .unwrap_or(TravelledRange {
+                    centre: 0.0,
+                    half_width: 0.0,
+                });
+            s.steps.push(if revolute {
+                wrap_angle(q - range.centre)
+            } else {
+                q - range.centre
+            });
+            s.half_widths.push(range.half_width);
         }
+        s.log_density.clear();
+        if let (true, Some(orientations)) = (revolute, orientations) {
+            trust_near_model(s, params);
+            revolute_pose_log_densities(
+                model,
+                orientations,
+                &s.residuals,
+                &s.steps,
+                &s.half_widths,
+                &s.trusted,
+                params,
+                &mut s.log_density,
+            );
+            return mixture(s, true, params, want_weights);
+        }
+        let log_norm = log_gaussian_normaliser(2, params.sigma);
+        for ((&e, &offset), &half) in s.residuals.iter().zip(&s.steps).zip(&s.half_widths) {
+            let along = log_uniform_blurred(
+                offset * metres_per_unit,
+                half * metres_per_unit,
+                params.sigma,
+            );
+            s.log_density.push(log_norm - e * e * inv_two_var + along);
+        }
+    }
+    if let Some(orientations) = orientations {
+        // Rigid and prismatic handles keep their orientation.
+        trust_near_model(s, params);
+        orientation_residuals(model, orientations, &s.raw, &s.trusted, &mut s.rotation);
+        let log_norm = log_gaussian_normaliser(3, params.sigma_rotation);
+        let inv_two_var_rot = 0.5 / (params.sigma_rotation * params.sigma_rotation);
+        for (d, a) in s.log_density.iter_mut().zip(&s.rotation) {
+            *d += log_norm - a * a * inv_two_var_rot;
+        }
+    }
+    mixture(s, orientations.is_some(), params, want_weights)
+}
+
+/// Marks the observations within 3σ of the model, which estimate its orientation.
+fn trust_near_model(s: &mut Scratch, params: &FitParams) {
+    let near = 3.0 * params.sigma;
+    s.trusted.clear();
+    s.trusted
+        .extend(s.residuals.iter().map(|&e| f64::from(e < near)));
+}
+
+/// EM over the log-densities in `s.log_density`; outliers are uniform in the
+/// `2 e_max` cube (eq. 6.5 in 3-D) and, with poses, on SO(3).
+fn mixture(s: &mut Scratch, poses: bool, params: &FitParams, want_weights: bool) -> MixtureFit {
+    let mut log_outlier = -3.0 * (2.0 * params.e_max).ln();
+    if poses {
+        log_outlier -= SO3_VOLUME.ln();
     }
     let weights = if want_weights {
         Some(&mut s.weights)
     } else {
         None
     };
-    fit_mixture(&s.residuals, model.kind(), params, &mut s.density, weights)
+    fit_mixture_log(&s.log_density, log_outlier, params, &mut s.density, weights)
 }
 
 /// One index from each of `k` equal strata of `0..n`: samples spread along the
@@ -171,15 +291,28 @@ fn stratified_sample(rng: &mut ChaCha8Rng, n: usize, out: &mut [usize]) {
     }
 }
 
+/// A hypothesis from a minimal sample. With orientations, every other revolute
+/// hypothesis is the circle the sample's poses imply (its axis from how the handle
+/// turned), which stays well conditioned on arcs too short for three points.
 fn hypothesis(
     kind: ModelKind,
     points: &[Vector3<f64>],
+    orientations: Option<&[UnitQuaternion<f64>]>,
     idx: &[usize],
+    round: usize,
     params: &FitParams,
 ) -> Option<ArticulationModel> {
     match kind {
         ModelKind::Rigid => Some(rigid_from(&points[idx[0]])),
         ModelKind::Prismatic => line_through(&points[idx[0]], &points[idx[1]]),
+        ModelKind::Revolute if orientations.is_some() && round.is_multiple_of(2) => {
+            revolute_from_poses(
+                points,
+                orientations.unwrap_or_default(),
+                idx.iter().map(|&i| (i, 1.0)),
+                params.max_radius,
+            )
+        }
         ModelKind::Revolute => circle_through(
             &points[idx[0]],
             &points[idx[1]],
@@ -300,8 +433,34 @@ pub fn fit_model(
     params: &FitParams,
     seeds: &[ArticulationModel],
 ) -> Result<ModelFit, LearningError> {
+    fit_model_to_poses(kind, points, None, params, seeds)
+}
+
+/// As [`fit_model`], with the handle's orientation at every observation as further
+/// evidence (see [`super::orientation`]); `None` fits positions only.
+pub fn fit_model_to_poses(
+    kind: ModelKind,
+    points: &[Vector3<f64>],
+    orientations: Option<&[UnitQuaternion<f64>]>,
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+) -> Result<ModelFit, LearningError> {
     params.validate()?;
     check_finite(points)?;
+    if let Some(o) = orientations {
+        if o.len() != points.len() {
+            return Err(LearningError::InvalidParameter {
+                name: "orientations",
+                why: "must be one per position",
+            });
+        }
+        if let Some(index) = o
+            .iter()
+            .position(|q| !q.coords.iter().all(|x| x.is_finite()))
+        {
+            return Err(LearningError::NonFinite { index });
+        }
+    }
     let s = kind.minimal_sample();
     if points.len() < s {
         return Err(LearningError::TooFewObservations {
@@ -316,8 +475,12 @@ pub fn fit_model(
         density: Vec::with_capacity(n),
         weights: Vec::with_capacity(n),
         raw: Vec::with_capacity(n),
-        configs: Vec::with_capacity(n),
         steps: Vec::with_capacity(n),
+        rotation: Vec::with_capacity(n),
+        trusted: Vec::with_capacity(n),
+        log_density: Vec::with_capacity(n),
+        half_widths: Vec::with_capacity(n),
+        ranges: RangeScratch::default(),
     };
     let mut best: Option<(ArticulationModel, MixtureFit)> = None;
     let consider = |m: ArticulationModel,
@@ -326,7 +489,7 @@ pub fn fit_model(
         if !m.is_finite() {
             return;
         }
-        let fit = score(&m, points, params, scratch, false);
+        let fit = score(&m, points, orientations, params, scratch, false);
         if best
             .as_ref()
             .is_none_or(|(_, b)| fit.log_likelihood > b.log_likelihood)
@@ -359,7 +522,7 @@ pub fn fit_model(
             }
         }
         stratified_sample(&mut rng, n, idx);
-        if let Some(m) = hypothesis(kind, points, idx, params) {
+        if let Some(m) = hypothesis(kind, points, orientations, idx, h, params) {
             consider(m, &mut scratch, &mut best);
         }
     }
@@ -373,13 +536,40 @@ pub fn fit_model(
         });
     };
     // Refinement rounds: weights from EM, weighted LS, rescore.
-    let mut mixture = score(&model, points, params, &mut scratch, true);
+    let mut mixture = score(&model, points, orientations, params, &mut scratch, true);
     for _ in 0..params.refine_rounds {
-        let Some(candidate) = refine(&model, points, &scratch.weights, params) else {
+        let Some(mut candidate) = refine(&model, points, &scratch.weights, params) else {
             break;
         };
         let weights_before = std::mem::take(&mut scratch.weights);
-        let fit = score(&candidate, points, params, &mut scratch, true);
+        let mut fit = score(&candidate, points, orientations, params, &mut scratch, true);
+        // With poses, the closed-form circle of the weighted poses competes with the
+        // position-only refinement; the better joint likelihood goes on.
+        if let (ModelKind::Revolute, Some(o)) = (kind, orientations) {
+            let from_poses = revolute_from_poses(
+                points,
+                o,
+                weights_before.iter().copied().enumerate(),
+                params.max_radius,
+            );
+            if let Some(alternative) = from_poses {
+                let weights_refined = std::mem::take(&mut scratch.weights);
+                let alt_fit = score(
+                    &alternative,
+                    points,
+                    orientations,
+                    params,
+                    &mut scratch,
+                    true,
+                );
+                if alt_fit.log_likelihood > fit.log_likelihood {
+                    candidate = alternative;
+                    fit = alt_fit;
+                } else {
+                    scratch.weights = weights_refined;
+                }
+            }
+        }
         if fit.log_likelihood + 1e-9 < mixture.log_likelihood {
             scratch.weights = weights_before;
             break;
@@ -408,6 +598,22 @@ pub fn fit_model(
     }
     let (q_min, q_max, q_last) = configuration_range(&model, points, weights);
     let inliers = weights.iter().filter(|&&w| w > 0.5).count();
+    scratch.residuals.clear();
+    scratch
+        .residuals
+        .extend(points.iter().map(|p| model.residual(p)));
+    scratch.raw.clear();
+    scratch
+        .raw
+        .extend(points.iter().map(|p| model.configuration(p)));
+    travelled_ranges(
+        &model,
+        &scratch.raw,
+        &scratch.residuals,
+        params.sigma,
+        &mut scratch.ranges,
+    );
+    let stretches = scratch.ranges.segments.len();
     Ok(ModelFit {
         model,
         log_likelihood: mixture.log_likelihood,
@@ -417,6 +623,7 @@ pub fn fit_model(
         q_last,
         observations: n,
         inliers,
+        stretches,
     })
 }
 

@@ -11,6 +11,7 @@ pub mod incremental;
 pub mod mixture;
 pub mod mlesac;
 pub mod models;
+pub mod orientation;
 pub mod params;
 pub mod priors;
 pub mod refine;
@@ -20,8 +21,8 @@ pub mod trajectory;
 
 pub use error::LearningError;
 pub use incremental::IncrementalLearner;
-pub use mlesac::{fit_model, ModelFit};
+pub use mlesac::{fit_model, fit_model_to_poses, ModelFit};
 pub use models::{ArticulationModel, ModelKind};
 pub use params::{FitParams, ParameterCount};
 pub use priors::{DoorClass, Experience, ExperienceStore, PriorDecision};
-pub use selection::{learn, learn_with_seeds, Candidate, Selection};
+pub use selection::{learn, learn_poses, learn_with_seeds, Candidate, Selection};

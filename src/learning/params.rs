@@ -23,13 +23,12 @@ pub enum ParameterCount {
 pub struct FitParams {
     /// Standard deviation σ of the Gaussian observation noise, metres (eq. 6.4).
     pub sigma: f64,
+    /// Standard deviation of the handle's orientation noise, radians per axis of
+    /// the rotation vector; used when the observations carry orientations.
+    pub sigma_rotation: f64,
     /// Largest error an outlier can have, metres: outliers are uniform in a cube of
     /// side `2 e_max` (eq. 6.5 in three dimensions), density `1 / (2 e_max)³`.
     pub e_max: f64,
-    /// Nominal travel of a door, metres: the configuration `q` of a prismatic or
-    /// revolute model is a priori uniform over this much travel, so their inlier
-    /// density `(1/L) N₂(e; σ)` is a density in ℝ³ comparable with rigid's `N₃(e; σ)`.
-    pub nominal_travel: f64,
     /// Upper bound on MLESAC hypotheses per model.
     pub max_hypotheses: usize,
     /// Lower bound on MLESAC hypotheses per model (noise makes single samples poor).
@@ -58,8 +57,8 @@ impl Default for FitParams {
     fn default() -> Self {
         FitParams {
             sigma: 0.005,
+            sigma_rotation: 0.035,
             e_max: 0.5,
-            nominal_travel: 1.0,
             max_hypotheses: 24,
             min_hypotheses: 8,
             confidence: 0.99,
@@ -76,11 +75,14 @@ impl Default for FitParams {
 
 impl FitParams {
     /// `k` of a model kind in the BIC.
+    /// Either count adds the travelled range `[q_min, q_max]` of a moving model (2):
+    /// its configurations are uniform over that range in the likelihood.
     pub fn bic_parameters(&self, kind: ModelKind) -> usize {
-        match self.parameter_count {
+        let shape = match self.parameter_count {
             ParameterCount::Intrinsic => kind.intrinsic_parameter_count(),
             ParameterCount::Thesis => kind.parameter_count(),
-        }
+        };
+        shape + 2 * kind.dof()
     }
 
     /// Checks every parameter's domain.
@@ -89,11 +91,11 @@ impl FitParams {
         if !(self.sigma.is_finite() && self.sigma > 0.0) {
             return bad("sigma", "must be finite and > 0");
         }
+        if !(self.sigma_rotation.is_finite() && self.sigma_rotation > 0.0) {
+            return bad("sigma_rotation", "must be finite and > 0");
+        }
         if !(self.e_max.is_finite() && self.e_max > self.sigma) {
             return bad("e_max", "must be finite and > sigma");
-        }
-        if !(self.nominal_travel.is_finite() && self.nominal_travel > 0.0) {
-            return bad("nominal_travel", "must be finite and > 0");
         }
         if self.max_hypotheses == 0 || self.min_hypotheses > self.max_hypotheses {
             return bad("max_hypotheses", "must be ≥ 1 and ≥ min_hypotheses");

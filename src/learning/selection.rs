@@ -1,10 +1,10 @@
 //! Model selection (thesis 6.5): every candidate is fitted, scored by the BIC
 //! (eq. 6.8), and given a posterior from the ΔBIC values.
 
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::mlesac::{check_finite, fit_model, ModelFit};
+use super::mlesac::{check_finite, fit_model_to_poses, ModelFit};
 use super::models::{ArticulationModel, ModelKind};
 use super::params::FitParams;
 use super::LearningError;
@@ -90,6 +90,18 @@ pub fn learn_with_seeds(
     params: &FitParams,
     seeds: &[ArticulationModel],
 ) -> Result<Selection, LearningError> {
+    learn_poses(points, None, params, seeds)
+}
+
+/// As [`learn_with_seeds`], with the handle's orientation at every observation
+/// (`None` fits positions only). Orientations tell a short arc from its chord,
+/// which positions within the noise cannot.
+pub fn learn_poses(
+    points: &[Vector3<f64>],
+    orientations: Option<&[UnitQuaternion<f64>]>,
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+) -> Result<Selection, LearningError> {
     params.validate()?;
     check_finite(points)?;
     if points.is_empty() {
@@ -101,7 +113,7 @@ pub fn learn_with_seeds(
     }
     let mut fits = Vec::with_capacity(ModelKind::ALL.len());
     for kind in ModelKind::ALL {
-        match fit_model(kind, points, params, seeds) {
+        match fit_model_to_poses(kind, points, orientations, params, seeds) {
             Ok(fit) => fits.push(fit),
             Err(LearningError::TooFewObservations { .. } | LearningError::Degenerate { .. }) => {}
             Err(other) => return Err(other),
@@ -110,7 +122,15 @@ pub fn learn_with_seeds(
     let n = points.len();
     let bics: Vec<f64> = fits
         .iter()
-        .map(|f| bic(f.log_likelihood, params.bic_parameters(f.model.kind()), n))
+        .map(|f| {
+            // A reference orientation (3 parameters) when poses are fitted.
+            // and a travelled range per stretch beyond the first.
+            let extra_stretches = 2 * f.stretches.saturating_sub(1);
+            let k = params.bic_parameters(f.model.kind())
+                + 3 * usize::from(orientations.is_some())
+                + extra_stretches;
+            bic(f.log_likelihood, k, n)
+        })
         .collect();
     let posts = posteriors_from_bic(&bics);
     let candidates: Vec<Candidate> = fits

@@ -2,11 +2,12 @@
 //! and the experiments: a door opened in steps, observed with Gaussian noise and
 //! uniform outliers.
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Quaternion, UnitQuaternion, Vector3};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
 use super::models::ArticulationModel;
+use super::orientation::rotation_at;
 
 /// A true mechanism in the handle frame: the handle starts at the origin, first
 /// moves along +x (away from the door), z is up.
@@ -93,28 +94,86 @@ pub fn observe<R: Rng>(
     obs: &Observation,
     rng: &mut R,
 ) -> Vec<Vector3<f64>> {
-    let steps = obs.count.saturating_sub(1).max(1) as f64;
+    (0..obs.count)
+        .map(|i| noisy_point(model, configuration(i, q_end, obs), obs, rng).0)
+        .collect()
+}
+
+/// Observations of the handle's pose: it starts with orientation `start` and turns
+/// as the model does. Orientation noise is a Gaussian rotation vector of
+/// `sigma_rotation` radians per axis; an outlier also gets a uniformly random
+/// orientation.
+pub fn observe_poses<R: Rng>(
+    model: &ArticulationModel,
+    q_end: f64,
+    obs: &Observation,
+    start: UnitQuaternion<f64>,
+    sigma_rotation: f64,
+    rng: &mut R,
+) -> (Vec<Vector3<f64>>, Vec<UnitQuaternion<f64>>) {
     (0..obs.count)
         .map(|i| {
-            let truth = model.point_at(q_end * i as f64 / steps);
-            if rng.random::<f64>() < obs.outlier_ratio {
-                let e = obs.outlier_extent;
-                truth
-                    + Vector3::new(
-                        rng.random_range(-e..=e),
-                        rng.random_range(-e..=e),
-                        rng.random_range(-e..=e),
-                    )
+            let q = configuration(i, q_end, obs);
+            let (point, outlier) = noisy_point(model, q, obs, rng);
+            let orientation = if outlier {
+                random_rotation(rng)
             } else {
-                truth
-                    + Vector3::new(
-                        standard_normal(rng),
-                        standard_normal(rng),
-                        standard_normal(rng),
-                    ) * obs.sigma
-            }
+                let noise = Vector3::new(
+                    standard_normal(rng),
+                    standard_normal(rng),
+                    standard_normal(rng),
+                ) * sigma_rotation;
+                UnitQuaternion::from_scaled_axis(noise) * rotation_at(model, q) * start
+            };
+            (point, orientation)
         })
-        .collect()
+        .unzip()
+}
+
+/// The configuration of observation `i`, evenly spaced from 0 to `q_end`.
+fn configuration(i: usize, q_end: f64, obs: &Observation) -> f64 {
+    q_end * i as f64 / obs.count.saturating_sub(1).max(1) as f64
+}
+
+/// The observed point at configuration `q`, and whether it is an outlier.
+fn noisy_point<R: Rng>(
+    model: &ArticulationModel,
+    q: f64,
+    obs: &Observation,
+    rng: &mut R,
+) -> (Vector3<f64>, bool) {
+    let truth = model.point_at(q);
+    if rng.random::<f64>() < obs.outlier_ratio {
+        let e = obs.outlier_extent;
+        let offset = Vector3::new(
+            rng.random_range(-e..=e),
+            rng.random_range(-e..=e),
+            rng.random_range(-e..=e),
+        );
+        (truth + offset, true)
+    } else {
+        let noise = Vector3::new(
+            standard_normal(rng),
+            standard_normal(rng),
+            standard_normal(rng),
+        );
+        (truth + noise * obs.sigma, false)
+    }
+}
+
+/// A uniformly random rotation (a normalised 4-D Gaussian quaternion).
+pub fn random_rotation<R: Rng>(rng: &mut R) -> UnitQuaternion<f64> {
+    loop {
+        let q = Quaternion::new(
+            standard_normal(rng),
+            standard_normal(rng),
+            standard_normal(rng),
+            standard_normal(rng),
+        );
+        if q.norm() > 1e-6 {
+            return UnitQuaternion::from_quaternion(q);
+        }
+    }
 }
 
 /// A random pose: rotation uniform enough for tests (random axis and angle),

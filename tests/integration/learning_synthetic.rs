@@ -229,3 +229,61 @@ fn bad_input_is_a_typed_error() {
         assert!(c.bic.is_finite() && c.posterior.is_finite());
     }
 }
+
+/// Poses decide what positions cannot: a 10° arc at σ = 10 mm bows from its chord
+/// by less than the noise, but the handle visibly turns.
+#[test]
+fn short_arcs_are_hinges_and_drawers_stay_prismatic_when_poses_are_observed() {
+    use jamb::learning::learn_poses;
+    use jamb::learning::synthetic::observe_poses;
+    let obs = Observation {
+        count: 30,
+        sigma: 0.010,
+        outlier_ratio: 0.1,
+        outlier_extent: 0.25,
+    };
+    let params = FitParams {
+        sigma: 0.010,
+        sigma_rotation: 2f64.to_radians(),
+        ..FitParams::default()
+    };
+    let mut right_from_positions = 0;
+    for seed in 0..12u64 {
+        let mut rng = ChaCha8Rng::seed_from_u64(100 + seed);
+        let pose = random_pose(&mut rng);
+        let radius = 0.3 + 0.06 * seed as f64;
+        let door = Mechanism::Revolute {
+            radius,
+            hinge_left: seed % 2 == 0,
+        }
+        .model(&pose);
+        let (pts, rots) = observe_poses(
+            &door,
+            10f64.to_radians(),
+            &obs,
+            pose.rotation,
+            params.sigma_rotation,
+            &mut rng,
+        );
+        let with_poses = learn_poses(&pts, Some(&rots), &params, &[]).unwrap();
+        assert_eq!(with_poses.best, ModelKind::Revolute, "door {seed}");
+        if learn(&pts, &params).unwrap().best == ModelKind::Revolute {
+            right_from_positions += 1;
+        }
+        let drawer = Mechanism::Prismatic.model(&pose);
+        let (pts, rots) = observe_poses(
+            &drawer,
+            0.2,
+            &obs,
+            pose.rotation,
+            params.sigma_rotation,
+            &mut rng,
+        );
+        let sel = learn_poses(&pts, Some(&rots), &params, &[]).unwrap();
+        assert_eq!(sel.best, ModelKind::Prismatic, "drawer {seed}");
+    }
+    assert!(
+        right_from_positions < 12,
+        "positions alone should miss some short arcs"
+    );
+}
