@@ -36,10 +36,11 @@ pub struct ModelFit {
     /// Observations used, and how many of them are inliers (`zᵢ > ½`).
     pub observations: usize,
     pub inliers: usize,
-    /// Separate travelled stretches (openings) the observations cover: 1 for one
-    /// opening, more for trajectories merged from several; 0 for the rigid model.
+    /// Observations in each travelled stretch (opening) of a moving model: one
+    /// stretch for one opening, more for trajectories merged from several; none for
+    /// the rigid model. Each stretch has its own range `[q_min, q_max]`.
     #[serde(default)]
-    pub stretches: usize,
+    pub stretch_observations: Vec<usize>,
 }
 
 /// Checks that every observation is finite.
@@ -70,50 +71,101 @@ struct RangeScratch {
     segments: Vec<TravelledRange>,
     segment_of: Vec<usize>,
     configs: Vec<f64>,
-    indices: Vec<usize>,
     steps: Vec<f64>,
 }
 
-/// The travelled stretches of a 1-DOF hypothesis. Candidates are the observations
-/// within 3σ of the model, in time order; one counts when its configuration is
-/// within a step of its predecessor's or successor's candidate — a door moves
-/// continuously, so an outlier that merely lies near the model's continuation is
-/// isolated and does not stretch the range. A step is at most
-/// `max(5 cm, 2.5 × median step)` of travel. A jump larger than a step that the
-/// next candidate confirms starts a new stretch: trajectories merged from several
-/// openings each keep their own. Fills `segments` and, for every observation, the
-/// stretch it belongs to (that of the latest candidate up to it).
+/// The travelled stretch of each opening under a 1-DOF hypothesis. Candidates are
+/// the observations within 3σ of the model, in time order; one counts when its
+/// configuration is within a step of its predecessor's or successor's candidate — a
+/// door moves continuously, so an outlier that merely lies near the model's
+/// continuation is isolated and does not stretch the range. A step is at most
+/// `max(5 cm, 2.5 × median step)` of travel. Openings are the index ranges from
+/// each of `opening_starts` to the next (a merged experience holds several); every
+/// observation belongs to the stretch of its opening.
 fn travelled_ranges(
     model: &ArticulationModel,
     raw_configs: &[f64],
     residuals: &[f64],
+    opening_starts: &[usize],
     sigma: f64,
     s: &mut RangeScratch,
 ) {
     s.segments.clear();
     s.segment_of.clear();
-    let near = 3.0 * sigma;
     let metres_per_unit = match model {
         ArticulationModel::Rigid { .. } => return,
         ArticulationModel::Prismatic { .. } => 1.0,
         ArticulationModel::Revolute { radius, .. } => radius.max(1e-9),
     };
+    let n = raw_configs.len();
+    let mut bounds: Vec<usize> = opening_starts.iter().copied().filter(|&i| i < n).collect();
+    bounds.sort_unstable();
+    bounds.dedup();
+    if bounds.first() != Some(&0) {
+        bounds.insert(0, 0);
+    }
+    bounds.push(n);
+    for w in bounds.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let range = opening_range(
+            model,
+            &raw_configs[a..b],
+            &residuals[a..b],
+            sigma,
+            metres_per_unit,
+            s,
+        );
+        let k = match range {
+            Some(r) => {
+                s.segments.push(r);
+                s.segments.len() - 1
+            }
+            None => usize::MAX,
+        };
+        s.segment_of.extend(std::iter::repeat_n(k, b - a));
+    }
+    // An opening without a stretch of its own borrows the nearest one before it.
+    let mut last = usize::MAX;
+    for k in s.segment_of.iter_mut() {
+        if *k == usize::MAX {
+            *k = last;
+        } else {
+            last = *k;
+        }
+    }
+    let first = s.segment_of.iter().copied().find(|&k| k != usize::MAX);
+    if let Some(first) = first {
+        for k in s.segment_of.iter_mut().filter(|k| **k == usize::MAX) {
+            *k = first;
+        }
+    } else {
+        s.segment_of.clear();
+    }
+}
+
+/// The travelled range of one opening (see [`travelled_ranges`]).
+fn opening_range(
+    model: &ArticulationModel,
+    raw_configs: &[f64],
+    residuals: &[f64],
+    sigma: f64,
+    metres_per_unit: f64,
+    s: &mut RangeScratch,
+) -> Option<TravelledRange> {
+    let near = 3.0 * sigma;
     let revolute = model.kind() == ModelKind::Revolute;
     s.configs.clear();
-    s.indices.clear();
     let mut base = None;
-    for (i, (&q, &e)) in raw_configs.iter().zip(residuals).enumerate() {
+    for (&q, &e) in raw_configs.iter().zip(residuals) {
         if e < near {
             let b = *base.get_or_insert(q);
             s.configs
                 .push(if revolute { wrap_angle(q - b) } else { q - b });
-            s.indices.push(i);
         }
     }
-    let Some(base) = base else { return };
-    let n = s.configs.len();
-    if n < 2 {
-        return;
+    let base = base?;
+    if s.configs.len() < 2 {
+        return None;
     }
     s.steps.clear();
     s.steps
@@ -122,46 +174,20 @@ fn travelled_ranges(
     let median_step = *s.steps.select_nth_unstable_by(mid, |a, b| a.total_cmp(b)).1;
     let max_step = (0.05 / metres_per_unit).max(2.5 * median_step);
     let configs = &s.configs;
-    let near_step = |a: usize, b: usize| (configs[a] - configs[b]).abs() <= max_step;
+    let n = configs.len();
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    // Stretch of each candidate, then of each observation.
-    let mut candidate_segment = Vec::with_capacity(n);
-    let close = |lo: f64, hi: f64, segments: &mut Vec<TravelledRange>| {
-        if lo <= hi {
-            segments.push(TravelledRange {
-                centre: base + 0.5 * (lo + hi),
-                half_width: 0.5 * (hi - lo),
-            });
-        }
-    };
     for (i, &q) in configs.iter().enumerate() {
-        let restart = i > 0 && !near_step(i, i - 1) && i + 1 < n && near_step(i + 1, i);
-        if restart && lo <= hi {
-            close(lo, hi, &mut s.segments);
-            lo = f64::INFINITY;
-            hi = f64::NEG_INFINITY;
-        }
-        let joined = (i > 0 && near_step(i, i - 1)) || (i + 1 < n && near_step(i + 1, i));
+        let joined = (i > 0 && (q - configs[i - 1]).abs() <= max_step)
+            || (i + 1 < n && (configs[i + 1] - q).abs() <= max_step);
         if joined {
             lo = lo.min(q);
             hi = hi.max(q);
         }
-        candidate_segment.push(s.segments.len());
     }
-    close(lo, hi, &mut s.segments);
-    if s.segments.is_empty() {
-        return;
-    }
-    let last = s.segments.len() - 1;
-    let mut next = 0;
-    let mut current = 0;
-    for i in 0..raw_configs.len() {
-        while next < n && s.indices[next] <= i {
-            current = candidate_segment[next].min(last);
-            next += 1;
-        }
-        s.segment_of.push(current);
-    }
+    (lo <= hi).then_some(TravelledRange {
+        centre: base + 0.5 * (lo + hi),
+        half_width: 0.5 * (hi - lo),
+    })
 }
 
 /// Scores a hypothesis: per-observation inlier log-densities, then EM.
@@ -175,6 +201,7 @@ fn score(
     model: &ArticulationModel,
     points: &[Vector3<f64>],
     orientations: Option<&[UnitQuaternion<f64>]>,
+    opening_starts: &[usize],
     params: &FitParams,
     s: &mut Scratch,
     want_weights: bool,
@@ -191,7 +218,14 @@ fn score(
             .extend(s.residuals.iter().map(|e| log_norm - e * e * inv_two_var));
     } else {
         s.raw.extend(points.iter().map(|p| model.configuration(p)));
-        travelled_ranges(model, &s.raw, &s.residuals, params.sigma, &mut s.ranges);
+        travelled_ranges(
+            model,
+            &s.raw,
+            &s.residuals,
+            opening_starts,
+            params.sigma,
+            &mut s.ranges,
+        );
         let metres_per_unit = match model {
             ArticulationModel::Revolute { radius, .. } => *radius,
             _ => 1.0,
@@ -433,15 +467,18 @@ pub fn fit_model(
     params: &FitParams,
     seeds: &[ArticulationModel],
 ) -> Result<ModelFit, LearningError> {
-    fit_model_to_poses(kind, points, None, params, seeds)
+    fit_model_to_poses(kind, points, None, &[0], params, seeds)
 }
 
 /// As [`fit_model`], with the handle's orientation at every observation as further
-/// evidence (see [`super::orientation`]); `None` fits positions only.
+/// evidence (see [`super::orientation`]; `None` fits positions only), for
+/// observations of one or more openings starting at the indices `opening_starts`
+/// (`[0]` for one opening).
 pub fn fit_model_to_poses(
     kind: ModelKind,
     points: &[Vector3<f64>],
     orientations: Option<&[UnitQuaternion<f64>]>,
+    opening_starts: &[usize],
     params: &FitParams,
     seeds: &[ArticulationModel],
 ) -> Result<ModelFit, LearningError> {
@@ -489,7 +526,15 @@ pub fn fit_model_to_poses(
         if !m.is_finite() {
             return;
         }
-        let fit = score(&m, points, orientations, params, scratch, false);
+        let fit = score(
+            &m,
+            points,
+            orientations,
+            opening_starts,
+            params,
+            scratch,
+            false,
+        );
         if best
             .as_ref()
             .is_none_or(|(_, b)| fit.log_likelihood > b.log_likelihood)
@@ -536,13 +581,29 @@ pub fn fit_model_to_poses(
         });
     };
     // Refinement rounds: weights from EM, weighted LS, rescore.
-    let mut mixture = score(&model, points, orientations, params, &mut scratch, true);
+    let mut mixture = score(
+        &model,
+        points,
+        orientations,
+        opening_starts,
+        params,
+        &mut scratch,
+        true,
+    );
     for _ in 0..params.refine_rounds {
         let Some(mut candidate) = refine(&model, points, &scratch.weights, params) else {
             break;
         };
         let weights_before = std::mem::take(&mut scratch.weights);
-        let mut fit = score(&candidate, points, orientations, params, &mut scratch, true);
+        let mut fit = score(
+            &candidate,
+            points,
+            orientations,
+            opening_starts,
+            params,
+            &mut scratch,
+            true,
+        );
         // With poses, the closed-form circle of the weighted poses competes with the
         // position-only refinement; the better joint likelihood goes on.
         if let (ModelKind::Revolute, Some(o)) = (kind, orientations) {
@@ -558,6 +619,7 @@ pub fn fit_model_to_poses(
                     &alternative,
                     points,
                     orientations,
+                    opening_starts,
                     params,
                     &mut scratch,
                     true,
@@ -610,10 +672,16 @@ pub fn fit_model_to_poses(
         &model,
         &scratch.raw,
         &scratch.residuals,
+        opening_starts,
         params.sigma,
         &mut scratch.ranges,
     );
-    let stretches = scratch.ranges.segments.len();
+    let mut stretch_observations = vec![0; scratch.ranges.segments.len()];
+    for &k in &scratch.ranges.segment_of {
+        if let Some(count) = stretch_observations.get_mut(k) {
+            *count += 1;
+        }
+    }
     Ok(ModelFit {
         model,
         log_likelihood: mixture.log_likelihood,
@@ -623,7 +691,7 @@ pub fn fit_model_to_poses(
         q_last,
         observations: n,
         inliers,
-        stretches,
+        stretch_observations,
     })
 }
 

@@ -25,4 +25,4 @@ pub use mlesac::{fit_model, fit_model_to_poses, ModelFit};
 pub use models::{ArticulationModel, ModelKind};
 pub use params::{FitParams, ParameterCount};
 pub use priors::{DoorClass, Experience, ExperienceStore, PriorDecision};
-pub use selection::{learn, learn_poses, learn_with_seeds, Candidate, Selection};
+pub use selection::{learn, learn_openings, learn_poses, learn_with_seeds, Candidate, Selection};

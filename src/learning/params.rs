@@ -75,14 +75,13 @@ impl Default for FitParams {
 
 impl FitParams {
     /// `k` of a model kind in the BIC.
-    /// Either count adds the travelled range `[q_min, q_max]` of a moving model (2):
-    /// its configurations are uniform over that range in the likelihood.
+    /// The travelled ranges of moving models are counted apart
+    /// ([`super::selection::range_penalty`]).
     pub fn bic_parameters(&self, kind: ModelKind) -> usize {
-        let shape = match self.parameter_count {
+        match self.parameter_count {
             ParameterCount::Intrinsic => kind.intrinsic_parameter_count(),
             ParameterCount::Thesis => kind.parameter_count(),
-        };
-        shape + 2 * kind.dof()
+        }
     }
 
     /// Checks every parameter's domain.

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use super::models::ArticulationModel;
 use super::params::FitParams;
-use super::selection::{learn_with_seeds, Selection};
+use super::selection::{learn_openings, learn_with_seeds, Selection};
 use super::LearningError;
 
 /// The door classes of the perception system (thesis 6.7) plus drawers.
@@ -70,8 +70,23 @@ pub struct Experience {
     pub points: Vec<Vector3<f64>>,
     /// How many openings were merged into this experience.
     pub openings: usize,
+    /// Index in `points` where each opening starts (empty: one opening, or a store
+    /// written before openings were kept apart).
+    #[serde(default)]
+    pub opening_starts: Vec<usize>,
     /// `Kinematic_Model(D_s)`: the selection fitted to `points`.
     pub selection: Selection,
+}
+
+impl Experience {
+    /// Where each opening starts in `points` (`[0]` when not recorded).
+    pub fn starts(&self) -> Vec<usize> {
+        if self.opening_starts.is_empty() {
+            vec![0]
+        } else {
+            self.opening_starts.clone()
+        }
+    }
 }
 
 /// The outcome of Algorithm 6.2 for one new trajectory.
@@ -125,9 +140,11 @@ impl ExperienceStore {
             joint.clear();
             joint.extend_from_slice(&exp.points);
             joint.extend_from_slice(new);
+            let mut starts = exp.starts();
+            starts.push(exp.points.len());
             let mut joint_seeds = exp.selection.models();
             joint_seeds.extend_from_slice(&own.models());
-            let fit = learn_with_seeds(&joint, params, &joint_seeds)?;
+            let fit = learn_openings(&joint, None, &starts, params, &joint_seeds)?;
             let gain = own_bic + exp.selection.best_bic() - fit.best_bic();
             if gain > 0.0 && best.as_ref().is_none_or(|(_, _, g)| gain > *g) {
                 best = Some((index, fit, gain));
@@ -160,6 +177,8 @@ impl ExperienceStore {
         match decision.merged_with {
             Some(index) => {
                 let exp = &mut self.experiences[index];
+                exp.opening_starts = exp.starts();
+                exp.opening_starts.push(exp.points.len());
                 exp.points.extend_from_slice(new);
                 exp.openings += 1;
                 exp.selection = decision.selection;
@@ -170,6 +189,7 @@ impl ExperienceStore {
                     class,
                     points: new.to_vec(),
                     openings: 1,
+                    opening_starts: vec![0],
                     selection: decision.own,
                 });
                 self.experiences.len() - 1
@@ -231,6 +251,11 @@ mod tests {
         assert_eq!((i1, d1.merged_with), (0, Some(0)));
         assert!(d1.bic_gain > 0.0);
         assert_eq!(store.experiences[0].openings, 2);
+        // The merged openings keep their own travelled ranges.
+        assert_eq!(store.experiences[0].opening_starts, vec![0, 40]);
+        let merged = &store.experiences[0].selection;
+        let stretches = &merged.best_candidate().fit.stretch_observations;
+        assert_eq!(stretches, &vec![40, 30], "{stretches:?}");
         let (i2, d2) = store
             .add(
                 DoorClass::Door,

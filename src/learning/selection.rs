@@ -14,6 +14,18 @@ pub fn bic(log_likelihood: f64, parameter_count: usize, observations: usize) -> 
     -2.0 * log_likelihood + parameter_count as f64 * (observations.max(1) as f64).ln()
 }
 
+/// The BIC penalty of the travelled ranges of a moving model: two parameters per
+/// stretch (opening), each informed only by that stretch's `nₖ` observations, so
+/// `Σₖ 2 log nₖ`. A trajectory merged from several openings pays the same for its
+/// ranges as the openings fitted apart, and the merge decision (eq. 6.11) turns on
+/// the shared geometry alone.
+pub fn range_penalty(stretch_observations: &[usize]) -> f64 {
+    stretch_observations
+        .iter()
+        .map(|&n| 2.0 * (n.max(1) as f64).ln())
+        .sum()
+}
+
 /// Posteriors under equal model priors (end of 6.5):
 /// `pᵢ = exp(−½ ΔBICᵢ) / Σⱼ exp(−½ ΔBICⱼ)`, `ΔBICᵢ = BICᵢ − BIC_min`.
 pub fn posteriors_from_bic(bics: &[f64]) -> Vec<f64> {
@@ -102,6 +114,19 @@ pub fn learn_poses(
     params: &FitParams,
     seeds: &[ArticulationModel],
 ) -> Result<Selection, LearningError> {
+    learn_openings(points, orientations, &[0], params, seeds)
+}
+
+/// As [`learn_poses`], for the observations of several openings of one door in
+/// sequence, opening `k` starting at index `opening_starts[k]`: they share the
+/// model, each has its own travelled range (a merged experience, Algorithm 6.2).
+pub fn learn_openings(
+    points: &[Vector3<f64>],
+    orientations: Option<&[UnitQuaternion<f64>]>,
+    opening_starts: &[usize],
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+) -> Result<Selection, LearningError> {
     params.validate()?;
     check_finite(points)?;
     if points.is_empty() {
@@ -113,7 +138,7 @@ pub fn learn_poses(
     }
     let mut fits = Vec::with_capacity(ModelKind::ALL.len());
     for kind in ModelKind::ALL {
-        match fit_model_to_poses(kind, points, orientations, params, seeds) {
+        match fit_model_to_poses(kind, points, orientations, opening_starts, params, seeds) {
             Ok(fit) => fits.push(fit),
             Err(LearningError::TooFewObservations { .. } | LearningError::Degenerate { .. }) => {}
             Err(other) => return Err(other),
@@ -124,12 +149,8 @@ pub fn learn_poses(
         .iter()
         .map(|f| {
             // A reference orientation (3 parameters) when poses are fitted.
-            // and a travelled range per stretch beyond the first.
-            let extra_stretches = 2 * f.stretches.saturating_sub(1);
-            let k = params.bic_parameters(f.model.kind())
-                + 3 * usize::from(orientations.is_some())
-                + extra_stretches;
-            bic(f.log_likelihood, k, n)
+            let k = params.bic_parameters(f.model.kind()) + 3 * usize::from(orientations.is_some());
+            bic(f.log_likelihood, k, n) + range_penalty(&f.stretch_observations)
         })
         .collect();
     let posts = posteriors_from_bic(&bics);

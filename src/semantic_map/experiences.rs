@@ -21,12 +21,14 @@ pub(super) fn replace_experiences_in(
             });
         }
         tx.execute(
-            "INSERT INTO experiences (class, openings, points, selection) VALUES (?1, ?2, ?3, ?4)",
+            "INSERT INTO experiences (class, openings, points, selection, opening_starts) \
+             VALUES (?1, ?2, ?3, ?4, ?5)",
             params![
                 e.class.name(),
                 e.openings as i64,
                 serde_json::to_string(&e.points)?,
                 serde_json::to_string(&e.selection)?,
+                serde_json::to_string(&e.opening_starts)?,
             ],
         )?;
     }
@@ -36,9 +38,10 @@ pub(super) fn replace_experiences_in(
 impl SemanticMap {
     /// The whole experience store, in insertion order.
     pub fn experiences(&self) -> Result<ExperienceStore, MapError> {
-        let mut stmt = self
-            .conn
-            .prepare("SELECT class, openings, points, selection FROM experiences ORDER BY id")?;
+        let mut stmt = self.conn.prepare(
+            "SELECT class, openings, points, selection, opening_starts \
+                 FROM experiences ORDER BY id",
+        )?;
         let rows = stmt
             .query_map([], |r| {
                 Ok((
@@ -46,18 +49,24 @@ impl SemanticMap {
                     r.get::<_, i64>(1)?,
                     r.get::<_, String>(2)?,
                     r.get::<_, String>(3)?,
+                    r.get::<_, Option<String>>(4)?,
                 ))
             })?
             .collect::<Result<Vec<_>, _>>()?;
         let mut experiences = Vec::with_capacity(rows.len());
-        for (class, openings, points, selection) in rows {
+        for (class, openings, points, selection, starts) in rows {
             let class = DoorClass::from_name(&class).ok_or(MapError::UnknownClass(class))?;
             let points: Vec<Vector3<f64>> = serde_json::from_str(&points)?;
             let selection: Selection = serde_json::from_str(&selection)?;
+            let opening_starts: Vec<usize> = match starts {
+                Some(text) => serde_json::from_str(&text)?,
+                None => Vec::new(),
+            };
             experiences.push(Experience {
                 class,
                 points,
                 openings: usize::try_from(openings).unwrap_or(0),
+                opening_starts,
                 selection,
             });
         }

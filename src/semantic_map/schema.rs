@@ -35,10 +35,24 @@ CREATE TABLE IF NOT EXISTS experiences (
     class     TEXT NOT NULL,
     openings  INTEGER NOT NULL,
     points    TEXT NOT NULL,
-    selection TEXT NOT NULL
+    selection TEXT NOT NULL,
+    opening_starts TEXT
 );
 CREATE INDEX IF NOT EXISTS experiences_by_class ON experiences(class);
 ";
+
+/// Columns added since version 1, for databases created before them.
+fn add_missing_columns(conn: &Connection) -> Result<(), MapError> {
+    let has_starts: bool = conn.query_row(
+        "SELECT COUNT(*) > 0 FROM pragma_table_info('experiences') WHERE name = 'opening_starts'",
+        [],
+        |r| r.get(0),
+    )?;
+    if !has_starts {
+        conn.execute_batch("ALTER TABLE experiences ADD COLUMN opening_starts TEXT")?;
+    }
+    Ok(())
+}
 
 /// Opens (creating if needed) the database at `path` in WAL mode.
 ///
@@ -60,6 +74,7 @@ pub fn open_connection(path: &Path) -> Result<Connection, MapError> {
     }
     conn.execute_batch("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;")?;
     conn.execute_batch(SCHEMA)?;
+    add_missing_columns(&conn)?;
     conn.execute(
         "INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', ?1)",
         [SCHEMA_VERSION.to_string()],

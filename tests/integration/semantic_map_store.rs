@@ -201,8 +201,36 @@ fn experiences_persist_and_learn_by_algorithm_6_2() {
     let store = map.experiences().unwrap();
     assert_eq!(store.experiences.len(), 2);
     assert_eq!(store.experiences[0].openings, 2);
+    let starts = &store.experiences[0].opening_starts;
+    assert_eq!(
+        starts.len(),
+        2,
+        "where each merged opening starts: {starts:?}"
+    );
     assert_eq!(store.experiences[0].selection.best, ModelKind::Revolute);
     assert_eq!(store.experiences[1].class, DoorClass::Drawer);
+}
+
+/// A database written before openings were kept apart gains the column and reads
+/// its experiences as single openings.
+#[test]
+fn an_older_database_gains_the_opening_starts_column() {
+    let dir = scratch("old_schema");
+    let path = dir.join("old.sqlite");
+    {
+        let conn = rusqlite::Connection::open(&path).unwrap();
+        conn.execute_batch(
+            "CREATE TABLE experiences (id INTEGER PRIMARY KEY AUTOINCREMENT, class TEXT NOT NULL, \
+             openings INTEGER NOT NULL, points TEXT NOT NULL, selection TEXT NOT NULL);",
+        )
+        .unwrap();
+    }
+    let mut map = SemanticMap::open(&path).unwrap();
+    assert!(map.experiences().unwrap().experiences.is_empty());
+    sample_map(&mut map);
+    drop(map);
+    let map = SemanticMap::open(&path).unwrap();
+    assert!(!map.experiences().unwrap().experiences.is_empty());
 }
 
 #[test]
