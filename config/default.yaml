@@ -1,7 +1,8 @@
 # How `jamb run` and the mission layer set up a robot. Paths are relative to this file.
 # Every field is optional; the values below are the defaults.
 
-# The robot backend: `sim` (the built-in door world).
+# The robot backend: `sim` (the built-in door world) or `ros2` (the HSR over ROS 2, run by
+# `jamb serve`).
 backend: sim
 # The door world the simulator loads (sim backend only).
 world: worlds/default.yaml
@@ -19,3 +20,5 @@ trees: [../trees]
 skills: ../skills
 # Learning settings (fit parameters of the kinematic models).
 learning: learning.yaml
+# The ROS 2 backend's topic and action names, max ages and timeouts.
+ros2: hsr_ros2.yaml

@@ -23,6 +23,8 @@ pub enum DetectorChoice {
 pub enum BackendChoice {
     /// The built-in door world.
     Sim,
+    /// The HSR over ROS 2 (`jamb serve`); names and timeouts in the `ros2` file.
+    Ros2,
 }
 
 #[derive(Debug, Deserialize)]
@@ -46,6 +48,8 @@ struct ConfigFile {
     skills: Option<PathBuf>,
     #[serde(default)]
     learning: Option<PathBuf>,
+    #[serde(default)]
+    ros2: Option<PathBuf>,
 }
 
 /// A resolved mission configuration (all paths absolute or relative to the working
@@ -64,6 +68,8 @@ pub struct MissionConfig {
     pub skills: PathBuf,
     /// Learning settings file, if any.
     pub learning: Option<PathBuf>,
+    /// The ROS 2 backend's names and timeouts (`config/hsr_ros2.yaml`).
+    pub ros2: PathBuf,
 }
 
 impl MissionConfig {
@@ -79,6 +85,7 @@ impl MissionConfig {
             trees: vec![root.join("trees")],
             skills: root.join("skills"),
             learning: None,
+            ros2: root.join("config/hsr_ros2.yaml"),
         }
     }
 
@@ -106,6 +113,7 @@ impl MissionConfig {
                 .unwrap_or(d.trees),
             skills: file.skills.map(at).unwrap_or(d.skills),
             learning: file.learning.map(at),
+            ros2: file.ros2.map(at).unwrap_or(d.ros2),
         };
         if let Some(dir) = std::env::var_os("JAMB_DATA_DIR") {
             config.data_dir = Some(PathBuf::from(dir));

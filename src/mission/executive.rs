@@ -9,7 +9,7 @@ use std::time::Instant;
 use futures::future::{select, Either};
 
 use super::cancel::CancelToken;
-use super::config::{DetectorChoice, MissionConfig};
+use super::config::{BackendChoice, DetectorChoice, MissionConfig};
 use super::progress::{EventSink, MissionObserver};
 use super::report::{DoorScore, LearnedModel, MissionReport, Outcome};
 use crate::backends::sim::SimBackend;
@@ -21,6 +21,7 @@ use crate::learning::config::LearningConfig;
 use crate::learning::FitParams;
 use crate::perception::geometric_detector::GeometricDetectorParams;
 use crate::perception::Detector;
+use crate::robot::interface::Robot;
 use crate::robot::RobotModel;
 use crate::semantic_map::SemanticMap;
 use crate::skills::values::ModelValue;
@@ -79,6 +80,12 @@ impl Executive {
 
     /// Sets up what an already read (and perhaps amended) configuration describes.
     pub fn from_mission_config(config: MissionConfig) -> anyhow::Result<Self> {
+        if config.backend == BackendChoice::Ros2 {
+            anyhow::bail!(
+                "the ros2 backend connects inside `jamb serve` (Executive::with_robot); \
+                 this command runs the simulator"
+            );
+        }
         let sim = match &config.world {
             Some(world) => SimBackend::from_file(world)?,
             None => SimBackend::default_home()?,
@@ -91,6 +98,25 @@ impl Executive {
     pub fn with_sim(
         config: MissionConfig,
         sim: SimBackend,
+        detector: Arc<DoorDetector>,
+    ) -> Result<Self, MissionError> {
+        let robot = sim.robot();
+        Self::build(config, robot, Some(sim), detector)
+    }
+
+    /// An executive on any robot backend (the ROS 2 HSR): no simulator truth to score with.
+    pub fn with_robot(
+        config: MissionConfig,
+        robot: Robot,
+        detector: Arc<DoorDetector>,
+    ) -> Result<Self, MissionError> {
+        Self::build(config, robot, None, detector)
+    }
+
+    fn build(
+        config: MissionConfig,
+        robot: Robot,
+        sim: Option<SimBackend>,
         detector: Arc<DoorDetector>,
     ) -> Result<Self, MissionError> {
         let setup = |e: String| MissionError::Setup(e);
@@ -112,8 +138,8 @@ impl Executive {
             }
             None => FitParams::default(),
         };
-        let services = Services::new(sim.robot(), model, detector, map, fit)
-            .map_err(|e| setup(e.to_string()))?;
+        let services =
+            Services::new(robot, model, detector, map, fit).map_err(|e| setup(e.to_string()))?;
         let manifests = load_manifests(&config.skills).map_err(|errors| {
             setup(
                 errors
@@ -125,7 +151,7 @@ impl Executive {
         })?;
         Ok(Executive {
             config,
-            sim: Some(sim),
+            sim,
             services,
             manifests,
         })
