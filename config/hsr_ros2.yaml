@@ -8,6 +8,9 @@ domain_id: 0
 localhost_only: false
 # Take time from /clock (a simulator) instead of the wall clock.
 use_sim_time: false
+# Request ids of services and actions on the wire: `enhanced` (ROS 2 with Fast DDS or RTI
+# Connext) or `cyclone` (ROS 2 with Cyclone DDS, i.e. RMW_IMPLEMENTATION=rmw_cyclonedds_cpp).
+service_mapping: enhanced
 node_name: jamb
 namespace: /
 

@@ -2,6 +2,7 @@
 //! and a `run(args) -> anyhow::Result<ExitCode>` function; this file only wires them.
 
 mod bench;
+mod call;
 mod detect;
 mod fk;
 mod ik;
@@ -12,10 +13,14 @@ mod map;
 mod nodes;
 pub mod palette;
 mod perceive;
+mod ros2_echo;
 mod run;
 mod schema;
+mod serve;
+mod serve_ros2;
 mod show;
 mod sim;
+mod sim_node;
 mod test;
 mod tree;
 mod validate;
@@ -66,6 +71,14 @@ pub enum Command {
     Perceive(perceive::PerceiveArgs),
     /// Detect doors and handles in images; with --labels, report per-class AP and mAP.
     Detect(detect::DetectArgs),
+    /// Run jamb as a ROS 2 node: the /jamb/run_tree action server on the HSR.
+    Serve(serve::ServeArgs),
+    /// Start a tree on a running `jamb serve` through /jamb/run_tree.
+    Call(call::CallArgs),
+    /// The built-in door world as a ROS 2 node with the HSR's topics and actions.
+    SimNode(sim_node::SimNodeArgs),
+    /// Print the joint states and head clouds the ROS 2 backend decodes.
+    Ros2Echo(ros2_echo::Ros2EchoArgs),
 }
 
 /// Runs one parsed command line.
@@ -87,5 +100,9 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Perceive(args) => perceive::run(args),
         Command::Detect(args) => detect::run(args),
         Command::Sim(args) => sim::run(args),
+        Command::Serve(args) => serve::run(args),
+        Command::Call(args) => call::run(args),
+        Command::SimNode(args) => sim_node::run(args),
+        Command::Ros2Echo(args) => ros2_echo::run(args),
     }
 }

@@ -1,6 +1,7 @@
 //! Every integration test in one binary: one link of the whole crate instead
 //! of one per file keeps `cargo test` fast on small machines.
 
+mod ros2_support;
 mod sim_support;
 
 mod import_xml;
@@ -26,6 +27,7 @@ mod robot_fk_reference;
 mod robot_ik;
 mod robot_jacobian;
 mod robot_urdf_loader;
+mod ros2_run_tree;
 mod scenarios;
 mod schema;
 mod semantic_map_cli;

@@ -256,17 +256,18 @@ impl Ros2Backend {
 
         let fjt = ActionTypeName::new("control_msgs", "FollowJointTrajectory");
         let a = &config.actions;
-        let arm = trajectory_client(&mut node, &a.arm, &fjt)?;
-        let head = trajectory_client(&mut node, &a.head, &fjt)?;
-        let base = trajectory_client(&mut node, &a.base, &fjt)?;
-        let gripper = trajectory_client(&mut node, &a.gripper, &fjt)?;
+        let mapping = config.service_mapping.mapping();
+        let arm = trajectory_client(&mut node, mapping, &a.arm, &fjt)?;
+        let head = trajectory_client(&mut node, mapping, &a.head, &fjt)?;
+        let base = trajectory_client(&mut node, mapping, &a.base, &fjt)?;
+        let gripper = trajectory_client(&mut node, mapping, &a.gripper, &fjt)?;
         let (package, name) = a
             .grasp_type
             .split_once('/')
             .unwrap_or(("tmc_control_msgs", "GripperApplyEffort"));
         let grasp = node
             .create_action_client(
-                ServiceMapping::Enhanced,
+                mapping,
                 &ros_name(&a.grasp)?,
                 &ActionTypeName::new(package, name),
                 qos::action_client(),
@@ -274,7 +275,7 @@ impl Ros2Backend {
             .map_err(create_err(&a.grasp))?;
         let compliance = node
             .create_client(
-                ServiceMapping::Enhanced,
+                mapping,
                 &ros_name(&config.services.compliance)?,
                 &ServiceTypeName::new("jamb_interfaces", "SetCompliance"),
                 qos::reliable(),
@@ -451,16 +452,12 @@ fn trajectory_outcome(
 
 fn trajectory_client(
     node: &mut Node,
+    mapping: ServiceMapping,
     name: &str,
     action_type: &ActionTypeName,
 ) -> Result<TrajectoryClient, Ros2Error> {
-    node.create_action_client(
-        ServiceMapping::Enhanced,
-        &ros_name(name)?,
-        action_type,
-        qos::action_client(),
-    )
-    .map_err(create_err(name))
+    node.create_action_client(mapping, &ros_name(name)?, action_type, qos::action_client())
+        .map_err(create_err(name))
 }
 
 /// Subscribes to `topic` and hands every message to `on_message` from a spawned task.

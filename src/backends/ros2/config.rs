@@ -249,6 +249,24 @@ impl Default for RunTreeConfig {
     }
 }
 
+/// How services and actions put their request ids on the wire: as ROS 2 with Fast DDS
+/// (and RTI Connext) does, or as ROS 2 with Cyclone DDS does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ServiceMappingChoice {
+    Enhanced,
+    Cyclone,
+}
+
+impl ServiceMappingChoice {
+    pub fn mapping(self) -> ros2_client::ServiceMapping {
+        match self {
+            ServiceMappingChoice::Enhanced => ros2_client::ServiceMapping::Enhanced,
+            ServiceMappingChoice::Cyclone => ros2_client::ServiceMapping::Cyclone,
+        }
+    }
+}
+
 /// The whole ROS 2 configuration.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -256,6 +274,7 @@ pub struct Ros2Config {
     pub domain_id: u16,
     pub localhost_only: bool,
     pub use_sim_time: bool,
+    pub service_mapping: ServiceMappingChoice,
     pub node_name: String,
     pub namespace: String,
     pub topics: Topics,
@@ -275,6 +294,7 @@ impl Default for Ros2Config {
             domain_id: 0,
             localhost_only: false,
             use_sim_time: false,
+            service_mapping: ServiceMappingChoice::Enhanced,
             node_name: "jamb".into(),
             namespace: "/".into(),
             topics: Topics::default(),

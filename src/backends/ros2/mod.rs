@@ -14,6 +14,8 @@ pub mod context;
 pub mod latest;
 pub mod msg;
 pub mod qos;
+pub mod run_tree_client;
+pub mod run_tree_server;
 pub mod sim_motion;
 pub mod sim_node;
 pub mod tf;

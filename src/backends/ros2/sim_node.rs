@@ -87,10 +87,14 @@ type TrajectoryServer = AsyncActionServer<
     FollowJointTrajectoryFeedback,
 >;
 
-fn trajectory_server(node: &mut Node, name: &str) -> Result<TrajectoryServer, Ros2Error> {
+fn trajectory_server(
+    node: &mut Node,
+    mapping: ServiceMapping,
+    name: &str,
+) -> Result<TrajectoryServer, Ros2Error> {
     Ok(AsyncActionServer::new(
         node.create_action_server(
-            ServiceMapping::Enhanced,
+            mapping,
             &ros_name(name)?,
             &ActionTypeName::new("control_msgs", "FollowJointTrajectory"),
             qos::action_server(),
@@ -461,6 +465,44 @@ async fn compliance_loop(
     }
 }
 
+/// Reports on stderr when a simulated door opens or closes (the truth the node's users
+/// cannot see through the robot interface: tests and demos read it).
+struct DoorWatch {
+    open: Vec<(String, bool)>,
+}
+
+impl DoorWatch {
+    fn new(sim: &SimBackend) -> Self {
+        let truth = sim.ground_truth();
+        let open = truth
+            .door_names()
+            .into_iter()
+            .map(|n| {
+                let open = truth.door(&n).is_some_and(|d| d.open);
+                (n, open)
+            })
+            .collect();
+        DoorWatch { open }
+    }
+
+    fn report_changes(&mut self, sim: &SimBackend) {
+        let truth = sim.ground_truth();
+        for (name, was_open) in &mut self.open {
+            if let Some(d) = truth.door(name) {
+                if d.open != *was_open {
+                    *was_open = d.open;
+                    eprintln!(
+                        "jamb sim-node: door `{name}` {} at {:.3} (t = {:.2} s)",
+                        if d.open { "opened" } else { "closed" },
+                        d.position,
+                        truth.time()
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// Runs the simulator node until `stop` resolves. Call inside a tokio `LocalSet`.
 pub async fn run_sim_node(
     sim: SimBackend,
@@ -491,9 +533,10 @@ pub async fn run_sim_node(
     let info = publisher(&mut node, &t.camera_info, qos::sensor_data())?;
 
     let queue = MotionQueue::default();
+    let mapping = config.service_mapping.mapping();
     let a = &config.actions;
     for name in [&a.arm, &a.head, &a.base, &a.gripper] {
-        let server = trajectory_server(&mut node, name)?;
+        let server = trajectory_server(&mut node, mapping, name)?;
         tokio::task::spawn_local(serve_trajectories(server, queue.clone(), sim.clone()));
     }
     let (package, type_name) = a
@@ -502,7 +545,7 @@ pub async fn run_sim_node(
         .unwrap_or(("tmc_control_msgs", "GripperApplyEffort"));
     let grasp = AsyncActionServer::new(
         node.create_action_server(
-            ServiceMapping::Enhanced,
+            mapping,
             &ros_name(&a.grasp)?,
             &ActionTypeName::new(package, type_name),
             qos::action_server(),
@@ -516,7 +559,7 @@ pub async fn run_sim_node(
     ));
     let compliance = node
         .create_server(
-            ServiceMapping::Enhanced,
+            mapping,
             &ros_name(&config.services.compliance)?,
             &ServiceTypeName::new("jamb_interfaces", "SetCompliance"),
             qos::reliable(),
@@ -550,6 +593,7 @@ pub async fn run_sim_node(
         hand_open: config.gripper.open_position,
     };
     let base_joints = config.joints.base.clone();
+    let mut doors = DoorWatch::new(&sim);
     let step = options.rate * options.tick;
     let tick = Duration::from_secs_f64(options.tick);
     let pace = async {
@@ -568,6 +612,7 @@ pub async fn run_sim_node(
             let _ = wait.await;
             queue.start_due(sim.now(), &sim, &roles);
             let _ = state.publish(&sim, &base_joints);
+            doors.report_changes(&sim);
         }
     };
     futures::pin_mut!(pace, stop);

@@ -1,0 +1,315 @@
+//! The mission layer's `/jamb/run_tree` action (`jamb_interfaces/action/RunTree`): a goal
+//! names a tree in the configured tree directories, its main tree and its parameters as
+//! YAML; feedback carries the active node, the latest event and the recoveries so far at a
+//! bounded rate; the result carries the report as YAML. Cancelling halts the tree and stops
+//! the robot. One goal runs at a time: a second is refused with a reason, or preempts the
+//! running one when the configuration says so.
+//!
+//! A goal that cannot run (a tree name that is not a plain name in the tree directories,
+//! parameters that do not match the tree's ports, busy) is accepted and at once aborted with
+//! `success = false` and `failure_reason` starting `rejected:`, because the action protocol's
+//! goal response cannot carry a reason. Nothing moves for such a goal: it is checked with
+//! [`Executive::prepare`] before the tree starts.
+
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use futures::future::{pending, LocalBoxFuture};
+use futures::FutureExt;
+use ros2_client::action::{AsyncActionServer, ExecutingGoalHandle, GoalEndStatus};
+use ros2_client::{ActionTypeName, Node, ServiceMapping};
+
+use super::config::{BusyPolicy, RunTreeConfig};
+use super::context::ros_name;
+use super::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
+use super::qos;
+use super::Ros2Error;
+use crate::bt::Value;
+use crate::mission::{
+    CancelToken, Executive, MissionError, MissionReport, Outcome, Params, Progress, RunOptions,
+};
+
+/// The action server type.
+pub type RunTreeActionServer = AsyncActionServer<RunTreeGoal, RunTreeResult, RunTreeFeedback>;
+
+/// How long to wait for a client to ask for a result.
+const RESULT_REQUEST_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// Creates the action server on `node`.
+pub fn create_run_tree_server(
+    node: &mut Node,
+    mapping: ServiceMapping,
+    config: &RunTreeConfig,
+) -> Result<RunTreeActionServer, Ros2Error> {
+    let server = node
+        .create_action_server(
+            mapping,
+            &ros_name(&config.action)?,
+            &ActionTypeName::new("jamb_interfaces", "RunTree"),
+            qos::action_server(),
+        )
+        .map_err(|e| Ros2Error::Create {
+            what: config.action.clone(),
+            message: format!("{e:?}"),
+        })?;
+    Ok(AsyncActionServer::new(server))
+}
+
+/// Parameters from the goal's YAML mapping (empty text: none).
+pub fn parse_params(yaml: &str) -> Result<Params, String> {
+    if yaml.trim().is_empty() {
+        return Ok(Params::new());
+    }
+    let value: serde_json::Value =
+        serde_saphyr::from_str(yaml).map_err(|e| format!("params_yaml is not YAML: {e}"))?;
+    match value {
+        Value::Null => Ok(Params::new()),
+        Value::Object(map) => Ok(map.into_iter().collect()),
+        other => Err(format!(
+            "params_yaml must be a mapping of port names to values, not {other}"
+        )),
+    }
+}
+
+fn refusal(reason: impl std::fmt::Display) -> RunTreeResult {
+    RunTreeResult {
+        success: false,
+        failure_reason: format!("rejected: {reason}"),
+        report_yaml: String::new(),
+    }
+}
+
+/// The result of a finished mission.
+pub fn mission_result(report: &MissionReport) -> RunTreeResult {
+    let failure_reason = match report.outcome {
+        Outcome::Success => String::new(),
+        _ => [
+            report.failure_reason.clone(),
+            report.failure_message.clone(),
+            report.failed_at.as_ref().map(|p| format!("at {p}")),
+        ]
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>()
+        .join(": "),
+    };
+    RunTreeResult {
+        success: report.outcome == Outcome::Success,
+        failure_reason,
+        report_yaml: serde_saphyr::to_string(report).unwrap_or_else(|e| format!("# {e}")),
+    }
+}
+
+/// A goal being run.
+struct Running {
+    handle: ExecutingGoalHandle<RunTreeGoal>,
+    tree: String,
+    cancel: CancelToken,
+    progress: Arc<Mutex<Option<Progress>>>,
+    work: LocalBoxFuture<'static, (GoalEndStatus, RunTreeResult)>,
+}
+
+enum Event {
+    Done((GoalEndStatus, RunTreeResult)),
+    New(ros2_client::ReadResult<ros2_client::action::NewGoalHandle<RunTreeGoal>>),
+    Cancel(ros2_client::ReadResult<ros2_client::action::CancelHandle>),
+    Feedback,
+}
+
+async fn finish(
+    server: &RunTreeActionServer,
+    handle: ExecutingGoalHandle<RunTreeGoal>,
+    status: GoalEndStatus,
+    result: RunTreeResult,
+) {
+    let _ = tokio::time::timeout(
+        RESULT_REQUEST_TIMEOUT,
+        server.send_result_response(handle, status, result),
+    )
+    .await;
+}
+
+/// Starts a checked goal: the mission runs as a local future.
+fn start(
+    executive: Arc<Executive>,
+    handle: ExecutingGoalHandle<RunTreeGoal>,
+    goal: RunTreeGoal,
+    params: Params,
+) -> Running {
+    let cancel = CancelToken::new();
+    let progress = Arc::new(Mutex::new(None));
+    let sink_progress = progress.clone();
+    let options = RunOptions {
+        main: (!goal.main.is_empty()).then(|| goal.main.clone()),
+        cancel: Some(cancel.clone()),
+        on_event: Some(Box::new(move |p: &Progress, _e| {
+            *sink_progress.lock().unwrap_or_else(|e| e.into_inner()) = Some(p.clone());
+        })),
+        ..RunOptions::default()
+    };
+    let tree = goal.tree.clone();
+    let work = async move {
+        match executive.run_with(&goal.tree, params, options).await {
+            Ok(report) => {
+                let status = match report.outcome {
+                    Outcome::Success => GoalEndStatus::Succeeded,
+                    Outcome::Cancelled => GoalEndStatus::Canceled,
+                    Outcome::Failure => GoalEndStatus::Aborted,
+                };
+                (status, mission_result(&report))
+            }
+            Err(e) => (GoalEndStatus::Aborted, refusal(e)),
+        }
+    }
+    .boxed_local();
+    Running {
+        handle,
+        tree,
+        cancel,
+        progress,
+        work,
+    }
+}
+
+/// Serves RunTree goals with `executive` until the future is dropped. Run it on a local
+/// (single-threaded) executor next to the tree.
+pub async fn serve_run_tree(
+    server: RunTreeActionServer,
+    executive: Arc<Executive>,
+    config: RunTreeConfig,
+) {
+    let mut current: Option<Running> = None;
+    let period = Duration::from_secs_f64(1.0 / config.feedback_hz);
+    let mut feedback_timer = tokio::time::interval(period);
+    feedback_timer.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    let mut last_sent: Option<Progress> = None;
+    loop {
+        let event = {
+            let work = async {
+                match current.as_mut() {
+                    Some(r) => (&mut r.work).await,
+                    None => pending().await,
+                }
+            };
+            futures::select! {
+                done = work.fuse() => Event::Done(done),
+                new = server.receive_new_goal().fuse() => Event::New(new),
+                cancel = server.receive_cancel_request().fuse() => Event::Cancel(cancel),
+                _ = feedback_timer.tick().fuse() => Event::Feedback,
+            }
+        };
+        match event {
+            Event::Done((status, result)) => {
+                if let Some(r) = current.take() {
+                    finish(&server, r.handle, status, result).await;
+                }
+                last_sent = None;
+            }
+            Event::Feedback => {
+                let Some(r) = current.as_ref() else { continue };
+                let p = r.progress.lock().unwrap_or_else(|e| e.into_inner()).clone();
+                if let Some(p) = p {
+                    if last_sent.as_ref() != Some(&p) {
+                        let _ = server
+                            .publish_feedback(
+                                r.handle.clone(),
+                                RunTreeFeedback {
+                                    active_path: p.active_path.clone(),
+                                    last_event: p.last_event.clone(),
+                                    recoveries: p.recoveries,
+                                },
+                            )
+                            .await;
+                        last_sent = Some(p);
+                    }
+                }
+            }
+            Event::Cancel(cancel) => {
+                let Ok(cancel) = cancel else { continue };
+                let hit = current
+                    .as_ref()
+                    .map(|r| r.handle.goal_id())
+                    .filter(|id| cancel.contains_goal(id));
+                let _ = server
+                    .respond_to_cancel_requests(&cancel, hit.into_iter())
+                    .await;
+                if hit.is_some() {
+                    if let Some(r) = current.as_ref() {
+                        // The tree halts and the robot stops; the run then ends as cancelled.
+                        r.cancel.cancel();
+                    }
+                }
+            }
+            Event::New(new) => {
+                let Ok(new) = new else { continue };
+                let Some(goal) = server.get_new_goal(new.clone()) else {
+                    continue;
+                };
+                let Ok(accepted) = server.accept_goal(new).await else {
+                    continue;
+                };
+                let Ok(handle) = server.start_executing_goal(accepted).await else {
+                    continue;
+                };
+                // Check everything before anything moves.
+                let params = match parse_params(&goal.params_yaml) {
+                    Ok(p) => p,
+                    Err(e) => {
+                        finish(&server, handle, GoalEndStatus::Aborted, refusal(e)).await;
+                        continue;
+                    }
+                };
+                let options = RunOptions {
+                    main: (!goal.main.is_empty()).then(|| goal.main.clone()),
+                    ..RunOptions::default()
+                };
+                if let Err(e) = executive.prepare(&goal.tree, &params, &options) {
+                    let why = match e {
+                        MissionError::Tree(t) => format!("tree: {t}"),
+                        MissionError::Params(p) => format!("params_yaml: {p}"),
+                        MissionError::Setup(s) => format!("setup: {s}"),
+                    };
+                    finish(&server, handle, GoalEndStatus::Aborted, refusal(why)).await;
+                    continue;
+                }
+                if let Some(mut running) = current.take() {
+                    match config.busy {
+                        BusyPolicy::Reject => {
+                            let why = format!(
+                                "busy running `{}` (one goal at a time; run_tree.busy is reject)",
+                                running.tree
+                            );
+                            current = Some(running);
+                            finish(&server, handle, GoalEndStatus::Aborted, refusal(why)).await;
+                            continue;
+                        }
+                        BusyPolicy::Preempt => {
+                            running.cancel.cancel();
+                            let (_, mut result) = (&mut running.work).await;
+                            result.failure_reason =
+                                format!("preempted by a new goal ({})", result.failure_reason);
+                            finish(&server, running.handle, GoalEndStatus::Canceled, result).await;
+                        }
+                    }
+                }
+                current = Some(start(executive.clone(), handle, goal, params));
+                last_sent = None;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn params_come_from_a_yaml_mapping() {
+        let p = parse_params("door_class: door\nforce: 40\n").unwrap();
+        assert_eq!(p["door_class"], Value::String("door".into()));
+        assert_eq!(p["force"].as_f64(), Some(40.0));
+        assert!(parse_params("").unwrap().is_empty());
+        assert!(parse_params("[1, 2]").unwrap_err().contains("mapping"));
+        assert!(parse_params("a: [").unwrap_err().contains("not YAML"));
+    }
+}

@@ -1,0 +1,124 @@
+//! The whole ROS 2 path on one machine: `jamb sim-node` (the door world as a ROS 2 node)
+//! and `jamb serve` (the HSR backend and `/jamb/run_tree`) as separate processes on a
+//! private domain over loopback; the test is the mission layer calling the action.
+
+use std::time::Duration;
+
+use jamb::backends::ros2::msg::jamb::RunTreeGoal;
+use ros2_client::action::GoalStatusEnum;
+
+use super::ros2_support::{arm_samples, call, options, private_domain, serve, setup, sim_node};
+
+fn goal(tree: &str, params_yaml: &str) -> RunTreeGoal {
+    RunTreeGoal {
+        tree: tree.into(),
+        main: String::new(),
+        params_yaml: params_yaml.into(),
+    }
+}
+
+#[test]
+fn open_door_through_the_action_opens_the_simulated_door() {
+    let dir = setup("open");
+    let domain = private_domain(1);
+    let sim = sim_node(&dir, domain, 5.0);
+    let server = serve(&dir, domain);
+    let mut feedback = 0usize;
+    let mut opts = options(150.0);
+    let counter = std::rc::Rc::new(std::cell::Cell::new(0usize));
+    let seen = counter.clone();
+    opts.on_feedback = Some(Box::new(move |_| seen.set(seen.get() + 1)));
+    let outcome = call(domain, goal("open_door", ""), opts);
+    feedback += counter.get();
+    let r = &outcome.result;
+    assert!(
+        r.success,
+        "{:?}: {}\nserve:\n{}\nsim-node:\n{}",
+        outcome.status,
+        r.failure_reason,
+        server.stderr_text(),
+        sim.stderr_text()
+    );
+    assert_eq!(outcome.status, GoalStatusEnum::Succeeded);
+    assert!(feedback > 0, "no feedback arrived");
+    assert!(
+        r.report_yaml.contains("outcome: success"),
+        "{}",
+        r.report_yaml
+    );
+    // The simulator's truth: the door opened.
+    let log = sim.stderr_text();
+    assert!(log.contains("door `door` opened"), "sim-node:\n{log}");
+    eprintln!(
+        "open_door over ROS 2: accepted after {:.3} s, result after {:.1} s, {feedback} feedback messages",
+        outcome.accept_seconds, outcome.total_seconds
+    );
+}
+
+#[test]
+fn cancelling_mid_way_halts_the_tree_and_the_arm_stops() {
+    let dir = setup("cancel");
+    let domain = private_domain(2);
+    let _sim = sim_node(&dir, domain, 5.0);
+    let server = serve(&dir, domain);
+    let mut opts = options(120.0);
+    // Cancel once the robot works on the handle.
+    opts.cancel_when = Some(Box::new(|f| f.active_path.contains("GraspHandle")));
+    let outcome = call(domain, goal("open_door", ""), opts);
+    assert!(
+        outcome.cancelled,
+        "never reached GraspHandle\n{}",
+        server.stderr_text()
+    );
+    assert_eq!(
+        outcome.status,
+        GoalStatusEnum::Canceled,
+        "{:?}",
+        outcome.result
+    );
+    assert!(!outcome.result.success);
+    assert!(
+        outcome.result.failure_reason.contains("Cancelled"),
+        "{}",
+        outcome.result.failure_reason
+    );
+    let (before, after) = arm_samples(domain, Duration::from_secs(1));
+    for (a, b) in before.iter().zip(&after) {
+        assert!(
+            (a - b).abs() < 1e-3,
+            "the arm still moves: {before:?} -> {after:?}"
+        );
+    }
+}
+
+#[test]
+fn goals_outside_the_tree_directories_and_bad_params_are_refused_with_reasons() {
+    let dir = setup("reject");
+    let domain = private_domain(3);
+    let _sim = sim_node(&dir, domain, 1.0);
+    let _server = serve(&dir, domain);
+    let traversal = call(domain, goal("../../etc/passwd", ""), options(30.0));
+    assert!(!traversal.result.success);
+    assert_eq!(traversal.status, GoalStatusEnum::Aborted);
+    let why = &traversal.result.failure_reason;
+    assert!(why.starts_with("rejected: tree:"), "{why}");
+    assert!(why.contains("plain name"), "{why}");
+
+    let malformed = call(domain, goal("open_door", "target: [1, 2"), options(30.0));
+    assert!(!malformed.result.success);
+    let why = &malformed.result.failure_reason;
+    assert!(why.contains("params_yaml is not YAML"), "{why}");
+
+    let wrong_type = call(domain, goal("open_door", "target: wide\n"), options(30.0));
+    let why = &wrong_type.result.failure_reason;
+    assert!(why.contains("parameter 'target'"), "{why}");
+
+    let unknown_port = call(
+        domain,
+        goal("open_door", "no_such_port: 3\n"),
+        options(30.0),
+    );
+    let why = &unknown_port.result.failure_reason;
+    assert!(why.starts_with("rejected: params_yaml:"), "{why}");
+    assert!(why.contains("no_such_port"), "{why}");
+}
