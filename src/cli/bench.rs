@@ -55,6 +55,19 @@ pub enum BenchWhat {
         #[arg(long, value_name = "SEED")]
         print_world: Option<u64>,
     },
+    /// ROS 2: PointCloud2 640x480 decode time, discovery time and action round trips over
+    /// 127.0.0.1 (two nodes in this process).
+    Ros2 {
+        /// Decodes to time.
+        #[arg(long, default_value_t = 50)]
+        repeats: usize,
+        /// Action goals to time.
+        #[arg(long, default_value_t = 100)]
+        round_trips: usize,
+        /// The DDS domain to use (ROS_DOMAIN_ID is not read).
+        #[arg(long, default_value_t = 203)]
+        domain: u16,
+    },
     /// Tick a tree file's main tree over and over from Idle, no observers;
     /// prints `ticks_per_second: N` last.
     Tree {
@@ -150,6 +163,11 @@ fn load(yaml: &str, registry: &Registry) -> anyhow::Result<TreeSet> {
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     match args.what {
         BenchWhat::Engine { seconds } => engine(seconds),
+        BenchWhat::Ros2 {
+            repeats,
+            round_trips,
+            domain,
+        } => super::bench_ros2::run(repeats, round_trips, domain).map(|()| ExitCode::SUCCESS),
         BenchWhat::Mission {
             episodes,
             seed,

@@ -101,8 +101,14 @@ pub fn run(args: CallArgs) -> anyhow::Result<ExitCode> {
     let mut out = std::io::stdout();
     let _ = writeln!(
         out,
-        "status: {:?}\nsuccess: {}\nfailure_reason: {}\naccepted after {:.3} s, result after {:.3} s",
-        outcome.status, r.success, r.failure_reason, outcome.accept_seconds, outcome.total_seconds
+        "status: {:?}\nsuccess: {}\nfailure_reason: {}\nserver found after {:.3} s; goal accepted \
+         after {:.4} s, result after {:.4} s",
+        outcome.status,
+        r.success,
+        r.failure_reason,
+        outcome.discovery_seconds,
+        outcome.accept_seconds,
+        outcome.total_seconds
     );
     if args.report {
         let _ = writeln!(out, "{}", r.report_yaml);

@@ -2,6 +2,7 @@
 //! and a `run(args) -> anyhow::Result<ExitCode>` function; this file only wires them.
 
 mod bench;
+mod bench_ros2;
 mod call;
 mod detect;
 mod fk;

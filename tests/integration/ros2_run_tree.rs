@@ -7,7 +7,9 @@ use std::time::Duration;
 use jamb::backends::ros2::msg::jamb::RunTreeGoal;
 use ros2_client::action::GoalStatusEnum;
 
-use super::ros2_support::{arm_samples, call, options, private_domain, serve, setup, sim_node};
+use super::ros2_support::{
+    arm_samples, call, options, private_domain, serve, setup, setup_with, sim_node,
+};
 
 fn goal(tree: &str, params_yaml: &str) -> RunTreeGoal {
     RunTreeGoal {
@@ -121,4 +123,81 @@ fn goals_outside_the_tree_directories_and_bad_params_are_refused_with_reasons() 
     let why = &unknown_port.result.failure_reason;
     assert!(why.starts_with("rejected: params_yaml:"), "{why}");
     assert!(why.contains("no_such_port"), "{why}");
+}
+
+#[test]
+fn a_second_goal_while_one_runs_is_refused_as_busy() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+    let dir = setup("busy");
+    let domain = private_domain(4);
+    let _sim = sim_node(&dir, domain, 5.0);
+    let server = serve(&dir, domain);
+    let running = Arc::new(AtomicBool::new(false));
+    let release = Arc::new(AtomicBool::new(false));
+    let first = {
+        let (running, release) = (running.clone(), release.clone());
+        std::thread::spawn(move || {
+            let mut opts = options(120.0);
+            opts.cancel_when = Some(Box::new(move |_| {
+                running.store(true, Ordering::SeqCst);
+                release.load(Ordering::SeqCst)
+            }));
+            call(domain, goal("open_door", ""), opts)
+        })
+    };
+    let started = std::time::Instant::now();
+    while !running.load(Ordering::SeqCst) {
+        assert!(
+            started.elapsed() < Duration::from_secs(90),
+            "the first goal never ran\n{}",
+            server.stderr_text()
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let second = call(domain, goal("open_door", ""), options(30.0));
+    release.store(true, Ordering::SeqCst);
+    let why = &second.result.failure_reason;
+    assert!(!second.result.success);
+    assert!(
+        why.starts_with("rejected: busy running `open_door`"),
+        "{why}"
+    );
+    let first = first.join().unwrap();
+    assert_eq!(first.status, GoalStatusEnum::Canceled, "{:?}", first.result);
+}
+
+#[test]
+fn losing_the_robot_mid_run_ends_the_goal_with_a_failure_instead_of_hanging() {
+    // Short timeouts: the retries of the tree all fail fast once the robot is gone.
+    let dir = setup_with(
+        "lost",
+        "timeouts: {discovery: 5.0, response: 2.0, capture: 3.0, gripper: 5.0}\n",
+    );
+    let domain = private_domain(5);
+    let sim = std::cell::RefCell::new(Some(sim_node(&dir, domain, 5.0)));
+    let _server = serve(&dir, domain);
+    let mut opts = options(90.0);
+    // Kill the simulator once the tree works on the handle.
+    opts.on_feedback = Some(Box::new(move |f| {
+        if f.active_path.contains("GraspHandle") {
+            sim.borrow_mut().take();
+        }
+    }));
+    let started = std::time::Instant::now();
+    let outcome = call(domain, goal("open_door", ""), opts);
+    assert!(!outcome.result.success, "{:?}", outcome.result);
+    assert_eq!(outcome.status, GoalStatusEnum::Aborted);
+    let why = &outcome.result.failure_reason;
+    assert!(
+        ["stale", "stood still", "timed out", "no message"]
+            .iter()
+            .any(|w| why.contains(w)),
+        "{why}"
+    );
+    assert!(started.elapsed() < Duration::from_secs(80));
+    eprintln!(
+        "robot lost: the goal failed after {:.1} s: {why}",
+        outcome.total_seconds
+    );
 }

@@ -41,13 +41,18 @@ pub fn private_domain(offset: u16) -> u16 {
 /// A fresh directory with a ROS 2 config (simulated time, loopback only) and a mission
 /// config on the ROS 2 backend with the geometric detector.
 pub fn setup(name: &str) -> PathBuf {
+    setup_with(name, "")
+}
+
+/// [`setup`] with more lines for the ROS 2 config (shorter timeouts, ...).
+pub fn setup_with(name: &str, ros2_extra: &str) -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = std::env::temp_dir().join(format!("jamb-ros2-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(
         dir.join("hsr_ros2.yaml"),
-        "use_sim_time: true\nlocalhost_only: true\n",
+        format!("use_sim_time: true\nlocalhost_only: true\n{ros2_extra}"),
     )
     .unwrap();
     let r = |p: &str| root.join(p).display().to_string();

@@ -19,6 +19,12 @@ pub enum Start<R> {
     Refuse(R),
 }
 
+/// The running goal and its work.
+type Current<G, R> = (
+    ExecutingGoalHandle<G>,
+    LocalBoxFuture<'static, (GoalEndStatus, R)>,
+);
+
 async fn finish<G, R, F>(
     server: &AsyncActionServer<G, R, F>,
     handle: ExecutingGoalHandle<G>,
@@ -48,10 +54,7 @@ pub async fn serve_action<G, R, F>(
     R: Message + Clone + 'static,
     F: Message + 'static,
 {
-    let mut current: Option<(
-        ExecutingGoalHandle<G>,
-        LocalBoxFuture<'static, (GoalEndStatus, R)>,
-    )> = None;
+    let mut current: Option<Current<G, R>> = None;
     loop {
         let event = {
             let work = async {

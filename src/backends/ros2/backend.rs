@@ -355,14 +355,9 @@ impl Ros2Backend {
     }
 
     /// A deadline `seconds` of robot time from now.
-    fn deadline(
-        &self,
-        seconds: f64,
-    ) -> impl std::future::Future<Output = Result<f64, RobotError>> + '_ {
-        async move {
-            self.clock.sleep(seconds).await?;
-            Ok(seconds)
-        }
+    async fn deadline(&self, seconds: f64) -> Result<f64, RobotError> {
+        self.clock.sleep(seconds).await?;
+        Ok(seconds)
     }
 
     /// Sends one FollowJointTrajectory goal and maps its outcome onto [`RobotError`].

@@ -31,14 +31,19 @@ pub enum CallError {
     Dds(String),
 }
 
+/// Decides from a feedback message whether to cancel.
+pub type CancelWhen = Box<dyn FnMut(&RunTreeFeedback) -> bool>;
+/// Sees every feedback message.
+pub type OnFeedback = Box<dyn FnMut(&RunTreeFeedback)>;
+
 /// How one call goes.
 pub struct CallOptions {
     pub discovery_timeout: f64,
     pub result_timeout: f64,
     /// Cancel once feedback satisfies this (e.g. a skill became active).
-    pub cancel_when: Option<Box<dyn FnMut(&RunTreeFeedback) -> bool>>,
+    pub cancel_when: Option<CancelWhen>,
     /// Called with every feedback message.
-    pub on_feedback: Option<Box<dyn FnMut(&RunTreeFeedback)>>,
+    pub on_feedback: Option<OnFeedback>,
 }
 
 /// The end of a call: the final status, the result and timings.

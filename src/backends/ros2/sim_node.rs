@@ -617,6 +617,16 @@ pub async fn run_sim_node(
     };
     futures::pin_mut!(pace, stop);
     futures::future::select(pace, stop).await;
+    let truth = sim.ground_truth();
+    for name in truth.door_names() {
+        if let Some(d) = truth.door(&name) {
+            eprintln!(
+                "jamb sim-node: door `{name}` at {:.3} ({}) when stopping",
+                d.position,
+                if d.open { "open" } else { "closed" }
+            );
+        }
+    }
     drop(node);
     Ok(())
 }
