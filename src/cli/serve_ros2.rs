@@ -11,12 +11,19 @@ use super::run::mission_config;
 use crate::backends::ros2::context::create_node;
 use crate::backends::ros2::run_tree_server::{create_run_tree_server, serve_run_tree};
 use crate::backends::ros2::{Ros2Backend, Ros2Config};
+use crate::mission::config::BackendChoice;
 use crate::mission::executive::load_detector;
 use crate::mission::Executive;
 
 /// Runs the node with the mission configuration at `config`.
 pub fn run(config: Option<PathBuf>) -> anyhow::Result<ExitCode> {
     let mission = mission_config(config.as_deref())?;
+    if mission.backend != BackendChoice::Ros2 {
+        anyhow::bail!(
+            "jamb serve drives the robot over ROS 2: set `backend: ros2` in the mission \
+             configuration (and `use_sim_time: true` in its ros2 file for `jamb sim-node`)"
+        );
+    }
     let ros2 = Ros2Config::load(&mission.ros2)
         .with_context(|| format!("ROS 2 configuration {}", mission.ros2.display()))?;
     let detector = Arc::new(load_detector(&mission)?);

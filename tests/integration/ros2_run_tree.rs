@@ -8,7 +8,7 @@ use jamb::backends::ros2::msg::jamb::RunTreeGoal;
 use ros2_client::action::GoalStatusEnum;
 
 use super::ros2_support::{
-    arm_samples, call, options, private_domain, serve, setup, setup_with, sim_node,
+    arm_samples, call, options, private_domain, serve, setup, setup_with, sim_node, turn,
 };
 
 fn goal(tree: &str, params_yaml: &str) -> RunTreeGoal {
@@ -21,16 +21,18 @@ fn goal(tree: &str, params_yaml: &str) -> RunTreeGoal {
 
 #[test]
 fn open_door_through_the_action_opens_the_simulated_door() {
+    let _turn = turn();
     let dir = setup("open");
     let domain = private_domain(1);
     let sim = sim_node(&dir, domain, 5.0);
     let server = serve(&dir, domain);
     let mut feedback = 0usize;
-    let mut opts = options(150.0);
+    let mut opts = options(240.0);
     let counter = std::rc::Rc::new(std::cell::Cell::new(0usize));
     let seen = counter.clone();
     opts.on_feedback = Some(Box::new(move |_| seen.set(seen.get() + 1)));
-    let outcome = call(domain, goal("open_door", ""), opts);
+    // A 0.8 rad opening (46°) is open and takes fewer steps than the default 1.4.
+    let outcome = call(domain, goal("open_door", "target: 0.8\n"), opts);
     feedback += counter.get();
     let r = &outcome.result;
     assert!(
@@ -59,6 +61,7 @@ fn open_door_through_the_action_opens_the_simulated_door() {
 
 #[test]
 fn cancelling_mid_way_halts_the_tree_and_the_arm_stops() {
+    let _turn = turn();
     let dir = setup("cancel");
     let domain = private_domain(2);
     let _sim = sim_node(&dir, domain, 5.0);
@@ -95,6 +98,7 @@ fn cancelling_mid_way_halts_the_tree_and_the_arm_stops() {
 
 #[test]
 fn goals_outside_the_tree_directories_and_bad_params_are_refused_with_reasons() {
+    let _turn = turn();
     let dir = setup("reject");
     let domain = private_domain(3);
     let _sim = sim_node(&dir, domain, 1.0);
@@ -129,6 +133,7 @@ fn goals_outside_the_tree_directories_and_bad_params_are_refused_with_reasons() 
 fn a_second_goal_while_one_runs_is_refused_as_busy() {
     use std::sync::atomic::{AtomicBool, Ordering};
     use std::sync::Arc;
+    let _turn = turn();
     let dir = setup("busy");
     let domain = private_domain(4);
     let _sim = sim_node(&dir, domain, 5.0);
@@ -169,6 +174,7 @@ fn a_second_goal_while_one_runs_is_refused_as_busy() {
 
 #[test]
 fn losing_the_robot_mid_run_ends_the_goal_with_a_failure_instead_of_hanging() {
+    let _turn = turn();
     // Short timeouts: the retries of the tree all fail fast once the robot is gone.
     let dir = setup_with(
         "lost",

@@ -11,6 +11,14 @@ use jamb::backends::ros2::run_tree_client::{
     call_run_tree, create_run_tree_client, CallOptions, CallOutcome,
 };
 
+/// The ROS 2 tests run one at a time: each starts two processes that want a core.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Holds the ROS 2 tests' turn; take it first in each test.
+pub fn turn() -> std::sync::MutexGuard<'static, ()> {
+    ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// A child process killed (and reaped) when dropped.
 pub struct Running {
     child: Child,
@@ -102,6 +110,8 @@ pub fn sim_node(dir: &Path, domain: u16, rate: f64) -> Running {
             config.to_str().unwrap(),
             "--rate",
             &rate.to_string(),
+            "--camera-hz",
+            "1",
             "--duration",
             "300",
         ],

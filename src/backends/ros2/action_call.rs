@@ -59,6 +59,7 @@ where
     F: Message + 'static,
 {
     let seconds = Duration::from_secs_f64;
+    let asked = std::time::Instant::now();
     tokio::time::timeout(
         seconds(discovery_timeout),
         client.goal_client().wait_for_service(node),
@@ -68,6 +69,11 @@ where
         what: format!("discovering the {what} action server"),
         seconds: discovery_timeout,
     })?;
+    let grace = super::run_tree_client::DISCOVERY_GRACE;
+    if asked.elapsed() > grace / 10 {
+        // Just discovered: let the server discover us too, or its reply goes to no one.
+        tokio::time::sleep(grace).await;
+    }
     let (goal_id, response) =
         tokio::time::timeout(seconds(response_timeout), client.async_send_goal(goal))
             .await

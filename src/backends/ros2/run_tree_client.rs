@@ -13,6 +13,9 @@ use super::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
 use super::qos;
 use super::Ros2Error;
 
+/// After discovering a server, how long to let it discover us before the first request.
+pub const DISCOVERY_GRACE: Duration = Duration::from_millis(300);
+
 /// The client type.
 pub type RunTreeClient = ActionClient<RunTreeGoal, RunTreeResult, RunTreeFeedback>;
 
@@ -100,6 +103,11 @@ pub async fn call_run_tree(
     .await
     .map_err(|_| CallError::NoServer(options.discovery_timeout))?;
     let discovery_seconds = created.elapsed().as_secs_f64();
+    if discovery_seconds > DISCOVERY_GRACE.as_secs_f64() / 10.0 {
+        // We see the server's endpoints; give the server time to see ours, or its first
+        // reply goes to no one.
+        tokio::time::sleep(DISCOVERY_GRACE).await;
+    }
     let sent = Instant::now();
     let (goal_id, response) = tokio::time::timeout(
         secs(options.discovery_timeout),

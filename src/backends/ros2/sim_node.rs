@@ -379,8 +379,15 @@ fn scene_signature(sim: &SimBackend) -> Vec<f64> {
     s
 }
 
-/// Renders and publishes camera frames at `hz` simulated frames per second; a scene that
-/// has not moved since the last render is re-sent with a new stamp instead of re-rendered.
+/// How often (simulated s) the camera loop looks whether a frame is due.
+const CAMERA_POLL: f64 = 0.05;
+/// Joint speeds below this (rad/s, m/s) count as standing still.
+const STILL: f64 = 1e-3;
+
+/// Publishes camera frames: a new rendering as soon as the robot stands still in a scene
+/// that changed since the last one (a skill captures after its motion ends), at most `hz`
+/// renderings a simulated second while it moves, and the last frame re-stamped at `hz`
+/// while nothing changes. Ray casting every frame at a fixed rate would cost a core.
 async fn camera_loop(
     sim: SimBackend,
     hz: f64,
@@ -389,27 +396,41 @@ async fn camera_loop(
     info: Publisher<CameraInfo>,
 ) {
     let mut last: Option<(Vec<f64>, (PointCloud2, Image, CameraInfo))> = None;
+    let mut last_publish = f64::NEG_INFINITY;
+    let mut last_render = f64::NEG_INFINITY;
     loop {
+        let now = sim.now();
         let signature = scene_signature(&sim);
         let unchanged = last.as_ref().is_some_and(|(s, _)| {
             s.len() == signature.len()
                 && s.iter().zip(&signature).all(|(a, b)| (a - b).abs() < 1e-5)
         });
-        if !unchanged {
+        let still = sim
+            .joint_state()
+            .now_or_never()
+            .and_then(Result::ok)
+            .is_some_and(|j| j.velocities.iter().all(|v| v.abs() < STILL));
+        let due = now - last_publish >= 1.0 / hz;
+        let render = !unchanged && (still || now - last_render >= 1.0 / hz);
+        if render {
             if let Ok(frame) = sim.capture().await {
                 last = Some((signature, camera_messages(&frame)));
+                last_render = now;
             }
         }
-        if let Some((_, (c, i, k))) = last.as_mut() {
-            let stamp = Time::from_seconds(sim.now());
-            c.header.stamp = stamp;
-            i.header.stamp = stamp;
-            k.header.stamp = stamp;
-            let _ = info.publish(k.clone());
-            let _ = image.publish(i.clone());
-            let _ = cloud.publish(c.clone());
+        if render || due {
+            if let Some((_, (c, i, k))) = last.as_mut() {
+                let stamp = Time::from_seconds(sim.now());
+                c.header.stamp = stamp;
+                i.header.stamp = stamp;
+                k.header.stamp = stamp;
+                let _ = info.publish(k.clone());
+                let _ = image.publish(i.clone());
+                let _ = cloud.publish(c.clone());
+                last_publish = now;
+            }
         }
-        let _ = sim.sleep(1.0 / hz).await;
+        let _ = sim.sleep(CAMERA_POLL).await;
     }
 }
 
