@@ -207,3 +207,57 @@ fn losing_the_robot_mid_run_ends_the_goal_with_a_failure_instead_of_hanging() {
         outcome.total_seconds
     );
 }
+
+#[test]
+fn with_the_preempt_policy_a_new_goal_cancels_the_running_one() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+    let _turn = turn();
+    let dir = setup_with("preempt", "run_tree: {busy: preempt}\n");
+    let domain = private_domain(6);
+    let _sim = sim_node(&dir, domain, 5.0);
+    let server = serve(&dir, domain);
+    let running = Arc::new(AtomicBool::new(false));
+    let first = {
+        let running = running.clone();
+        std::thread::spawn(move || {
+            let mut opts = options(120.0);
+            opts.on_feedback = Some(Box::new(move |_| running.store(true, Ordering::SeqCst)));
+            call(domain, goal("open_door", ""), opts)
+        })
+    };
+    let started = std::time::Instant::now();
+    while !running.load(Ordering::SeqCst) {
+        assert!(
+            started.elapsed() < Duration::from_secs(90),
+            "the first goal never ran\n{}",
+            server.stderr_text()
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let mut opts = options(60.0);
+    // The new goal runs: stop it at its first feedback.
+    opts.cancel_when = Some(Box::new(|_| true));
+    let second = call(domain, goal("open_door", ""), opts);
+    let first = first.join().unwrap();
+    assert_eq!(first.status, GoalStatusEnum::Canceled, "{:?}", first.result);
+    assert!(
+        first
+            .result
+            .failure_reason
+            .starts_with("preempted by a new goal"),
+        "{}",
+        first.result.failure_reason
+    );
+    assert!(
+        second.cancelled,
+        "the new goal never ran: {:?}",
+        second.result
+    );
+    assert_eq!(
+        second.status,
+        GoalStatusEnum::Canceled,
+        "{:?}",
+        second.result
+    );
+}
