@@ -19,3 +19,16 @@ trees: [../trees]
 skills: ../skills
 # Learning settings (fit parameters of the kinematic models).
 learning: learning.yaml
+# The HTTP mission API (`jamb serve --http ADDR`; --http overrides `bind`).
+http:
+  # Loopback only unless a token is configured: another address without a token is refused.
+  bind: 127.0.0.1:8470
+  # The bearer token every route but /healthz requires: read from `token_file` when set,
+  # else from the environment variable `token_env`. With neither, only loopback is served
+  # and requests need no token.
+  # token_file: /etc/jamb/http_token
+  token_env: JAMB_HTTP_TOKEN
+  # Whether `"preempt": true` may cancel the running mission to start another.
+  allow_preempt: false
+  # The largest request body accepted (bytes).
+  body_limit_bytes: 16384

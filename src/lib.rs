@@ -7,6 +7,7 @@ pub mod backends;
 pub mod bt;
 pub mod cli;
 pub mod geometry;
+pub mod http;
 pub mod learning;
 pub mod manipulation;
 pub mod mission;

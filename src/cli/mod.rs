@@ -14,6 +14,7 @@ pub mod palette;
 mod perceive;
 mod run;
 mod schema;
+mod serve;
 mod show;
 mod sim;
 mod test;
@@ -66,6 +67,8 @@ pub enum Command {
     Perceive(perceive::PerceiveArgs),
     /// Detect doors and handles in images; with --labels, report per-class AP and mAP.
     Detect(detect::DetectArgs),
+    /// Serve missions to a mission layer: the HTTP mission API with --http ADDR.
+    Serve(serve::ServeArgs),
 }
 
 /// Runs one parsed command line.
@@ -87,5 +90,6 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Perceive(args) => perceive::run(args),
         Command::Detect(args) => detect::run(args),
         Command::Sim(args) => sim::run(args),
+        Command::Serve(args) => serve::run(args),
     }
 }

@@ -1,6 +1,7 @@
 //! `config/default.yaml`: which backend, world, robot model, detector, data directory and
 //! tree directories a mission uses. Relative paths are relative to the config file.
 
+use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
@@ -46,6 +47,58 @@ struct ConfigFile {
     skills: Option<PathBuf>,
     #[serde(default)]
     learning: Option<PathBuf>,
+    #[serde(default)]
+    http: Option<HttpFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HttpFile {
+    #[serde(default)]
+    bind: Option<SocketAddr>,
+    #[serde(default)]
+    token_file: Option<PathBuf>,
+    #[serde(default)]
+    token_env: Option<String>,
+    #[serde(default)]
+    allow_preempt: Option<bool>,
+    #[serde(default)]
+    body_limit_bytes: Option<usize>,
+}
+
+/// The HTTP mission API's settings (`jamb serve --http`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct HttpConfig {
+    /// Where the server listens; anything but loopback needs a token.
+    pub bind: SocketAddr,
+    /// A file holding the bearer token (surrounding whitespace ignored).
+    pub token_file: Option<PathBuf>,
+    /// The environment variable holding the bearer token, when no file is given.
+    pub token_env: Option<String>,
+    /// Whether `"preempt": true` may cancel a running mission to start another.
+    pub allow_preempt: bool,
+    /// The largest request body accepted (bytes).
+    pub body_limit_bytes: usize,
+}
+
+impl Default for HttpConfig {
+    fn default() -> Self {
+        HttpConfig {
+            bind: SocketAddr::from(([127, 0, 0, 1], 8470)),
+            token_file: None,
+            token_env: Some("JAMB_HTTP_TOKEN".into()),
+            allow_preempt: false,
+            body_limit_bytes: 16 * 1024,
+        }
+    }
+}
+
+/// True for a name a tree may be started by: letters, digits, `_` and `-`, never a path.
+pub fn is_plain_tree_name(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
 }
 
 /// A resolved mission configuration (all paths absolute or relative to the working
@@ -64,6 +117,8 @@ pub struct MissionConfig {
     pub skills: PathBuf,
     /// Learning settings file, if any.
     pub learning: Option<PathBuf>,
+    /// The HTTP mission API.
+    pub http: HttpConfig,
 }
 
 impl MissionConfig {
@@ -79,6 +134,7 @@ impl MissionConfig {
             trees: vec![root.join("trees")],
             skills: root.join("skills"),
             learning: None,
+            http: HttpConfig::default(),
         }
     }
 
@@ -106,6 +162,16 @@ impl MissionConfig {
                 .unwrap_or(d.trees),
             skills: file.skills.map(at).unwrap_or(d.skills),
             learning: file.learning.map(at),
+            http: match file.http {
+                Some(h) => HttpConfig {
+                    bind: h.bind.unwrap_or(d.http.bind),
+                    token_file: h.token_file.map(at),
+                    token_env: h.token_env.or(d.http.token_env),
+                    allow_preempt: h.allow_preempt.unwrap_or(d.http.allow_preempt),
+                    body_limit_bytes: h.body_limit_bytes.unwrap_or(d.http.body_limit_bytes),
+                },
+                None => d.http,
+            },
         };
         if let Some(dir) = std::env::var_os("JAMB_DATA_DIR") {
             config.data_dir = Some(PathBuf::from(dir));
@@ -116,11 +182,7 @@ impl MissionConfig {
     /// The tree file a name stands for: `NAME.yaml` in the first tree directory that has
     /// it. Names are plain identifiers, never paths.
     pub fn tree_file(&self, name: &str) -> anyhow::Result<PathBuf> {
-        let plain = !name.is_empty()
-            && name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-        if !plain {
+        if !is_plain_tree_name(name) {
             anyhow::bail!("tree name '{name}' must be a plain name (letters, digits, _ and -)");
         }
         for dir in &self.trees {

@@ -20,7 +20,7 @@ pub mod progress;
 pub mod report;
 
 pub use cancel::CancelToken;
-pub use config::{DetectorChoice, MissionConfig};
+pub use config::{DetectorChoice, HttpConfig, MissionConfig};
 pub use executive::{Executive, MissionError, Params, RunOptions};
 pub use progress::Progress;
 pub use report::{MissionReport, Outcome};

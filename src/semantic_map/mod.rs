@@ -8,6 +8,7 @@
 mod doors;
 mod error;
 mod experiences;
+mod missions;
 pub mod record;
 mod schema;
 mod yaml;
@@ -17,6 +18,7 @@ use std::path::{Path, PathBuf};
 use rusqlite::Connection;
 
 pub use error::MapError;
+pub use missions::MissionRecord;
 pub use record::{DoorRecord, HandlePose, MapDocument};
 pub use schema::SCHEMA_VERSION;
 

@@ -38,9 +38,21 @@ CREATE TABLE IF NOT EXISTS experiences (
     selection TEXT NOT NULL
 );
 CREATE INDEX IF NOT EXISTS experiences_by_class ON experiences(class);
+CREATE TABLE IF NOT EXISTS missions (
+    id            TEXT PRIMARY KEY,
+    tree          TEXT NOT NULL,
+    outcome       TEXT NOT NULL,
+    started_unix  INTEGER NOT NULL,
+    finished_unix INTEGER NOT NULL,
+    report        TEXT NOT NULL
+);
+CREATE INDEX IF NOT EXISTS missions_by_finish ON missions(finished_unix);
 ";
 
 /// Opens (creating if needed) the database at `path` in WAL mode.
+///
+/// Every statement of the schema is `IF NOT EXISTS`, so a database made before a table was
+/// added gains it on the next open and keeps its rows.
 ///
 /// WAL lets readers run while a writer commits; `synchronous = FULL` makes every
 /// committed transaction durable; a writer killed mid-transaction leaves only an

@@ -1,0 +1,60 @@
+//! `jamb serve`: serve missions to a mission layer. With `--http ADDR`, the HTTP mission
+//! API (see `jamb::http`); the ROS 2 action server is a separate build feature.
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use anyhow::Context;
+
+use super::run::mission_config;
+use crate::http::{HttpServer, Settings, Token};
+use crate::mission::Executive;
+
+/// Serve missions to a mission layer (HTTP with --http).
+#[derive(Debug, clap::Args)]
+pub struct ServeArgs {
+    /// The mission configuration (default: config/default.yaml when it exists).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Serve the HTTP mission API on this address (e.g. 127.0.0.1:8470); overrides the
+    /// configuration's http.bind.
+    #[arg(long, value_name = "ADDR")]
+    pub http: Option<SocketAddr>,
+    /// Read the bearer token from this file (overrides http.token_file / http.token_env).
+    #[arg(long, value_name = "FILE")]
+    pub token_file: Option<PathBuf>,
+}
+
+pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
+    let Some(addr) = args.http else {
+        anyhow::bail!(
+            "jamb serve needs --http ADDR: the ROS 2 mission node is not built into this build"
+        );
+    };
+    let config = mission_config(args.config.as_deref())?;
+    let mut settings = Settings::from_config(&config.http)?;
+    settings.bind = addr;
+    if let Some(path) = &args.token_file {
+        settings.token = Some(Token::from_file(path)?);
+    }
+    if settings.token.is_none() {
+        eprintln!("no token configured: serving loopback only, without authentication");
+    }
+    let executive = Arc::new(Executive::from_mission_config(config)?);
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()?;
+    runtime.block_on(async move {
+        let server = HttpServer::start(executive, settings).await?;
+        eprintln!("mission API on http://{}/ (Ctrl-C stops)", server.addr());
+        tokio::signal::ctrl_c()
+            .await
+            .context("waiting for Ctrl-C")?;
+        eprintln!("stopping: cancelling any running mission");
+        server.shutdown().await;
+        anyhow::Ok(())
+    })?;
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,200 @@
+//! Starting, running and cancelling missions. One robot, one mission: a request while one
+//! runs gets `409`, unless it asks to preempt and the configuration allows it, in which case
+//! the running mission is cancelled (tree halted, arm stopped) before the new one starts.
+//!
+//! A mission runs on a blocking tokio task with its own current-thread runtime: the
+//! simulator's discrete-event clock wants a single-threaded executor, and the HTTP workers
+//! stay free however long a skill computes.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::Duration;
+
+use super::error::ApiError;
+use super::metrics::Metrics;
+use super::persistence;
+use super::state::{unix_now, AppState, MissionEntry, MissionStatus};
+use crate::bt::visual::TraceLine;
+use crate::bt::{Observer, Status, TraceEvent};
+use crate::mission::{Executive, Outcome, Params, RunOptions};
+use crate::robot::interface::Clock;
+use crate::semantic_map::MissionRecord;
+
+/// How long a preempting request or a cancel waits for the running mission to stop.
+pub const STOP_WAIT: Duration = Duration::from_secs(30);
+
+/// Forwards every trace event to the mission's stream and times skills in robot time.
+struct StreamObserver {
+    entry: Arc<MissionEntry>,
+    metrics: Arc<Metrics>,
+    clock: Arc<dyn Clock>,
+    /// Robot time at which each running leaf (by node id) started.
+    started: HashMap<usize, f64>,
+}
+
+impl Observer for StreamObserver {
+    fn on_event(&mut self, e: &TraceEvent) {
+        if e.node.is_leaf {
+            if e.to == Status::Running && e.from != Status::Running {
+                self.started.insert(e.node.id, self.clock.now());
+            } else if e.from == Status::Running && e.to != Status::Running {
+                if let Some(t0) = self.started.remove(&e.node.id) {
+                    self.metrics.skill_ran(&e.node.kind, self.clock.now() - t0);
+                }
+            }
+        }
+        if let Ok(json) = serde_json::to_string(&TraceLine::from_event(e)) {
+            self.entry.push_event(json);
+        }
+    }
+}
+
+fn status_of(outcome: Outcome) -> MissionStatus {
+    match outcome {
+        Outcome::Success => MissionStatus::Success,
+        Outcome::Failure => MissionStatus::Failure,
+        Outcome::Cancelled => MissionStatus::Cancelled,
+    }
+}
+
+/// Runs the mission to its end on this (blocking) thread, stores the report, then marks
+/// the entry finished.
+fn run_to_end(
+    executive: &Executive,
+    metrics: &Arc<Metrics>,
+    entry: &Arc<MissionEntry>,
+    params: Params,
+) {
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(r) => r,
+        Err(e) => {
+            metrics.mission_finished("error", None);
+            entry.finish(MissionStatus::Error, None, Some(format!("runtime: {e}")));
+            return;
+        }
+    };
+    let progress_entry = entry.clone();
+    let options = RunOptions {
+        main: entry.main.clone(),
+        on_event: Some(Box::new(move |p, _| progress_entry.set_progress(p))),
+        observers: vec![Box::new(StreamObserver {
+            entry: entry.clone(),
+            metrics: metrics.clone(),
+            clock: executive.services().robot.clock.clone(),
+            started: HashMap::new(),
+        })],
+        cancel: Some(entry.cancel.clone()),
+        mocks: Vec::new(),
+        allow_paths: false,
+    };
+    match runtime.block_on(executive.run_with(&entry.tree, params, options)) {
+        Ok(report) => {
+            let status = status_of(report.outcome);
+            let json = serde_json::to_value(&report).ok();
+            if let Some(json) = &json {
+                let record = MissionRecord {
+                    id: entry.id.clone(),
+                    tree: entry.tree.clone(),
+                    outcome: status.name().to_string(),
+                    started_unix: entry.started_unix,
+                    finished_unix: unix_now(),
+                    report: json.clone(),
+                };
+                // The outcome stays readable in memory if the database refuses it.
+                if let Err(e) = persistence::store(executive, &record) {
+                    eprintln!("mission {}: report not stored: {e}", entry.id);
+                }
+            }
+            metrics.mission_finished(status.name(), Some(&report));
+            entry.finish(status, json, None);
+        }
+        Err(e) => {
+            metrics.mission_finished("error", None);
+            entry.finish(MissionStatus::Error, None, Some(e.to_string()));
+        }
+    }
+}
+
+/// Starts `entry` on its own task.
+fn launch(state: &AppState, entry: Arc<MissionEntry>, params: Params) {
+    let executive = state.executive.clone();
+    let metrics = state.metrics.clone();
+    metrics.mission_started();
+    let (run_entry, run_metrics) = (entry.clone(), metrics.clone());
+    let task = tokio::task::spawn_blocking(move || {
+        run_to_end(&executive, &run_metrics, &run_entry, params)
+    });
+    tokio::spawn(async move {
+        if let Err(join) = task.await {
+            metrics.mission_finished("error", None);
+            entry.finish(
+                MissionStatus::Error,
+                None,
+                Some(format!("the mission runner stopped: {join}")),
+            );
+        }
+    });
+}
+
+/// Cancels a running mission and waits (at most [`STOP_WAIT`]) until it has stopped.
+pub async fn stop(entry: &MissionEntry) -> bool {
+    entry.cancel.cancel();
+    tokio::time::timeout(STOP_WAIT, entry.finished())
+        .await
+        .is_ok()
+}
+
+/// Starts a checked mission request, or refuses it while another mission runs.
+pub async fn start(
+    state: &AppState,
+    tree: &str,
+    main: Option<String>,
+    params: Params,
+    preempt: bool,
+) -> Result<Arc<MissionEntry>, ApiError> {
+    let mut preempted = false;
+    loop {
+        let running = {
+            let mut registry = state.registry();
+            match registry.running() {
+                None => {
+                    let entry = MissionEntry::new(tree, main);
+                    registry.insert_running(entry.clone());
+                    drop(registry);
+                    launch(state, entry.clone(), params);
+                    return Ok(entry);
+                }
+                Some(running) => running,
+            }
+        };
+        if !preempt {
+            return Err(ApiError::conflict(format!(
+                "mission {} ({}) is running; one mission at a time",
+                running.id, running.tree
+            )));
+        }
+        if !state.allow_preempt {
+            return Err(ApiError::conflict(format!(
+                "mission {} ({}) is running and this server does not allow preempting it (http.allow_preempt)",
+                running.id, running.tree
+            )));
+        }
+        if preempted {
+            // Someone else started a mission in the moment after ours was stopped.
+            return Err(ApiError::conflict(format!(
+                "mission {} ({}) started meanwhile",
+                running.id, running.tree
+            )));
+        }
+        if !stop(&running).await {
+            return Err(ApiError::new(
+                axum::http::StatusCode::SERVICE_UNAVAILABLE,
+                format!("mission {} did not stop within {STOP_WAIT:?}", running.id),
+            ));
+        }
+        preempted = true;
+    }
+}
