@@ -27,6 +27,24 @@ pub struct ServeArgs {
     pub token_file: Option<PathBuf>,
 }
 
+/// Resolves on Ctrl-C or, on Unix, SIGTERM (a service manager stopping the server): either
+/// way the running mission is cancelled and the robot stopped before the process ends.
+async fn stop_requested() -> anyhow::Result<()> {
+    #[cfg(unix)]
+    {
+        use tokio::signal::unix::{signal, SignalKind};
+        let mut term = signal(SignalKind::terminate()).context("installing SIGTERM handler")?;
+        tokio::select! {
+            r = tokio::signal::ctrl_c() => r.context("waiting for Ctrl-C"),
+            _ = term.recv() => Ok(()),
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        tokio::signal::ctrl_c().await.context("waiting for Ctrl-C")
+    }
+}
+
 pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
     let Some(addr) = args.http else {
         anyhow::bail!(
@@ -48,10 +66,11 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         .build()?;
     runtime.block_on(async move {
         let server = HttpServer::start(executive, settings).await?;
-        eprintln!("mission API on http://{}/ (Ctrl-C stops)", server.addr());
-        tokio::signal::ctrl_c()
-            .await
-            .context("waiting for Ctrl-C")?;
+        eprintln!(
+            "mission API on http://{}/ (Ctrl-C or SIGTERM stops)",
+            server.addr()
+        );
+        stop_requested().await?;
         eprintln!("stopping: cancelling any running mission");
         server.shutdown().await;
         anyhow::Ok(())

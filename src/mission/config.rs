@@ -223,3 +223,57 @@ impl MissionConfig {
         names
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("jamb-config-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("config.yaml");
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn the_shipped_config_has_the_default_http_settings() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("config/default.yaml");
+        assert_eq!(
+            MissionConfig::load(path).unwrap().http,
+            HttpConfig::default()
+        );
+    }
+
+    #[test]
+    fn the_http_section_is_read_and_checked() {
+        let path = write(
+            "http",
+            "http:\n  bind: 0.0.0.0:9000\n  token_file: token.txt\n  allow_preempt: true\n",
+        );
+        let http = MissionConfig::load(&path).unwrap().http;
+        assert_eq!(http.bind, "0.0.0.0:9000".parse().unwrap());
+        assert_eq!(
+            http.token_file,
+            Some(path.parent().unwrap().join("token.txt"))
+        );
+        assert!(http.allow_preempt);
+        assert_eq!(
+            http.body_limit_bytes,
+            HttpConfig::default().body_limit_bytes
+        );
+        let typo = write("http-typo", "http:\n  allow_preemption: true\n");
+        assert!(MissionConfig::load(typo).is_err());
+        let bad = write("http-bad", "http:\n  bind: not-an-address\n");
+        assert!(MissionConfig::load(bad).is_err());
+    }
+
+    #[test]
+    fn only_plain_names_name_trees() {
+        assert!(is_plain_tree_name("open_door"));
+        assert!(is_plain_tree_name("open-door2"));
+        for bad in ["", "..", "../x", "a/b", "a.yaml", "a b", "a\\b"] {
+            assert!(!is_plain_tree_name(bad), "{bad}");
+        }
+    }
+}

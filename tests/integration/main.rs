@@ -3,6 +3,7 @@
 
 mod sim_support;
 
+mod http_api;
 mod import_xml;
 mod learning_articulation_data;
 mod learning_cli;
