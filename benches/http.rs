@@ -128,10 +128,15 @@ fn main() {
         .build()
         .unwrap();
     runtime.block_on(async {
-        let (quiet, _) = episode(&data, 0).await;
+        let mut quiet_runs = Vec::new();
+        for _ in 0..3 {
+            quiet_runs.push(episode(&data, 0).await.0);
+        }
+        let quiet = quiet_runs[0].clone();
+        let quiet_wall = median(quiet_runs.iter().map(|o| o.wall_s).collect());
         println!(
-            "without load: {} in {:.1} s robot time, {} ticks, {:.3} s wall",
-            quiet.outcome, quiet.robot_time_s, quiet.ticks, quiet.wall_s
+            "without load: {} in {:.1} s robot time, {} ticks; median wall of 3 runs {:.3} s",
+            quiet.outcome, quiet.robot_time_s, quiet.ticks, quiet_wall
         );
         let mut latencies = Vec::new();
         let mut loaded = Vec::new();
@@ -166,7 +171,7 @@ fn main() {
             loaded.len(),
             loaded.len(),
             median(loaded.iter().map(|o| o.wall_s).collect()),
-            quiet.wall_s
+            quiet_wall
         );
     });
     let _ = std::fs::remove_dir_all(&data);

@@ -93,10 +93,10 @@ pub struct Auth {
 
 fn bearer(headers: &HeaderMap) -> Option<&[u8]> {
     let value = headers.get(header::AUTHORIZATION)?.as_bytes();
-    let scheme = value.get(..7)?;
+    let (scheme, token) = (value.get(..7)?, value.get(7..)?);
     scheme
         .eq_ignore_ascii_case(b"bearer ")
-        .then(|| value[7..].trim_ascii())
+        .then(|| token.trim_ascii())
 }
 
 /// True when `Host` names a loopback host (`localhost`, `127.x.x.x`, `[::1]`).
