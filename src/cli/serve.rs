@@ -9,6 +9,7 @@ use std::sync::Arc;
 use anyhow::Context;
 
 use super::run::mission_config;
+use crate::http::auth::check_bind;
 use crate::http::{HttpServer, Settings, Token};
 use crate::mission::Executive;
 
@@ -57,6 +58,8 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.token_file {
         settings.token = Some(Token::from_file(path)?);
     }
+    // Refused before the robot is set up.
+    check_bind(settings.bind, settings.token.as_ref())?;
     if settings.token.is_none() {
         eprintln!("no token configured: serving loopback only, without authentication");
     }
