@@ -72,7 +72,8 @@ pub enum Command {
     Perceive(perceive::PerceiveArgs),
     /// Detect doors and handles in images; with --labels, report per-class AP and mAP.
     Detect(detect::DetectArgs),
-    /// Run jamb as a ROS 2 node: the /jamb/run_tree action server on the HSR.
+    /// Serve missions to a mission layer: the HTTP mission API with --http ADDR, else the
+    /// ROS 2 node with the /jamb/run_tree action server on the HSR.
     Serve(serve::ServeArgs),
     /// Start a tree on a running `jamb serve` through /jamb/run_tree.
     Call(call::CallArgs),

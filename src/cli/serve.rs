@@ -1,20 +1,86 @@
-//! `jamb serve`: run jamb as a node for a mission layer. With the ROS 2 backend this is the
-//! `/jamb/run_tree` action server driving the HSR.
+//! `jamb serve`: serve missions to a mission layer. With `--http ADDR`, the HTTP mission
+//! API (see `jamb::http`); without, the ROS 2 node with the `/jamb/run_tree` action
+//! server driving the HSR (see `serve_ros2`).
 
+use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 
+use anyhow::Context;
+
+use super::run::mission_config;
 use super::serve_ros2;
+use crate::http::auth::check_bind;
+use crate::http::{HttpServer, Settings, Token};
+use crate::mission::Executive;
 
-/// Run jamb as a node a mission layer starts trees through.
+/// Serve missions to a mission layer: the HTTP API with --http, else the ROS 2 node.
 #[derive(Debug, clap::Args)]
 pub struct ServeArgs {
-    /// The mission configuration (default: config/default.yaml when it exists); its `ros2`
-    /// file names the topics, actions and timeouts.
+    /// The mission configuration (default: config/default.yaml when it exists); for the
+    /// ROS 2 node its `ros2` file names the topics, actions and timeouts.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Serve the HTTP mission API on this address (e.g. 127.0.0.1:8470); overrides the
+    /// configuration's http.bind.
+    #[arg(long, value_name = "ADDR")]
+    pub http: Option<SocketAddr>,
+    /// Read the bearer token from this file (overrides http.token_file / http.token_env).
+    #[arg(long, value_name = "FILE")]
+    pub token_file: Option<PathBuf>,
+}
+
+/// Resolves on Ctrl-C or, on Unix, SIGTERM (a service manager stopping the server): either
+/// way the running mission is cancelled and the robot stopped before the process ends.
+async fn stop_requested() -> anyhow::Result<()> {
+    #[cfg(unix)]
+    {
+        use tokio::signal::unix::{signal, SignalKind};
+        let mut term = signal(SignalKind::terminate()).context("installing SIGTERM handler")?;
+        tokio::select! {
+            r = tokio::signal::ctrl_c() => r.context("waiting for Ctrl-C"),
+            _ = term.recv() => Ok(()),
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        tokio::signal::ctrl_c().await.context("waiting for Ctrl-C")
+    }
 }
 
 pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
-    serve_ros2::run(args.config)
+    let Some(addr) = args.http else {
+        if args.token_file.is_some() {
+            anyhow::bail!("--token-file belongs to the HTTP API: add --http ADDR");
+        }
+        return serve_ros2::run(args.config);
+    };
+    let config = mission_config(args.config.as_deref())?;
+    let mut settings = Settings::from_config(&config.http)?;
+    settings.bind = addr;
+    if let Some(path) = &args.token_file {
+        settings.token = Some(Token::from_file(path)?);
+    }
+    // Refused before the robot is set up.
+    check_bind(settings.bind, settings.token.as_ref())?;
+    if settings.token.is_none() {
+        eprintln!("no token configured: serving loopback only, without authentication");
+    }
+    let executive = Arc::new(Executive::from_mission_config(config)?);
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()?;
+    runtime.block_on(async move {
+        let server = HttpServer::start(executive, settings).await?;
+        eprintln!(
+            "mission API on http://{}/ (Ctrl-C or SIGTERM stops)",
+            server.addr()
+        );
+        stop_requested().await?;
+        eprintln!("stopping: cancelling any running mission");
+        server.shutdown().await;
+        anyhow::Ok(())
+    })?;
+    Ok(ExitCode::SUCCESS)
 }

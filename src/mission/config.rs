@@ -1,6 +1,7 @@
 //! `config/default.yaml`: which backend, world, robot model, detector, data directory and
 //! tree directories a mission uses. Relative paths are relative to the config file.
 
+use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
@@ -50,6 +51,58 @@ struct ConfigFile {
     learning: Option<PathBuf>,
     #[serde(default)]
     ros2: Option<PathBuf>,
+    #[serde(default)]
+    http: Option<HttpFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HttpFile {
+    #[serde(default)]
+    bind: Option<SocketAddr>,
+    #[serde(default)]
+    token_file: Option<PathBuf>,
+    #[serde(default)]
+    token_env: Option<String>,
+    #[serde(default)]
+    allow_preempt: Option<bool>,
+    #[serde(default)]
+    body_limit_bytes: Option<usize>,
+}
+
+/// The HTTP mission API's settings (`jamb serve --http`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct HttpConfig {
+    /// Where the server listens; anything but loopback needs a token.
+    pub bind: SocketAddr,
+    /// A file holding the bearer token (surrounding whitespace ignored).
+    pub token_file: Option<PathBuf>,
+    /// The environment variable holding the bearer token, when no file is given.
+    pub token_env: Option<String>,
+    /// Whether `"preempt": true` may cancel a running mission to start another.
+    pub allow_preempt: bool,
+    /// The largest request body accepted (bytes).
+    pub body_limit_bytes: usize,
+}
+
+impl Default for HttpConfig {
+    fn default() -> Self {
+        HttpConfig {
+            bind: SocketAddr::from(([127, 0, 0, 1], 8470)),
+            token_file: None,
+            token_env: Some("JAMB_HTTP_TOKEN".into()),
+            allow_preempt: false,
+            body_limit_bytes: 16 * 1024,
+        }
+    }
+}
+
+/// True for a name a tree may be started by: letters, digits, `_` and `-`, never a path.
+pub fn is_plain_tree_name(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
 }
 
 /// A resolved mission configuration (all paths absolute or relative to the working
@@ -70,6 +123,8 @@ pub struct MissionConfig {
     pub learning: Option<PathBuf>,
     /// The ROS 2 backend's names and timeouts (`config/hsr_ros2.yaml`).
     pub ros2: PathBuf,
+    /// The HTTP mission API.
+    pub http: HttpConfig,
 }
 
 impl MissionConfig {
@@ -86,6 +141,7 @@ impl MissionConfig {
             skills: root.join("skills"),
             learning: None,
             ros2: root.join("config/hsr_ros2.yaml"),
+            http: HttpConfig::default(),
         }
     }
 
@@ -114,6 +170,16 @@ impl MissionConfig {
             skills: file.skills.map(at).unwrap_or(d.skills),
             learning: file.learning.map(at),
             ros2: file.ros2.map(at).unwrap_or(d.ros2),
+            http: match file.http {
+                Some(h) => HttpConfig {
+                    bind: h.bind.unwrap_or(d.http.bind),
+                    token_file: h.token_file.map(at),
+                    token_env: h.token_env.or(d.http.token_env),
+                    allow_preempt: h.allow_preempt.unwrap_or(d.http.allow_preempt),
+                    body_limit_bytes: h.body_limit_bytes.unwrap_or(d.http.body_limit_bytes),
+                },
+                None => d.http,
+            },
         };
         if let Some(dir) = std::env::var_os("JAMB_DATA_DIR") {
             config.data_dir = Some(PathBuf::from(dir));
@@ -124,11 +190,7 @@ impl MissionConfig {
     /// The tree file a name stands for: `NAME.yaml` in the first tree directory that has
     /// it. Names are plain identifiers, never paths.
     pub fn tree_file(&self, name: &str) -> anyhow::Result<PathBuf> {
-        let plain = !name.is_empty()
-            && name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-        if !plain {
+        if !is_plain_tree_name(name) {
             anyhow::bail!("tree name '{name}' must be a plain name (letters, digits, _ and -)");
         }
         for dir in &self.trees {
@@ -167,5 +229,59 @@ impl MissionConfig {
         }
         names.sort();
         names
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("jamb-config-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("config.yaml");
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn the_shipped_config_has_the_default_http_settings() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("config/default.yaml");
+        assert_eq!(
+            MissionConfig::load(path).unwrap().http,
+            HttpConfig::default()
+        );
+    }
+
+    #[test]
+    fn the_http_section_is_read_and_checked() {
+        let path = write(
+            "http",
+            "http:\n  bind: 0.0.0.0:9000\n  token_file: token.txt\n  allow_preempt: true\n",
+        );
+        let http = MissionConfig::load(&path).unwrap().http;
+        assert_eq!(http.bind, "0.0.0.0:9000".parse().unwrap());
+        assert_eq!(
+            http.token_file,
+            Some(path.parent().unwrap().join("token.txt"))
+        );
+        assert!(http.allow_preempt);
+        assert_eq!(
+            http.body_limit_bytes,
+            HttpConfig::default().body_limit_bytes
+        );
+        let typo = write("http-typo", "http:\n  allow_preemption: true\n");
+        assert!(MissionConfig::load(typo).is_err());
+        let bad = write("http-bad", "http:\n  bind: not-an-address\n");
+        assert!(MissionConfig::load(bad).is_err());
+    }
+
+    #[test]
+    fn only_plain_names_name_trees() {
+        assert!(is_plain_tree_name("open_door"));
+        assert!(is_plain_tree_name("open-door2"));
+        for bad in ["", "..", "../x", "a/b", "a.yaml", "a b", "a\\b"] {
+            assert!(!is_plain_tree_name(bad), "{bad}");
+        }
     }
 }
