@@ -339,20 +339,17 @@ fn hypothesis(
     match kind {
         ModelKind::Rigid => Some(rigid_from(&points[idx[0]])),
         ModelKind::Prismatic => line_through(&points[idx[0]], &points[idx[1]]),
-        ModelKind::Revolute if orientations.is_some() && round.is_multiple_of(2) => {
-            revolute_from_poses(
-                points,
-                orientations.unwrap_or_default(),
-                idx.iter().map(|&i| (i, 1.0)),
+        ModelKind::Revolute => match orientations {
+            Some(o) if round.is_multiple_of(2) => {
+                revolute_from_poses(points, o, idx.iter().map(|&i| (i, 1.0)), params.max_radius)
+            }
+            _ => circle_through(
+                &points[idx[0]],
+                &points[idx[1]],
+                &points[idx[2]],
                 params.max_radius,
-            )
-        }
-        ModelKind::Revolute => circle_through(
-            &points[idx[0]],
-            &points[idx[1]],
-            &points[idx[2]],
-            params.max_radius,
-        ),
+            ),
+        },
     }
 }
 

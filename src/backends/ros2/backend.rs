@@ -594,16 +594,7 @@ impl Base for Ros2Backend {
 
     fn drive(&self, velocity: BaseVelocity, seconds: f64) -> RobotFuture<'_, ()> {
         async move {
-            if ![velocity.vx, velocity.vy, velocity.wz, seconds]
-                .iter()
-                .all(|v| v.is_finite())
-                || seconds < 0.0
-            {
-                return Err(RobotError::rejected(
-                    "base velocity",
-                    "needs finite values and a non-negative duration",
-                ));
-            }
+            velocity.check_command(seconds)?;
             /// Publishes a zero twist when dropped (a halted drive stops the base).
             struct StopOnDrop<'a>(&'a Publisher<Twist>);
             impl Drop for StopOnDrop<'_> {

@@ -263,16 +263,7 @@ impl Base for SimBackend {
 
     fn drive(&self, velocity: BaseVelocity, seconds: f64) -> RobotFuture<'_, ()> {
         async move {
-            if ![velocity.vx, velocity.vy, velocity.wz, seconds]
-                .iter()
-                .all(|v| v.is_finite())
-                || seconds < 0.0
-            {
-                return Err(RobotError::rejected(
-                    "base velocity",
-                    "needs finite values and a non-negative duration",
-                ));
-            }
+            velocity.check_command(seconds)?;
             let vars = {
                 let mut s = lock(&self.shared);
                 let end = s.time_us + (seconds * 1e6).round() as u64;

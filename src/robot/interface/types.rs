@@ -101,6 +101,25 @@ pub struct BaseVelocity {
     pub wz: f64,
 }
 
+impl BaseVelocity {
+    /// Checks a command to drive at this velocity for `seconds`: every value finite
+    /// and the duration not negative. Every backend refuses the same commands.
+    pub fn check_command(&self, seconds: f64) -> Result<(), super::RobotError> {
+        if [self.vx, self.vy, self.wz, seconds]
+            .iter()
+            .all(|v| v.is_finite())
+            && seconds >= 0.0
+        {
+            Ok(())
+        } else {
+            Err(super::RobotError::rejected(
+                "base velocity",
+                "needs finite values and a non-negative duration",
+            ))
+        }
+    }
+}
+
 /// A force (N) and torque (N·m) in a named frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Wrench {
