@@ -17,7 +17,7 @@ fit:
   em_tolerance: 0.0001    # EM stops once gamma changes by less than this
   refine_rounds: 3        # rounds of weighted least squares + EM after MLESAC
   lm_iterations: 15       # Levenberg-Marquardt iterations per round (revolute)
-  max_radius: 2.0         # largest revolute radius, m (household hinges are < ~1.2 m;
+  max_radius: 1.2         # largest revolute radius, m (household hinge-to-handle radii are < ~1.2 m;
                           # a larger arc is read as a straight line)
   parameter_count: intrinsic  # BIC k: intrinsic (3, 4, 6) or thesis (3, 6, 7)
   seed: 7                 # hypothesis sampler seed (fits are deterministic)

@@ -5,6 +5,7 @@ ports:
   near: { type: Point, default: null, description: "prefer the handle nearest this point in odom (a known door's stored handle)" }
   grasp: { direction: output, type: Pose, description: hand pose in odom that grasps the handle }
   handle: { direction: output, type: Handle, description: "handle centroid, orientation and door normal" }
+  handle_point: { direction: output, type: Point, description: "the handle centroid in odom (for example to look at it again)" }
 parameters:
   outlier_k: { type: int, default: 50, description: neighbours for statistical outlier removal (thesis) }
   outlier_alpha: { type: float, default: 1.0, description: standard deviations above the mean distance that count as outliers (thesis) }

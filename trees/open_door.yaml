@@ -1,6 +1,7 @@
 # Open a door of any class (thesis ch. 5 and 6): recall the door if it is known, grasp the
 # handle, unlatch, open in steps while learning the model, release, retreat and remember
 # the door. Recovery is in the tree: a missed grasp re-estimates the pose (GraspHandle), a
+# slip while unlatching re-grasps and unlatches again (recover_unlatch_slip), a
 # model mismatch switches hypothesis (StepUntilOpen), a slip re-grasps where the door now
 # is and resumes from the current opening (recover_slips).
 include: [lib/idioms.yaml]
@@ -24,8 +25,17 @@ trees:
         # An unknown door is searched for (ahead, then left and right) and approached.
         - ForceSuccess:
             FindDoor: { door_class: "{door_class}", _skipIf: "known" }
-        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", handle: "{handle}" }
-        - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
+        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", handle: "{handle}", handle_point: "{handle_point}" }
+        # A slip while unlatching re-grasps the handle where it was seen and unlatches again.
+        - Fallback:
+            name: recover_unlatch_slip
+            children:
+              - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
+              - Sequence:
+                  _skipIf: "last_failure != GripperSlipped"
+                  children:
+                    - Regrasp: { door_class: "{door_class}", near: "{handle_point}", handle: "{handle}" }
+                    - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
         - RetryUntilSuccessful:
             name: recover_slips
             num_attempts: "{open_attempts}"

@@ -640,6 +640,16 @@ pub fn fit_model_to_poses(
             break;
         }
     }
+    // A circle pressed against the radius bound wants to be larger still: by the rule of
+    // `max_radius` such an arc is a straight line, so the revolute model is not a candidate.
+    if let ArticulationModel::Revolute { radius, .. } = model {
+        if radius >= params.max_radius * (1.0 - 1e-6) {
+            return Err(LearningError::Degenerate {
+                model: kind.name(),
+                why: "the circle runs into max_radius (a straighter path than any hinge makes)",
+            });
+        }
+    }
     let weights = &scratch.weights;
     let first = points
         .iter()

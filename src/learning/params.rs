@@ -66,7 +66,7 @@ impl Default for FitParams {
             em_tolerance: 1e-4,
             refine_rounds: 3,
             lm_iterations: 15,
-            max_radius: 2.0,
+            max_radius: 1.2,
             parameter_count: ParameterCount::Intrinsic,
             seed: 7,
         }

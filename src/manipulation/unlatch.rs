@@ -32,6 +32,11 @@ pub struct UnlatchParams {
     /// Hand compliance while turning and pulling (default 100 N/m linear, so the grip can follow the
     /// lever's arc about its pivot, 10 N·m/rad angular).
     pub compliance: Compliance,
+    /// Hand compliance during the confirming pull: as stiff as `compliance` along the pull
+    /// and about the palm's z axis (the handle stays turned), but soft in tilt so the hand
+    /// turns with a door that starts to swing instead of twisting out of the grip
+    /// (default 100 N/m, 2 N·m/rad about x and y).
+    pub pull_compliance: Compliance,
     /// Length of the confirming pull along the palm's −z (m, default 0.08; a blocked door
     /// then builds `k_z · 0.08` = 8 N with the default compliance).
     pub pull_distance: f64,
@@ -54,6 +59,10 @@ impl Default for UnlatchParams {
             compliance: Compliance {
                 linear: Vector3::repeat(100.0),
                 angular: Vector3::repeat(10.0),
+            },
+            pull_compliance: Compliance {
+                linear: Vector3::repeat(100.0),
+                angular: Vector3::new(2.0, 2.0, 10.0),
             },
             pull_distance: 0.08,
             pull_steps: 5,
@@ -184,7 +193,8 @@ async fn try_turn(
 
 /// Runs the strategy on a grasped handle. `ik` is a whole-body solver from `odom` to the
 /// palm (e.g. [`crate::robot::hsr::whole_body_ik`]) used for the pull. The hand's compliance
-/// is set to `params.compliance` and left so.
+/// is set to `params.compliance` for the turn and to `params.pull_compliance` for the pull,
+/// and left so.
 pub async fn unlatch(
     robot: &Robot,
     ik: &mut IkSolver,
@@ -205,7 +215,11 @@ pub async fn unlatch(
         }
     }
     // Pull back along the palm's −z with the handle held as turned.
-    let k_pull = params.compliance.linear.z.max(1e-9);
+    robot
+        .arm
+        .set_compliance(Some(params.pull_compliance))
+        .await?;
+    let k_pull = params.pull_compliance.linear.z.max(1e-9);
     let hand0 = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
     let pull_dir = hand0.rotation * -Vector3::z();
     let names = ik.chain().names.clone();

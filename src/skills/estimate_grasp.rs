@@ -24,6 +24,7 @@ pub const DEF: SkillDef = SkillDef {
         "near",
         "grasp",
         "handle",
+        "handle_point",
         "outlier_k",
         "outlier_alpha",
         "voxel_m",
@@ -108,6 +109,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         };
         services.session().last_handle = Some((value.clone(), handle.frame_odom));
         ctx.set_output("grasp", value.grasp)?;
+        ctx.set_output("handle_point", value.centroid)?;
         ctx.set_output("handle", value)
     })
 }

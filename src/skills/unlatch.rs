@@ -82,7 +82,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 .pose_of(frames::HAND_PALM, frames::ODOM)
                 .map_err(robot_failure)?;
             let f = tare.read(robot).await.map_err(robot_failure)?.force;
-            let now = held_point(&palm, &f, &params.compliance);
+            let now = held_point(&palm, &f, &params.pull_compliance);
             trajectory = vec![[start.x, start.y, start.z], [now.x, now.y, now.z]];
         }
         let tare = Tare::take(robot).await.map_err(robot_failure)?;

@@ -1,17 +1,19 @@
 # Reusable subtrees shared by the door trees.
 trees:
   # Look, detect, estimate the grasp pose, approach, reach and close. A missed grasp backs
-  # the hand out and re-estimates the pose from a fresh frame.
+  # the hand out and re-estimates the pose from a fresh frame, looking where the handle
+  # was estimated.
   GraspHandle:
     ports:
       door_class: { type: string, default: door }
       near: { type: Point, default: null, description: "where the handle should be (odom); null looks ahead" }
-      attempts: { type: int, default: 3, description: grasp attempts before giving up }
+      attempts: { type: int, default: 4, description: grasp attempts before giving up }
       pregrasp_m: { type: float, default: 0.07, description: "approach distance in front of the grasp pose (thesis: 7 cm)" }
       handle: { type: Handle, default: null }
+      handle_point: { type: Point, default: null, description: "where the handle was last estimated (odom)" }
     root:
       Sequence:
-        - Script: { code: "tries := 0" }
+        - Script: { code: "tries := 0; estimated := false" }
         - RetryUntilSuccessful:
             name: retry_grasp
             num_attempts: "{attempts}"
@@ -20,12 +22,15 @@ trees:
                 - ForceSuccess:
                     Retreat: { distance_m: 0.1, _skipIf: "tries == 0" }
                 - Script: { code: "tries += 1" }
-                # Each attempt looks from another head tilt, so a handle missed in one view
-                # (too low, too small, occluded) gets another chance.
-                - Script: { code: "tilt := tries == 1 ? -0.35 : (tries == 2 ? -0.6 : -0.15)" }
-                - LookAt: { target: "{near}", tilt_default_rad: "{tilt}" }
+                # Until a handle has been estimated, each attempt looks from another head
+                # tilt, so a handle missed in one view (too low, too small, occluded) gets
+                # another chance; after that it looks at the estimated handle.
+                - Script: { code: "tilt := tries == 1 ? -0.35 : (tries == 2 ? -0.6 : (tries == 3 ? -0.15 : -0.85))" }
+                - LookAt: { target: "{near}", tilt_default_rad: "{tilt}", _skipIf: "estimated" }
+                - LookAt: { target: "{handle_point}", _skipIf: "!estimated" }
                 - DetectDoor: { door_class: "{door_class}", detections: "{detections}" }
-                - EstimateGrasp: { detections: "{detections}", near: "{near}", grasp: "{grasp}", handle: "{handle}" }
+                - EstimateGrasp: { detections: "{detections}", near: "{near}", grasp: "{grasp}", handle: "{handle}", handle_point: "{handle_point}" }
+                - Script: { code: "estimated := true" }
                 - Release: {}
                 - ReachIK: { target: "{grasp}", standoff_m: "{pregrasp_m}" }
                 - ReachIK: { target: "{grasp}" }

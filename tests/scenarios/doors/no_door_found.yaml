@@ -1,4 +1,4 @@
-description: No door in view - the search looks ahead, left and right, the grasp subtree looks three more times, and the mission fails with NoDoorFound.
+description: No door in view - the search looks ahead, left and right, the grasp subtree looks four more times (four head tilts), and the mission fails with NoDoorFound.
 tree: ../../../trees/open_door.yaml
 mocks:
   RecallDoor: [{ failure: UnknownDoor }]
@@ -18,5 +18,5 @@ mocks:
   OpenWithTSR: [success]
 expect:
   status: failure
-  calls: { DetectDoor: 6, LookAt: 6, Grasp: 0, Unlatch: 0 }
+  calls: { DetectDoor: 7, LookAt: 7, Grasp: 0, Unlatch: 0 }
   blackboard: { last_failure: NoDoorFound }

@@ -1,5 +1,5 @@
 description: >
-  After a slip every re-grasp misses: each of the four recoveries tries three grasps, the
+  After a slip every re-grasp misses: each of the four recoveries tries four grasps, the
   five opening attempts are used up, and the mission fails with the reason of the last fault.
 tree: ../../../trees/open_door.yaml
 mocks:
@@ -19,5 +19,5 @@ mocks:
   OpenWithTSR: [{ failure: GripperSlipped }]
 expect:
   status: failure
-  calls: { Grasp: 13, OpenWithTSR: 1, Unlatch: 1, RecordSemanticMap: 0 }
+  calls: { Grasp: 17, OpenWithTSR: 1, Unlatch: 1, RecordSemanticMap: 0 }
   blackboard: { last_failure: GraspMissed }
