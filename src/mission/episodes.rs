@@ -14,7 +14,8 @@ pub struct Episode {
     pub class: &'static str,
     /// True for a hinged door, false for a drawer.
     pub revolute: bool,
-    /// Hinge-to-handle radius (m) for hinged doors.
+    /// Hinge-to-handle radius (m) for hinged doors, at the handle's place near the free
+    /// edge (a horizontal bar sits further in, so that it lies on the panel).
     pub radius: f64,
     /// The opening the tree is asked for (rad or m).
     pub target: f64,
@@ -83,12 +84,24 @@ pub fn episode(seed: u64) -> Episode {
                 y - y.signum() * 0.02,
                 rng.random_range(0.1..0.14)
             ),
-            (_, k) => format!(
-                "{{ type: bar, orientation: {}, position: [{y:.3}, {handle_z:.3}], length: {:.3}, standoff: {:.3}, radius: 0.008 }}",
-                if k == 0 { "horizontal" } else { "vertical" },
-                rng.random_range(0.12..0.3),
-                rng.random_range(0.03..0.045)
-            ),
+            (_, k) => {
+                let drawn: f64 = rng.random_range(0.12..0.3);
+                // A horizontal bar lies along the panel, on its outer half: at most half the
+                // panel long, moved in from the edge until its end, with its post, is 2 cm
+                // inside the panel.
+                let length = if k == 0 { drawn.min(width / 2.0) } else { drawn };
+                let y = if k == 0 {
+                    let inset = margin.max(length / 2.0 + 0.02);
+                    y.signum() * (width / 2.0 - inset)
+                } else {
+                    y
+                };
+                format!(
+                    "{{ type: bar, orientation: {}, position: [{y:.3}, {handle_z:.3}], length: {length:.3}, standoff: {:.3}, radius: 0.008 }}",
+                    if k == 0 { "horizontal" } else { "vertical" },
+                    rng.random_range(0.03..0.045)
+                )
+            }
         };
         // Bars cannot turn, so only lever and knob doors (class `door`) are latched.
         let latched = class == "door";

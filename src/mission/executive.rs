@@ -399,11 +399,17 @@ pub fn score_doors(sim: &SimBackend) -> Vec<DoorScore> {
         .collect()
 }
 
+/// Lowest detection score the skills' detector returns. `DetectDoor` applies its own
+/// `score_threshold` (the card's 0.25 by default), so a tree can accept weaker boxes on a
+/// retry; the card's threshold would hide them.
+pub const DETECTION_SCORE_FLOOR: f64 = 0.05;
+
 /// The detector the config asks for.
 pub fn load_detector(config: &MissionConfig) -> anyhow::Result<DoorDetector> {
     let onnx = || -> anyhow::Result<DoorDetector> {
-        let d = Detector::load(&config.model)
+        let mut d = Detector::load(&config.model)
             .map_err(|e| anyhow::anyhow!("{}: {e}", config.model.display()))?;
+        d.score_threshold = d.score_threshold.min(DETECTION_SCORE_FLOOR);
         Ok(DoorDetector::Onnx(Box::new(d)))
     };
     match config.detector {

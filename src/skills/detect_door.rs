@@ -83,6 +83,14 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             .map_err(|e| fail("DetectorFailed", e.to_string()))?;
         let any_class: bool = ctx.input("any_door_class")?;
         let need_handle: bool = ctx.input("need_handle")?;
+        // The best door box, kept for the failure message when nothing passes the threshold.
+        let best_door = boxes
+            .iter()
+            .filter(|d| !d.is_handle())
+            .map(|d| d.score)
+            .fold(None, |best: Option<f64>, s| {
+                Some(best.map_or(s, |b| b.max(s)))
+            });
         let boxes: Vec<Detection> = boxes.into_iter().filter(|d| d.score >= threshold).collect();
         let wanted = |d: &Detection| {
             d.is_handle() || !detector.knows_classes() || class_matches(&d.class, &door_class)
@@ -109,9 +117,15 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             id
         };
         if doors == 0 {
+            let best = best_door.map_or(String::new(), |b| {
+                format!("; best door box {b:.2}, threshold {threshold:.2}")
+            });
             return Err(fail(
                 "NoDoorFound",
-                format!("no '{door_class}' in view ({} detector)", detector.name()),
+                format!(
+                    "no '{door_class}' in view ({} detector{best})",
+                    detector.name()
+                ),
             ));
         }
         if handles == 0 && need_handle {

@@ -114,15 +114,18 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
     })
 }
 
-/// A handle box grown by `margin` of its size on every side (at least 4 pixels), so that
-/// it holds door surface around the handle for the plane fit: detectors draw handle boxes
-/// tight around the bar. Door boxes are returned as they are.
+/// A handle box grown by `margin` of its size on every side, so that it holds door surface
+/// around the handle for the plane fit: detectors draw handle boxes tight around the bar.
+/// Across a long thin box the growth is at least a quarter of its length (and 4 pixels):
+/// otherwise the bar fills the box, the plane fit lands on the bar's face and no handle
+/// points stand out of it. Door boxes are returned as they are.
 fn grown_handle_box(d: &Detection, margin: f64, width: f64, height: f64) -> Detection {
     if !d.is_handle() {
         return d.clone();
     }
+    let across = (0.25 * d.bbox.width().max(d.bbox.height())).max(4.0);
     Detection {
-        bbox: d.bbox.grown(margin, 4.0).clipped(width, height),
+        bbox: d.bbox.grown(margin, across).clipped(width, height),
         ..d.clone()
     }
 }

@@ -42,6 +42,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let mut session = services.session();
         session.tare = Some(tare);
         session.grasp_point = Some(palm.translation.vector);
+        session.grasps += 1;
         if session.first_handle.is_none() {
             session.first_handle = session.last_handle.clone();
         }

@@ -13,6 +13,7 @@ pub mod detector;
 pub mod estimate_grasp;
 pub mod failures;
 pub mod grasp;
+pub mod grasp_offset;
 pub mod is_door_open;
 pub mod is_holding;
 pub mod look_at;

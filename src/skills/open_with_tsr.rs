@@ -13,6 +13,7 @@ use crate::learning::ArticulationModel;
 use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams, Tare};
 
 use super::failures::{fail, robot_failure};
+use super::grasp_offset::GraspOffset;
 use super::services::Services;
 use super::values::{trajectory_points, ModelValue, TrajectoryValue};
 use super::SkillDef;
@@ -100,19 +101,39 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             OpeningStepError::Plan(p) => fail("IkUnreachable", p.to_string()),
             OpeningStepError::Input(i) => fail("IkUnreachable", i.to_string()),
         })?;
+        // After a re-grasp the trajectory goes on following the first grasp's point.
+        let offset = {
+            let mut session = services.session();
+            let grasp = session.grasps;
+            let offset = match session.followed_grasp {
+                Some((followed, offset)) if followed == grasp => offset,
+                Some(_) => trajectory
+                    .last()
+                    .zip(record.handle_positions.first())
+                    .map(|(last, first)| GraspOffset::between(&Vector3::from(*last), first)),
+                None => None,
+            };
+            session.followed_grasp = Some((grasp, offset));
+            offset
+        };
         let skip_first = usize::from(!trajectory.is_empty());
         trajectory.extend(
             record
                 .handle_positions
                 .iter()
                 .skip(skip_first)
+                .map(|p| match &offset {
+                    Some(o) => o.followed_point(p, hypothesis.as_ref()),
+                    None => *p,
+                })
                 .map(|p| [p.x, p.y, p.z]),
         );
         let opening = opening_along(hypothesis.as_ref(), &trajectory_points(&trajectory));
         ctx.set_output("trajectory", &trajectory)?;
         ctx.set_output("opening", opening)?;
-        if let Some(last) = trajectory.last() {
-            ctx.set_output("handle_at", last)?;
+        // Where the hand holds the handle now (a re-grasp looks for it there).
+        if let Some(last) = record.handle_positions.last() {
+            ctx.set_output("handle_at", [last.x, last.y, last.z])?;
         }
         if record.mismatch {
             services.session().mismatches += 1;

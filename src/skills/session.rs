@@ -8,6 +8,7 @@ use crate::learning::{ExperienceStore, ModelKind, Selection};
 use crate::manipulation::Tare;
 use crate::robot::interface::CameraFrame;
 
+use super::grasp_offset::GraspOffset;
 use super::values::{DetectionsValue, HandleValue};
 
 /// Mission state shared by the skills.
@@ -39,6 +40,11 @@ pub struct Session {
     pub mismatches: u32,
     /// Slips seen by skills.
     pub slips: u32,
+    /// Successful grasps so far (a re-grasp after a slip counts again).
+    pub grasps: u32,
+    /// The grasp whose observations the trajectory holds last, and that grasp's offset
+    /// from the followed handle point when it was a re-grasp.
+    pub followed_grasp: Option<(u32, Option<GraspOffset>)>,
 }
 
 impl Session {
@@ -58,6 +64,8 @@ impl Session {
             model_history: Vec::new(),
             mismatches: 0,
             slips: 0,
+            grasps: 0,
+            followed_grasp: None,
         }
     }
 

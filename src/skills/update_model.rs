@@ -27,6 +27,13 @@ pub const MIN_RADIUS: f64 = 0.15;
 /// Below this posterior a door's stored model breaks the tie between hypotheses.
 const AMBIGUOUS_POSTERIOR: f64 = 0.9;
 
+/// A hypothesis this probable is not given up after a mismatch when every other one is
+/// below [`IMPLAUSIBLE_POSTERIOR`]: the evidence says the door moves this way, so the resistance
+/// is the door's limit (or a hard spot), and a step along an implausible model would
+/// only corrupt the trajectory.
+const CONFIDENT_POSTERIOR: f64 = 0.99;
+const IMPLAUSIBLE_POSTERIOR: f64 = 0.01;
+
 pub const DEF: SkillDef = SkillDef {
     name: "UpdateModel",
     ports: &[
@@ -101,7 +108,20 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             ..services.fit
         };
         // A failed straight pull is a failed prismatic hypothesis.
-        let failed = mismatch.then(|| current.as_ref().map_or(ModelKind::Prismatic, |m| m.kind()));
+        let mut failed =
+            mismatch.then(|| current.as_ref().map_or(ModelKind::Prismatic, |m| m.kind()));
+        if let (Some(kind), Some(selection)) = (failed, services.session().selection.as_ref()) {
+            let confident = selection.candidates.iter().all(|c| {
+                if c.kind() == kind {
+                    c.posterior >= CONFIDENT_POSTERIOR
+                } else {
+                    c.posterior < IMPLAUSIBLE_POSTERIOR
+                }
+            });
+            if confident {
+                failed = None;
+            }
+        }
         services.session().ruled_out = failed;
         let min_radius: f64 = ctx.input("min_radius_m")?;
         let allowed = |k: ModelKind| k != ModelKind::Rigid && Some(k) != failed;

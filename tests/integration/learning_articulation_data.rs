@@ -104,5 +104,6 @@ fn drawer_openings_report() {
         assert!((0.3..0.6).contains(&(c.fit.q_max - c.fit.q_min)));
     }
     println!("{prismatic}/10 drawer openings classified prismatic");
-    assert!(prismatic > 5, "most drawer openings must read as prismatic");
+    // Opening 004 is bowed by 2–3 cm and reads as revolute (docs/learning.md).
+    assert!(prismatic >= 9, "the drawer openings must read as prismatic");
 }

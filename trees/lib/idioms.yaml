@@ -2,13 +2,16 @@
 trees:
   # Look, detect, estimate the grasp pose, approach, reach and close. A missed grasp backs
   # the hand out and re-estimates the pose from a fresh frame, looking where the handle
-  # was estimated.
+  # was estimated. Later attempts accept weaker detections, which the point cloud still
+  # has to confirm.
   GraspHandle:
     ports:
       door_class: { type: string, default: door }
       near: { type: Point, default: null, description: "where the handle should be (odom); null looks ahead" }
       attempts: { type: int, default: 4, description: grasp attempts before giving up }
       pregrasp_m: { type: float, default: 0.07, description: "approach distance in front of the grasp pose (thesis: 7 cm)" }
+      min_score: { type: float, default: 0.25, description: detector confidence the first two attempts need }
+      retry_min_score: { type: float, default: 0.12, description: "detector confidence later attempts need: weaker boxes are still checked by the point cloud (a handle must stand out of a door plane)" }
       handle: { type: Handle, default: null }
       handle_point: { type: Point, default: null, description: "where the handle was last estimated (odom)" }
     root:
@@ -25,10 +28,10 @@ trees:
                 # Until a handle has been estimated, each attempt looks from another head
                 # tilt, so a handle missed in one view (too low, too small, occluded) gets
                 # another chance; after that it looks at the estimated handle.
-                - Script: { code: "tilt := tries == 1 ? -0.35 : (tries == 2 ? -0.6 : (tries == 3 ? -0.15 : -0.85))" }
+                - Script: { code: "tilt := tries == 1 ? -0.35 : (tries == 2 ? -0.6 : (tries == 3 ? -0.15 : -0.85)); score := tries <= 2 ? min_score : retry_min_score" }
                 - LookAt: { target: "{near}", tilt_default_rad: "{tilt}", _skipIf: "estimated" }
                 - LookAt: { target: "{handle_point}", _skipIf: "!estimated" }
-                - DetectDoor: { door_class: "{door_class}", detections: "{detections}" }
+                - DetectDoor: { door_class: "{door_class}", detections: "{detections}", score_threshold: "{score}" }
                 - EstimateGrasp: { detections: "{detections}", near: "{near}", grasp: "{grasp}", handle: "{handle}", handle_point: "{handle_point}" }
                 - Script: { code: "estimated := true" }
                 - Release: {}
@@ -97,10 +100,11 @@ trees:
                 - Sequence:
                     - Fallback:
                         - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                        # Skipped for any other failure, which then keeps its own reason.
                         - Sequence:
                             name: revise_model
+                            _skipIf: "last_failure != ModelMismatch"
                             children:
-                              - ScriptCondition: { code: "last_failure == ModelMismatch" }
                               - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}" }
                               - AlwaysFailure: {}
                     - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}" }

@@ -1,0 +1,82 @@
+//! A re-grasp after a slip lands elsewhere on the handle (another point of a bar, another
+//! depth on a lever). The handle trajectory keeps following the point of the first grasp:
+//! later observations are moved back by the offset between the two grasp points, turned
+//! with the door since the re-grasp, so the learner sees one point on one circle or line
+//! instead of two paths with a jump between them.
+
+use nalgebra::{Rotation3, Unit, Vector3};
+
+use crate::learning::models::unwrap_angle;
+use crate::learning::ArticulationModel;
+
+/// The offset of a re-grasp from the followed handle point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GraspOffset {
+    /// The raw handle position right after the re-grasp (odom).
+    pub regrasped: Vector3<f64>,
+    /// The re-grasp's point minus the followed point, at the re-grasp (odom).
+    pub offset: Vector3<f64>,
+}
+
+impl GraspOffset {
+    /// The offset of a re-grasp at `regrasped` from the followed point, last seen at
+    /// `followed` (the door stays where it was while the hand lets go and grasps again).
+    pub fn between(followed: &Vector3<f64>, regrasped: &Vector3<f64>) -> Self {
+        GraspOffset {
+            regrasped: *regrasped,
+            offset: regrasped - followed,
+        }
+    }
+
+    /// Where the followed point is when the re-grasp's point is observed at `p`: the
+    /// offset turns about a revolute hypothesis' axis by the angle the door swept since the
+    /// re-grasp; along a line or without a model it stays as it was.
+    pub fn followed_point(
+        &self,
+        p: &Vector3<f64>,
+        model: Option<&ArticulationModel>,
+    ) -> Vector3<f64> {
+        let offset = match model {
+            Some(m @ ArticulationModel::Revolute { axis, .. }) => {
+                let start = m.configuration(&self.regrasped);
+                let swept = unwrap_angle(m.configuration(p), start) - start;
+                match Unit::try_new(*axis, 1e-9) {
+                    Some(axis) => Rotation3::from_axis_angle(&axis, swept) * self.offset,
+                    None => self.offset,
+                }
+            }
+            _ => self.offset,
+        };
+        p - offset
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_regrasp_on_a_swinging_door_follows_the_first_grasp_point() {
+        // Hinge on the z axis at the origin; first grasp 0.6 m out, re-grasp 0.5 m out and
+        // 3 cm higher (another point of a bar), both at 0.4 rad when the hand re-grasps.
+        let door = ArticulationModel::Revolute {
+            center: Vector3::zeros(),
+            axis: Vector3::z(),
+            radius: 0.6,
+            reference: Vector3::x(),
+        };
+        let at = |r: f64, z: f64, a: f64| Vector3::new(r * a.cos(), r * a.sin(), z);
+        let g = GraspOffset::between(&at(0.6, 0.0, 0.4), &at(0.5, 0.03, 0.4));
+        for a in [0.4, 0.7, 1.2] {
+            let followed = g.followed_point(&at(0.5, 0.03, a), Some(&door));
+            assert!((followed - at(0.6, 0.0, a)).norm() < 1e-12, "at {a} rad");
+        }
+    }
+
+    #[test]
+    fn along_a_line_the_offset_stays() {
+        let g = GraspOffset::between(&Vector3::new(0.2, 0.0, 0.0), &Vector3::new(0.2, 0.05, 0.0));
+        let p = g.followed_point(&Vector3::new(0.3, 0.05, 0.0), None);
+        assert!((p - Vector3::new(0.3, 0.0, 0.0)).norm() < 1e-12);
+    }
+}
