@@ -641,8 +641,9 @@ pub fn fit_model_to_poses(
         }
     }
     // A circle pressed against the radius bound wants to be larger still: by the rule of
-    // `max_radius` such an arc is a straight line, so the revolute model is not a candidate.
-    if let ArticulationModel::Revolute { radius, .. } = model {
+    // `max_radius` such an arc of positions is a straight line, so the revolute model is not
+    // a candidate. Observed orientations show a turn directly and keep it.
+    if let (ArticulationModel::Revolute { radius, .. }, None) = (model, orientations) {
         if radius >= params.max_radius * (1.0 - 1e-6) {
             return Err(LearningError::Degenerate {
                 model: kind.name(),
