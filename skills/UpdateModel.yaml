@@ -6,6 +6,7 @@ ports:
   prior: { type: KinematicModel, default: null }
   mismatch: { type: bool, default: false, description: the last step reported a mismatch; rule the hypothesis out }
   model: { direction: inout, type: KinematicModel, description: "the hypothesis the last step followed in, the one the next step follows out" }
+  opening: { direction: output, type: float, description: "the opening the trajectory shows along the output model (rad, m, or the straight distance without one)" }
 parameters:
   sigma_m: { type: float, default: 0.005, description: observation noise }
   min_radius_m: { type: float, default: 0.15, description: smallest plausible hinge-to-handle radius; tighter circles are not followed }

@@ -3,7 +3,8 @@
 # the door. Recovery is in the tree: a missed grasp re-estimates the pose (GraspHandle), a
 # slip while unlatching re-grasps and unlatches again (recover_unlatch_slip), a
 # model mismatch switches hypothesis (StepUntilOpen), a slip re-grasps where the door now
-# is and resumes from the current opening (recover_slips).
+# is and resumes from the current opening (recover_slips), and so do steps the arm cannot
+# reach from where the robot stands.
 include: [lib/idioms.yaml]
 main: OpenDoor
 trees:
@@ -41,8 +42,10 @@ trees:
             num_attempts: "{open_attempts}"
             child:
               Sequence:
+                # Still holding: go on stepping, unless the steps could not reach from this
+                # stance; then let go and grasp again from a new one.
                 - Fallback:
-                    - IsHolding: {}
+                    - IsHolding: { _skipIf: "last_failure == IkUnreachable" }
                     - Regrasp: { door_class: "{door_class}", near: "{handle_at}", handle: "{handle}" }
                 - StepUntilOpen:
                     door_class: "{door_class}"

@@ -13,6 +13,7 @@ use crate::learning::Selection;
 use crate::learning::{learn_with_seeds, ArticulationModel, DoorClass, FitParams, ModelKind};
 
 use super::failures::fail;
+use super::open_with_tsr::opening_along;
 use super::services::Services;
 use super::values::{trajectory_points, ModelValue, TrajectoryValue};
 use super::SkillDef;
@@ -42,6 +43,7 @@ pub const DEF: SkillDef = SkillDef {
         "prior",
         "mismatch",
         "model",
+        "opening",
         "sigma_m",
         "min_radius_m",
     ],
@@ -96,6 +98,22 @@ fn fit(
     Ok((selection, None))
 }
 
+/// Writes the hypothesis the next step follows and the opening the trajectory shows along
+/// it, so `IsDoorOpen` judges the opening along the same model it trusts (the step that
+/// produced the trajectory may have followed another one, in other units).
+fn set_model(
+    ctx: &LeafContext,
+    points: &[Vector3<f64>],
+    model: Option<ModelValue>,
+) -> Result<(), Failure> {
+    let opening = opening_along(model.as_ref().map(|m| &m.model), points);
+    ctx.set_output("opening", opening)?;
+    match model {
+        Some(m) => ctx.set_output("model", m),
+        None => ctx.set_output("model", Value::Null),
+    }
+}
+
 fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
@@ -134,8 +152,8 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         if points.len() < MIN_OBSERVATIONS {
             let keep = current.or(prior).filter(|m| allowed(m.kind()));
             return match (keep, mismatch) {
-                (Some(m), _) => ctx.set_output("model", m),
-                (None, false) => ctx.set_output("model", Value::Null),
+                (Some(m), _) => set_model(&ctx, &points, Some(m)),
+                (None, false) => set_model(&ctx, &points, None),
                 (None, true) => Err(fail(
                     "NoModel",
                     format!(
@@ -180,15 +198,16 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             // The handle has barely moved: no hypothesis beats standing still yet.
             _ if rigid_best && !mismatch => {
                 let keep = current.or(prior).filter(|m| allowed(m.kind()));
-                ctx.set_output("model", keep.map_or(Value::Null, |m| serde_json::json!(m)))
+                set_model(&ctx, &points, keep)
             }
-            Some(c) => ctx.set_output(
-                "model",
-                ModelValue {
+            Some(c) => set_model(
+                &ctx,
+                &points,
+                Some(ModelValue {
                     model: c.fit.model,
                     posterior: c.posterior,
                     observations: points.len(),
-                },
+                }),
             ),
             None => Err(fail(
                 "NoModel",

@@ -105,7 +105,7 @@ trees:
                             name: revise_model
                             _skipIf: "last_failure != ModelMismatch"
                             children:
-                              - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}" }
+                              - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}", opening: "{opening}" }
                               - AlwaysFailure: {}
-                    - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}" }
+                    - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
                     - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }

@@ -31,7 +31,7 @@ trees:
               child:
                 Sequence:
                   - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
-                  - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}" }
+                  - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
                   - Inverter:
                       IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
         - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
