@@ -15,6 +15,8 @@ trees:
       open_attempts: { type: int, default: 5, description: "attempts at the opening loop; each after the first starts by re-grasping (4 slips recovered)" }
     root:
       Sequence:
+        # No failure yet: the recovery conditions below read `last_failure`.
+        - Script: { code: "last_failure := 'None'" }
         - Fallback:
             - Sequence:
                 - RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }

@@ -21,5 +21,5 @@ mocks:
   OpenWithTSR: [{ script: "opening = opening + 0.5" }]
 expect:
   status: success
-  calls: { RecallDoor: 1, OpenWithTSR: 3 }
+  calls: { RecallDoor: 1, Grasp: 1, Release: 2, OpenWithTSR: 3 }
   blackboard: { stored_handle: [3.9, 0.3, 1.0] }
