@@ -324,10 +324,18 @@ impl Executive {
             *by_reason.entry(f.reason.clone()).or_insert(0) += 1;
         }
         let bb = tree_instance.blackboard();
-        let opening = bb.get("opening").and_then(|v| v.as_f64());
-        let final_model: Option<ModelValue> =
-            bb.get("model").and_then(|v| serde_json::from_value(v).ok());
         let session = self.services.session();
+        // A tree that opens the door in a subtree (`open_fridge.yaml` wraps `OpenDoor`)
+        // keeps these in the subtree's scope: then the learner's last output tells.
+        let (last_model, last_opening) = session
+            .last_model
+            .clone()
+            .map_or((None, None), |(m, o)| (m, Some(o)));
+        let opening = bb.get("opening").and_then(|v| v.as_f64()).or(last_opening);
+        let final_model: Option<ModelValue> = bb
+            .get("model")
+            .and_then(|v| serde_json::from_value(v).ok())
+            .or(last_model);
         let model = final_model.map(|m| LearnedModel {
             kind: m.kind().name().to_string(),
             posterior: m.posterior,

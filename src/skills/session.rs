@@ -9,7 +9,7 @@ use crate::manipulation::Tare;
 use crate::robot::interface::CameraFrame;
 
 use super::grasp_offset::GraspOffset;
-use super::values::{DetectionsValue, HandleValue};
+use super::values::{DetectionsValue, HandleValue, ModelValue};
 
 /// Mission state shared by the skills.
 pub struct Session {
@@ -40,6 +40,9 @@ pub struct Session {
     pub mismatches: u32,
     /// Slips seen by skills.
     pub slips: u32,
+    /// The hypothesis `UpdateModel` output last and the opening along it: the report's
+    /// source when the tree keeps them in a subtree's scope.
+    pub last_model: Option<(Option<ModelValue>, f64)>,
     /// Successful grasps so far (a re-grasp after a slip counts again).
     pub grasps: u32,
     /// The grasp whose observations the trajectory holds last, and that grasp's offset
@@ -64,6 +67,7 @@ impl Session {
             model_history: Vec::new(),
             mismatches: 0,
             slips: 0,
+            last_model: None,
             grasps: 0,
             followed_grasp: None,
         }

@@ -102,11 +102,13 @@ fn fit(
 /// it, so `IsDoorOpen` judges the opening along the same model it trusts (the step that
 /// produced the trajectory may have followed another one, in other units).
 fn set_model(
+    services: &Services,
     ctx: &LeafContext,
     points: &[Vector3<f64>],
     model: Option<ModelValue>,
 ) -> Result<(), Failure> {
     let opening = opening_along(model.as_ref().map(|m| &m.model), points);
+    services.session().last_model = Some((model.clone(), opening));
     ctx.set_output("opening", opening)?;
     match model {
         Some(m) => ctx.set_output("model", m),
@@ -152,8 +154,8 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         if points.len() < MIN_OBSERVATIONS {
             let keep = current.or(prior).filter(|m| allowed(m.kind()));
             return match (keep, mismatch) {
-                (Some(m), _) => set_model(&ctx, &points, Some(m)),
-                (None, false) => set_model(&ctx, &points, None),
+                (Some(m), _) => set_model(&services, &ctx, &points, Some(m)),
+                (None, false) => set_model(&services, &ctx, &points, None),
                 (None, true) => Err(fail(
                     "NoModel",
                     format!(
@@ -198,9 +200,10 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             // The handle has barely moved: no hypothesis beats standing still yet.
             _ if rigid_best && !mismatch => {
                 let keep = current.or(prior).filter(|m| allowed(m.kind()));
-                set_model(&ctx, &points, keep)
+                set_model(&services, &ctx, &points, keep)
             }
             Some(c) => set_model(
+                &services,
                 &ctx,
                 &points,
                 Some(ModelValue {

@@ -89,6 +89,24 @@ fn open_door_opens_the_room_door_and_a_second_run_uses_what_was_learned() {
     );
 }
 
+/// `open_cabinet` opens the door in an `OpenDoor` subtree: the report still carries the
+/// learned model and the opening.
+#[test]
+fn a_wrapping_tree_reports_the_learned_model() {
+    let data = tempdir("mission-wrapped");
+    let exec = executive(&data);
+    let report = run(&exec, "open_cabinet", RunOptions::default());
+    eprintln!("{}", report.summary());
+    assert_eq!(report.outcome, Outcome::Success, "{}", report.summary());
+    let model = report.model.as_ref().expect("a learned model");
+    assert_eq!(model.kind, "revolute");
+    assert!(
+        report.opening.is_some_and(|o| o >= 1.4),
+        "{:?}",
+        report.opening
+    );
+}
+
 #[test]
 fn cancelling_halts_the_tree_and_stops_the_arm() {
     let data = tempdir("mission-cancel");
