@@ -578,29 +578,24 @@ pub fn fit_model_to_poses(
         });
     };
     // Refinement rounds: weights from EM, weighted LS, rescore.
-    let mut mixture = score(
-        &model,
-        points,
-        orientations,
-        opening_starts,
-        params,
-        &mut scratch,
-        true,
-    );
+    let rescore = |m: &ArticulationModel, scratch: &mut Scratch| {
+        score(
+            m,
+            points,
+            orientations,
+            opening_starts,
+            params,
+            scratch,
+            true,
+        )
+    };
+    let mut mixture = rescore(&model, &mut scratch);
     for _ in 0..params.refine_rounds {
         let Some(mut candidate) = refine(&model, points, &scratch.weights, params) else {
             break;
         };
         let weights_before = std::mem::take(&mut scratch.weights);
-        let mut fit = score(
-            &candidate,
-            points,
-            orientations,
-            opening_starts,
-            params,
-            &mut scratch,
-            true,
-        );
+        let mut fit = rescore(&candidate, &mut scratch);
         // With poses, the closed-form circle of the weighted poses competes with the
         // position-only refinement; the better joint likelihood goes on.
         if let (ModelKind::Revolute, Some(o)) = (kind, orientations) {
@@ -612,15 +607,7 @@ pub fn fit_model_to_poses(
             );
             if let Some(alternative) = from_poses {
                 let weights_refined = std::mem::take(&mut scratch.weights);
-                let alt_fit = score(
-                    &alternative,
-                    points,
-                    orientations,
-                    opening_starts,
-                    params,
-                    &mut scratch,
-                    true,
-                );
+                let alt_fit = rescore(&alternative, &mut scratch);
                 if alt_fit.log_likelihood > fit.log_likelihood {
                     candidate = alternative;
                     fit = alt_fit;

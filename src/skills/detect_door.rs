@@ -88,9 +88,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             .iter()
             .filter(|d| !d.is_handle())
             .map(|d| d.score)
-            .fold(None, |best: Option<f64>, s| {
-                Some(best.map_or(s, |b| b.max(s)))
-            });
+            .max_by(f64::total_cmp);
         let boxes: Vec<Detection> = boxes.into_iter().filter(|d| d.score >= threshold).collect();
         let wanted = |d: &Detection| {
             d.is_handle() || !detector.knows_classes() || class_matches(&d.class, &door_class)
