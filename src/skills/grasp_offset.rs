@@ -3,6 +3,10 @@
 //! later observations are moved back by the offset between the two grasp points, turned
 //! with the door since the re-grasp, so the learner sees one point on one circle or line
 //! instead of two paths with a jump between them.
+//!
+//! How the offset turns depends on the model, so the raw observations are kept
+//! ([`RawTrajectory`]) and the whole trajectory is followed again with each new model:
+//! points corrected with an early, wrong hypothesis would otherwise bend every later fit.
 
 use nalgebra::{Rotation3, Unit, Vector3};
 
@@ -51,9 +55,99 @@ impl GraspOffset {
     }
 }
 
+/// The raw handle positions behind a trajectory, and where each re-grasp began.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RawTrajectory {
+    /// Raw hand positions (odom), one per trajectory point.
+    pub points: Vec<Vector3<f64>>,
+    /// Per re-grasp: the index of its first point in `points`, and the raw hand position
+    /// right after it (where the offset is measured).
+    pub regrasps: Vec<(usize, Vector3<f64>)>,
+    /// The grasp whose observations come last.
+    pub grasp: u32,
+    /// The trajectory last written from these points: another one on the port means the
+    /// tree started a new trajectory.
+    pub written: Vec<[f64; 3]>,
+}
+
+impl RawTrajectory {
+    /// A trajectory that starts with `points`, all of grasp `grasp`.
+    pub fn starting(points: Vec<Vector3<f64>>, grasp: u32) -> Self {
+        RawTrajectory {
+            points,
+            regrasps: Vec::new(),
+            grasp,
+            written: Vec::new(),
+        }
+    }
+
+    /// Appends one step's raw observations taken under grasp `grasp`. Its first one is
+    /// where the last step left the hand: skipped, unless the trajectory is empty. After a
+    /// re-grasp it is where the new grasp holds the handle, the offset's measure.
+    pub fn extend(&mut self, grasp: u32, step: &[Vector3<f64>]) {
+        let Some(first) = step.first() else {
+            return;
+        };
+        if self.points.is_empty() {
+            self.points.extend_from_slice(step);
+        } else {
+            if grasp != self.grasp {
+                self.regrasps.push((self.points.len(), *first));
+            }
+            self.points.extend_from_slice(&step[1..]);
+        }
+        self.grasp = grasp;
+    }
+
+    /// The trajectory of the first grasp's point, offsets turned along `model`.
+    pub fn followed(&self, model: Option<&ArticulationModel>) -> Vec<Vector3<f64>> {
+        let mut followed: Vec<Vector3<f64>> = Vec::with_capacity(self.points.len());
+        let mut offset: Option<GraspOffset> = None;
+        let mut regrasps = self.regrasps.iter().peekable();
+        for (i, p) in self.points.iter().enumerate() {
+            while let Some((_, at)) = regrasps.next_if(|(start, _)| *start == i) {
+                offset = followed.last().map(|last| GraspOffset::between(last, at));
+            }
+            followed.push(match &offset {
+                Some(o) => o.followed_point(p, model),
+                None => *p,
+            });
+        }
+        followed
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_raw_trajectory_is_followed_again_with_each_model() {
+        let door = ArticulationModel::Revolute {
+            center: Vector3::zeros(),
+            axis: Vector3::z(),
+            radius: 0.6,
+            reference: Vector3::x(),
+        };
+        let at = |r: f64, z: f64, a: f64| Vector3::new(r * a.cos(), r * a.sin(), z);
+        let mut raw = RawTrajectory::starting(vec![at(0.6, 0.0, 0.0), at(0.6, 0.0, 0.1)], 1);
+        raw.extend(1, &[at(0.6, 0.0, 0.1), at(0.6, 0.0, 0.2)]);
+        // The hand slips at 0.2 rad and grasps 0.1 m nearer the hinge.
+        raw.extend(
+            2,
+            &[at(0.5, 0.0, 0.2), at(0.5, 0.0, 0.6), at(0.5, 0.0, 1.0)],
+        );
+        assert_eq!(raw.points.len(), 5);
+        assert_eq!(raw.regrasps, vec![(3, at(0.5, 0.0, 0.2))]);
+        let along_door = raw.followed(Some(&door));
+        for (p, a) in along_door.iter().zip([0.0, 0.1, 0.2, 0.6, 1.0]) {
+            assert!((p - at(0.6, 0.0, a)).norm() < 1e-12, "at {a} rad");
+        }
+        // Without a model the offset stays as it was at the re-grasp: off the circle.
+        let unturned = raw.followed(None);
+        assert!((unturned[4] - at(0.6, 0.0, 1.0)).norm() > 0.05);
+        assert_eq!(unturned[..3], along_door[..3]);
+    }
 
     #[test]
     fn a_regrasp_on_a_swinging_door_follows_the_first_grasp_point() {

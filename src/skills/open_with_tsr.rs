@@ -13,7 +13,7 @@ use crate::learning::ArticulationModel;
 use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams, Tare};
 
 use super::failures::{fail, robot_failure};
-use super::grasp_offset::GraspOffset;
+use super::grasp_offset::RawTrajectory;
 use super::services::Services;
 use super::values::{trajectory_points, ModelValue, TrajectoryValue};
 use super::SkillDef;
@@ -65,7 +65,7 @@ pub fn opening_along(model: Option<&ArticulationModel>, points: &[Vector3<f64>])
 fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let model: Option<ModelValue> = ctx.input_opt("model")?;
-        let mut trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
+        let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
         let params = OpeningStepParams {
             angle_increment: ctx.input("step_rad")?,
             distance_increment: ctx.input("step_m")?,
@@ -101,33 +101,25 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             OpeningStepError::Plan(p) => fail("IkUnreachable", p.to_string()),
             OpeningStepError::Input(i) => fail("IkUnreachable", i.to_string()),
         })?;
-        // After a re-grasp the trajectory goes on following the first grasp's point.
-        let offset = {
+        // After a re-grasp the trajectory goes on following the first grasp's point, the
+        // whole of it followed again along this step's hypothesis.
+        let trajectory: TrajectoryValue = {
             let mut session = services.session();
             let grasp = session.grasps;
-            let offset = match session.followed_grasp {
-                Some((followed, offset)) if followed == grasp => offset,
-                Some(_) => trajectory
-                    .last()
-                    .zip(record.handle_positions.first())
-                    .map(|(last, first)| GraspOffset::between(&Vector3::from(*last), first)),
-                None => None,
+            let mut raw = match session.raw_trajectory.take() {
+                Some(raw) if raw.written == trajectory => raw,
+                _ => RawTrajectory::starting(trajectory_points(&trajectory), grasp),
             };
-            session.followed_grasp = Some((grasp, offset));
-            offset
-        };
-        let skip_first = usize::from(!trajectory.is_empty());
-        trajectory.extend(
-            record
-                .handle_positions
+            raw.extend(grasp, &record.handle_positions);
+            raw.written = raw
+                .followed(hypothesis.as_ref())
                 .iter()
-                .skip(skip_first)
-                .map(|p| match &offset {
-                    Some(o) => o.followed_point(p, hypothesis.as_ref()),
-                    None => *p,
-                })
-                .map(|p| [p.x, p.y, p.z]),
-        );
+                .map(|p| [p.x, p.y, p.z])
+                .collect();
+            let written = raw.written.clone();
+            session.raw_trajectory = Some(raw);
+            written
+        };
         let opening = opening_along(hypothesis.as_ref(), &trajectory_points(&trajectory));
         ctx.set_output("trajectory", &trajectory)?;
         ctx.set_output("opening", opening)?;

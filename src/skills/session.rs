@@ -8,7 +8,7 @@ use crate::learning::{ExperienceStore, ModelKind, Selection};
 use crate::manipulation::Tare;
 use crate::robot::interface::CameraFrame;
 
-use super::grasp_offset::GraspOffset;
+use super::grasp_offset::RawTrajectory;
 use super::values::{DetectionsValue, HandleValue, ModelValue};
 
 /// Mission state shared by the skills.
@@ -45,9 +45,9 @@ pub struct Session {
     pub last_model: Option<(Option<ModelValue>, f64)>,
     /// Successful grasps so far (a re-grasp after a slip counts again).
     pub grasps: u32,
-    /// The grasp whose observations the trajectory holds last, and that grasp's offset
-    /// from the followed handle point when it was a re-grasp.
-    pub followed_grasp: Option<(u32, Option<GraspOffset>)>,
+    /// The raw observations behind the trajectory the skills wrote last, with its
+    /// re-grasps: the learner follows the first grasp's point again with each model.
+    pub raw_trajectory: Option<RawTrajectory>,
 }
 
 impl Session {
@@ -69,7 +69,7 @@ impl Session {
             slips: 0,
             last_model: None,
             grasps: 0,
-            followed_grasp: None,
+            raw_trajectory: None,
         }
     }
 

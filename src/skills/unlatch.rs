@@ -10,7 +10,9 @@ use crate::manipulation::{unlatch, Release, Tare, UnlatchError, UnlatchParams};
 use crate::robot::interface::frames;
 
 use super::failures::{fail, robot_failure};
+use super::grasp_offset::RawTrajectory;
 use super::services::Services;
+use super::values::trajectory_points;
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -86,7 +88,13 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             trajectory = vec![[start.x, start.y, start.z], [now.x, now.y, now.z]];
         }
         let tare = Tare::take(robot).await.map_err(robot_failure)?;
-        services.session().tare = Some(tare);
+        {
+            let mut session = services.session();
+            session.tare = Some(tare);
+            let mut raw = RawTrajectory::starting(trajectory_points(&trajectory), session.grasps);
+            raw.written = trajectory.clone();
+            session.raw_trajectory = Some(raw);
+        }
         let turn = match report.release {
             Release::Turned { direction } => direction * params.turn_angle,
             Release::FixedHandle => 0.0,

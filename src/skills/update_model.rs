@@ -35,6 +35,11 @@ const AMBIGUOUS_POSTERIOR: f64 = 0.9;
 const CONFIDENT_POSTERIOR: f64 = 0.99;
 const IMPLAUSIBLE_POSTERIOR: f64 = 0.01;
 
+/// Refits after following a re-grasped trajectory again along the latest fit, at most.
+const REFOLLOW_FITS: usize = 3;
+/// A re-followed trajectory that moved less than this (m) needs no refit.
+const REFOLLOW_TOLERANCE_M: f64 = 1e-3;
+
 pub const DEF: SkillDef = SkillDef {
     name: "UpdateModel",
     ports: &[
@@ -169,7 +174,36 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         seeds.extend(prior.iter().map(|m| m.model));
         seeds.extend(current.iter().map(|m| m.model));
         let class = DoorClass::from_name(&door_class);
-        let (selection, merged) = fit(&services, &points, class, &params, &seeds)?;
+        let (mut selection, mut merged) = fit(&services, &points, class, &params, &seeds)?;
+        // After a re-grasp the followed point depends on the model: follow it again along
+        // the motion this fit found, and refit, until the trajectory stays put.
+        let raw = services
+            .session()
+            .raw_trajectory
+            .clone()
+            .filter(|r| r.written == trajectory && !r.regrasps.is_empty());
+        let mut points = points;
+        if let Some(raw) = raw {
+            for _ in 0..REFOLLOW_FITS {
+                let motion = selection
+                    .candidates
+                    .iter()
+                    .filter(|c| c.kind() != ModelKind::Rigid && plausible(&c.fit.model))
+                    .max_by(|a, b| a.posterior.total_cmp(&b.posterior))
+                    .map(|c| c.fit.model);
+                let refollowed = raw.followed(motion.as_ref());
+                let moved = refollowed
+                    .iter()
+                    .zip(&points)
+                    .map(|(a, b)| (a - b).norm())
+                    .fold(0.0, f64::max);
+                if moved < REFOLLOW_TOLERANCE_M {
+                    break;
+                }
+                points = refollowed;
+                (selection, merged) = fit(&services, &points, class, &params, &seeds)?;
+            }
+        }
 
         let mut ranked: Vec<_> = selection
             .candidates
