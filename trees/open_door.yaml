@@ -20,15 +20,15 @@ trees:
         - Fallback:
             - Sequence:
                 - RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
-                - Script: { code: "known := true" }
-            - Script: { code: "known := false" }
+                - Script: { code: "known := true; unknown := false" }
+            - Script: { code: "known := false; unknown := true" }
         # A known door's stored model is the first hypothesis.
         - ForceSuccess:
             Script: { code: "model := prior" }
         # An unknown door is searched for (ahead, then left and right) and approached.
         - ForceSuccess:
             FindDoor: { door_class: "{door_class}", _skipIf: "known" }
-        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", handle: "{handle}", handle_point: "{handle_point}" }
+        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", centre_door: "{unknown}", handle: "{handle}", handle_point: "{handle_point}" }
         # A slip while unlatching re-grasps the handle where it was seen and unlatches again.
         - Fallback:
             name: recover_unlatch_slip

@@ -5,6 +5,9 @@
 use std::sync::Arc;
 
 use crate::bt::{LeafContext, LeafFuture, Value};
+use nalgebra::Point3;
+
+use crate::perception::cloud::is_finite;
 use crate::perception::Detection;
 
 use super::failures::{fail, robot_failure};
@@ -20,6 +23,8 @@ pub const DEF: SkillDef = SkillDef {
         "score_threshold",
         "any_door_class",
         "need_handle",
+        "door_point",
+        "door_cut",
     ],
     defaults,
     run,
@@ -57,6 +62,65 @@ fn geometric_handles(
                     .any(|d| !d.is_handle() && d.bbox.contains(cx, cy))
         })
         .collect()
+}
+
+/// Where the most confident door box lies in the cloud (odom): the per-axis median of the
+/// points in the box's central half, so a tree can turn the camera to the whole door when
+/// the box is cut by the image's edge (a wide door seen from near its hinge hides its
+/// handle). `None` when the cloud has no points there.
+fn door_point(
+    frame: &crate::robot::interface::CameraFrame,
+    boxes: &[Detection],
+) -> Option<[f64; 3]> {
+    let door = boxes
+        .iter()
+        .filter(|d| !d.is_handle())
+        .max_by(|a, b| a.score.total_cmp(&b.score))?;
+    let cloud = super::detector::perception_cloud(frame).ok()?;
+    let (cx, cy) = door.bbox.center();
+    let (hw, hh) = (door.bbox.width() / 4.0, door.bbox.height() / 4.0);
+    let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n.saturating_sub(1));
+    let (x1, x2) = (clamp(cx - hw, cloud.width()), clamp(cx + hw, cloud.width()));
+    let (y1, y2) = (
+        clamp(cy - hh, cloud.height()),
+        clamp(cy + hh, cloud.height()),
+    );
+    let stride = ((x2 - x1).max(y2 - y1) / 40).max(1);
+    let mut axes: [Vec<f64>; 3] = Default::default();
+    for y in (y1..=y2).step_by(stride) {
+        for x in (x1..=x2).step_by(stride) {
+            if let Some(p) = cloud.at(x, y).filter(|p| is_finite(p)) {
+                for (axis, v) in axes.iter_mut().zip([p.x, p.y, p.z]) {
+                    axis.push(v);
+                }
+            }
+        }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied()
+    };
+    let [mx, my, mz] = &mut axes;
+    let centre = Point3::new(median(mx)?, median(my)?, median(mz)?);
+    let odom = cloud.sensor_pose * centre;
+    Some([odom.x, odom.y, odom.z])
+}
+
+/// Share of the image's width from its side within which a door box counts as cut by it
+/// (a detector's boxes can fall tens of pixels short of a door that runs out of view).
+const EDGE_SHARE: f64 = 0.1;
+
+/// Whether the most confident door box reaches the image's left or right edge: the door
+/// runs out of view there, and so may its handle.
+fn door_cut(boxes: &[Detection], image_width: f64) -> bool {
+    boxes
+        .iter()
+        .filter(|d| !d.is_handle())
+        .max_by(|a, b| a.score.total_cmp(&b.score))
+        .is_some_and(|d| {
+            let edge = EDGE_SHARE * image_width;
+            d.bbox.x1 <= edge || d.bbox.x2 >= image_width - edge
+        })
 }
 
 /// Whether a detector class is the door class a tree asks for. Drawer fronts are detected
@@ -132,6 +196,11 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 format!("{doors} '{door_class}' box(es) but no handle"),
             ));
         }
+        ctx.set_output("door_cut", door_cut(&boxes, frame.cloud.width as f64))?;
+        match door_point(&frame, &boxes) {
+            Some(p) => ctx.set_output("door_point", p)?,
+            None => ctx.set_output("door_point", Value::Null)?,
+        }
         ctx.set_output(
             "detections",
             DetectionsValue {
@@ -147,7 +216,31 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
 
 #[cfg(test)]
 mod tests {
-    use super::class_matches;
+    use super::{class_matches, door_cut};
+    use crate::perception::detection::BoundingBox;
+    use crate::perception::Detection;
+
+    fn door(score: f64, x1: f64, x2: f64) -> Detection {
+        Detection {
+            class_id: 0,
+            class: "door".into(),
+            score,
+            bbox: BoundingBox::from_center((x1 + x2) / 2.0, 240.0, x2 - x1, 300.0),
+        }
+    }
+
+    #[test]
+    fn a_door_box_near_the_image_side_is_cut_by_it() {
+        assert!(!door_cut(&[door(0.8, 150.0, 500.0)], 640.0));
+        assert!(door_cut(&[door(0.8, 150.0, 600.0)], 640.0));
+        assert!(door_cut(&[door(0.8, 10.0, 400.0)], 640.0));
+        // Only the most confident door box counts.
+        assert!(!door_cut(
+            &[door(0.3, 300.0, 640.0), door(0.8, 150.0, 500.0)],
+            640.0
+        ));
+        assert!(!door_cut(&[], 640.0));
+    }
 
     #[test]
     fn classes_match_by_name_and_drawers_are_cabinet_fronts() {

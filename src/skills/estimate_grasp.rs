@@ -70,6 +70,13 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let detections: DetectionsValue = ctx.input("detections")?;
         let near: Option<[f64; 3]> = ctx.input_opt("near")?;
         let params = params(&ctx, &services.perception)?;
+        if !detections.boxes.iter().any(|d| d.is_handle()) {
+            let doors = detections.boxes.len();
+            return Err(fail(
+                "NoHandleFound",
+                format!("{doors} '{}' box(es) but no handle", detections.door_class),
+            ));
+        }
         let frame = services.session().frame_of(&detections)?;
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let margin: f64 = ctx.input("handle_box_margin")?;
@@ -82,7 +89,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             .map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let camera = Point3::from(frame.camera_pose().translation.vector);
         let handle =
-            pick(&estimate.handles, near.map(Vector3::from), &camera).ok_or_else(|| {
+            pick(&estimate.handles, &boxes, near.map(Vector3::from), &camera).ok_or_else(|| {
                 let why: Vec<String> = estimate
                     .skipped
                     .iter()
@@ -130,9 +137,17 @@ fn grown_handle_box(d: &Detection, margin: f64, width: f64, height: f64) -> Dete
     }
 }
 
-/// The handle to grasp: nearest `near` when given, else nearest the camera.
+/// Handles whose detection scores at least this share of the best one's compete on
+/// distance; weaker ones are left out when no `near` point is given.
+pub const COMPARABLE_SCORE: f64 = 0.8;
+
+/// The handle to grasp: nearest `near` when given, else, among the handles detected about
+/// as confidently as the best one, the nearest the camera. Distance alone let a weak box
+/// win, such as one the geometric detector puts on a cabinet's top edge, which stands out
+/// of the cloud and is nearer the camera than the handle.
 fn pick<'a>(
     handles: &'a [HandleEstimate],
+    boxes: &[Detection],
     near: Option<Vector3<f64>>,
     camera: &Point3<f64>,
 ) -> Option<&'a HandleEstimate> {
@@ -143,7 +158,60 @@ fn pick<'a>(
             None => (p - camera.coords).norm(),
         }
     };
+    let score = |h: &HandleEstimate| boxes.get(h.detection).map_or(0.0, |d| d.score);
+    let best = handles.iter().map(score).fold(0.0, f64::max);
     handles
         .iter()
+        .filter(|h| near.is_some() || score(h) >= COMPARABLE_SCORE * best)
         .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Isometry3;
+
+    use super::*;
+    use crate::perception::grasp::HandleOrientation;
+    use crate::perception::BoundingBox;
+
+    fn handle(detection: usize, x: f64) -> HandleEstimate {
+        let at = Isometry3::translation(x, 0.0, 0.8);
+        HandleEstimate {
+            detection,
+            orientation: HandleOrientation::Vertical,
+            centroid: Point3::new(x, 0.0, 0.8),
+            grip: Point3::new(x, 0.0, 0.8),
+            points: 40,
+            door: None,
+            frame_odom: at,
+            grasp_odom: at,
+            grasp: at,
+        }
+    }
+
+    fn handle_box(score: f64) -> Detection {
+        Detection {
+            class_id: 1,
+            class: "handle".into(),
+            score,
+            bbox: BoundingBox::from_center(320.0, 240.0, 10.0, 50.0),
+        }
+    }
+
+    #[test]
+    fn a_weak_box_near_the_camera_loses_to_a_confident_one() {
+        let handles = [handle(0, 0.9), handle(1, 1.2), handle(2, 1.25)];
+        let boxes = [handle_box(0.3), handle_box(0.6), handle_box(0.55)];
+        let camera = Point3::origin();
+        // Among the comparable ones (0.6 and 0.55) the nearer one wins.
+        let picked = pick(&handles, &boxes, None, &camera).map(|h| h.detection);
+        assert_eq!(picked, Some(1));
+        // A known handle position still picks by distance alone.
+        let near = Some(Vector3::new(0.9, 0.0, 0.8));
+        assert_eq!(
+            pick(&handles, &boxes, near, &camera).map(|h| h.detection),
+            Some(0)
+        );
+        assert!(pick(&[], &boxes, None, &camera).is_none());
+    }
 }

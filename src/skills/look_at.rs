@@ -1,5 +1,7 @@
 //! `LookAt`: points the head camera at a point in `odom`, or straight ahead and down when no
-//! point is given (the door-search pose, panned by `pan_rad`).
+//! point is given (the door-search pose, panned by `pan_rad`). With `pan_only` it only turns
+//! toward the point and keeps the default tilt (to bring a whole door into view without
+//! changing how far down the camera looks).
 
 use std::sync::Arc;
 
@@ -19,7 +21,13 @@ const TILT_LIMITS: [f64; 2] = [-1.57, 0.52];
 
 pub const DEF: SkillDef = SkillDef {
     name: "LookAt",
-    ports: &["target", "pan_rad", "tilt_default_rad", "settle_s"],
+    ports: &[
+        "target",
+        "pan_rad",
+        "tilt_default_rad",
+        "pan_only",
+        "settle_s",
+    ],
     defaults,
     run,
 };
@@ -28,6 +36,7 @@ fn defaults() -> Vec<(&'static str, Value)> {
     vec![
         ("pan_rad", 0.0.into()),
         ("tilt_default_rad", (-0.35).into()),
+        ("pan_only", false.into()),
         ("settle_s", 0.3.into()),
     ]
 }
@@ -47,6 +56,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let pan_default: f64 = ctx.input("pan_rad")?;
         let tilt_default: f64 = ctx.input("tilt_default_rad")?;
         let settle: f64 = ctx.input("settle_s")?;
+        let pan_only: bool = ctx.input("pan_only")?;
         let robot = &services.robot;
         let (pan, tilt) = match target {
             None => (pan_default, tilt_default),
@@ -60,7 +70,8 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                     .pose_of(frames::HEAD_RGBD_SENSOR_RGB, frames::BASE_FOOTPRINT)
                     .map_err(robot_failure)?;
                 let t_base = base.inverse() * Point3::from(t);
-                pan_tilt(&t_base.coords, &camera.translation.vector)
+                let (pan, tilt) = pan_tilt(&t_base.coords, &camera.translation.vector);
+                (pan, if pan_only { tilt_default } else { tilt })
             }
         };
         let within = |v: f64, [lo, hi]: [f64; 2]| (lo..=hi).contains(&v);

@@ -14,6 +14,7 @@ trees:
       retry_min_score: { type: float, default: 0.12, description: "detector confidence later attempts need: weaker boxes are still checked by the point cloud (a handle must stand out of a door plane)" }
       handle: { type: Handle, default: null }
       handle_point: { type: Point, default: null, description: "where the handle was last estimated (odom)" }
+      centre_door: { type: bool, default: true, description: "turn to the middle of the door before the handle is first estimated (false when `near` already says where the handle is)" }
     root:
       Sequence:
         - Script: { code: "tries := 0; estimated := false" }
@@ -24,14 +25,26 @@ trees:
               Sequence:
                 - ForceSuccess:
                     Retreat: { distance_m: 0.1, _skipIf: "tries == 0" }
-                - Script: { code: "tries += 1" }
+                - Script: { code: "tries += 1; door_cut := false" }
                 # Until a handle has been estimated, each attempt looks from another head
                 # tilt, so a handle missed in one view (too low, too small, occluded) gets
                 # another chance; after that it looks at the estimated handle.
                 - Script: { code: "tilt := tries == 1 ? -0.35 : (tries == 2 ? -0.6 : (tries == 3 ? -0.15 : -0.85)); score := tries <= 2 ? min_score : retry_min_score" }
                 - LookAt: { target: "{near}", tilt_default_rad: "{tilt}", _skipIf: "estimated" }
                 - LookAt: { target: "{handle_point}", _skipIf: "!estimated" }
-                - DetectDoor: { door_class: "{door_class}", detections: "{detections}", score_threshold: "{score}" }
+                - DetectDoor: { door_class: "{door_class}", detections: "{detections}", score_threshold: "{score}", need_handle: false, door_point: "{door_point}", door_cut: "{door_cut}" }
+                # A wide door seen from near one edge runs out of the image, and may hide
+                # its handle there: turn to the middle of the door and look again. When
+                # the door is not recognised from there, look as before.
+                - Fallback:
+                    _skipIf: "estimated || !centre_door || !door_cut"
+                    children:
+                      - Sequence:
+                          - LookAt: { target: "{door_point}", tilt_default_rad: "{tilt}", pan_only: true }
+                          - DetectDoor: { door_class: "{door_class}", detections: "{detections}", score_threshold: "{score}", need_handle: false }
+                      - Sequence:
+                          - LookAt: { target: "{near}", tilt_default_rad: "{tilt}" }
+                          - DetectDoor: { door_class: "{door_class}", detections: "{detections}", score_threshold: "{score}", need_handle: false }
                 - EstimateGrasp: { detections: "{detections}", near: "{near}", grasp: "{grasp}", handle: "{handle}", handle_point: "{handle_point}" }
                 - Script: { code: "estimated := true" }
                 - Release: {}
@@ -73,7 +86,7 @@ trees:
         - Release: {}
         - ForceSuccess:
             Retreat: { distance_m: 0.12 }
-        - GraspHandle: { door_class: "{door_class}", near: "{near}", handle: "{handle}" }
+        - GraspHandle: { door_class: "{door_class}", near: "{near}", handle: "{handle}", centre_door: false }
 
   # One opening step along the current hypothesis, then a model update, until the target
   # opening is reached. A mismatch makes the learner rule that hypothesis out for the next
