@@ -38,12 +38,14 @@ impl Running {
     }
 }
 
-/// A DDS domain no other test of this run uses (`offset` tells the tests apart).
+/// A DDS domain no other test of this run uses (`offset` tells the tests apart), in
+/// 1..=101: the UDP ports of higher domains fall in Linux's ephemeral port range, where
+/// another socket of the machine can hold one and discovery then fails.
 pub fn private_domain(offset: u16) -> u16 {
-    100 + ((std::process::id() as u16)
+    1 + ((std::process::id() as u16)
         .wrapping_mul(7)
         .wrapping_add(offset * 13))
-        % 100
+        % 101
 }
 
 /// A fresh directory with a ROS 2 config (simulated time, loopback only) and a mission
