@@ -4,9 +4,9 @@
 
 use std::sync::Arc;
 
-use crate::bt::{LeafContext, LeafFuture, Value};
 use nalgebra::Point3;
 
+use crate::bt::{LeafContext, LeafFuture, Value};
 use crate::perception::cloud::is_finite;
 use crate::perception::Detection;
 
@@ -64,32 +64,22 @@ fn geometric_handles(
         .collect()
 }
 
-/// Where the most confident door box lies in the cloud (odom): the per-axis median of the
-/// points in the box's central half, so a tree can turn the camera to the whole door when
-/// the box is cut by the image's edge (a wide door seen from near its hinge hides its
-/// handle). `None` when the cloud has no points there.
-fn door_point(
-    frame: &crate::robot::interface::CameraFrame,
-    boxes: &[Detection],
-) -> Option<[f64; 3]> {
-    let door = boxes
-        .iter()
-        .filter(|d| !d.is_handle())
-        .max_by(|a, b| a.score.total_cmp(&b.score))?;
-    let cloud = super::detector::perception_cloud(frame).ok()?;
+/// Where a door box lies in the frame's cloud (odom): the per-axis median of the points in
+/// the box's central half, so a tree can turn the camera to the whole door when the box is
+/// cut by the image's edge (a wide door seen from near its hinge hides its handle). `None`
+/// when the cloud has no points there.
+fn door_point(frame: &crate::robot::interface::CameraFrame, door: &Detection) -> Option<[f64; 3]> {
+    let cloud = &frame.cloud;
     let (cx, cy) = door.bbox.center();
     let (hw, hh) = (door.bbox.width() / 4.0, door.bbox.height() / 4.0);
-    let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n.saturating_sub(1));
-    let (x1, x2) = (clamp(cx - hw, cloud.width()), clamp(cx + hw, cloud.width()));
-    let (y1, y2) = (
-        clamp(cy - hh, cloud.height()),
-        clamp(cy + hh, cloud.height()),
-    );
-    let stride = ((x2 - x1).max(y2 - y1) / 40).max(1);
+    let clamp = |v: f64, n: u32| (v.max(0.0) as u32).min(n.saturating_sub(1));
+    let (x1, x2) = (clamp(cx - hw, cloud.width), clamp(cx + hw, cloud.width));
+    let (y1, y2) = (clamp(cy - hh, cloud.height), clamp(cy + hh, cloud.height));
+    let stride = ((x2 - x1).max(y2 - y1) / 40).max(1) as usize;
     let mut axes: [Vec<f64>; 3] = Default::default();
     for y in (y1..=y2).step_by(stride) {
         for x in (x1..=x2).step_by(stride) {
-            if let Some(p) = cloud.at(x, y).filter(|p| is_finite(p)) {
+            if let Some(p) = cloud.point(x, y).filter(is_finite) {
                 for (axis, v) in axes.iter_mut().zip([p.x, p.y, p.z]) {
                     axis.push(v);
                 }
@@ -102,7 +92,7 @@ fn door_point(
     };
     let [mx, my, mz] = &mut axes;
     let centre = Point3::new(median(mx)?, median(my)?, median(mz)?);
-    let odom = cloud.sensor_pose * centre;
+    let odom = cloud.camera_pose * centre;
     Some([odom.x, odom.y, odom.z])
 }
 
@@ -110,17 +100,27 @@ fn door_point(
 /// (a detector's boxes can fall tens of pixels short of a door that runs out of view).
 const EDGE_SHARE: f64 = 0.1;
 
-/// Whether the most confident door box reaches the image's left or right edge: the door
-/// runs out of view there, and so may its handle.
-fn door_cut(boxes: &[Detection], image_width: f64) -> bool {
+/// Whether a door box reaches the image's left or right edge: the door runs out of view
+/// there, and so may its handle.
+fn door_cut(door: &Detection, image_width: f64) -> bool {
+    let edge = EDGE_SHARE * image_width;
+    door.bbox.x1 <= edge || door.bbox.x2 >= image_width - edge
+}
+
+/// The most confident door (not handle) box.
+fn best_door(boxes: &[Detection]) -> Option<&Detection> {
     boxes
         .iter()
         .filter(|d| !d.is_handle())
         .max_by(|a, b| a.score.total_cmp(&b.score))
-        .is_some_and(|d| {
-            let edge = EDGE_SHARE * image_width;
-            d.bbox.x1 <= edge || d.bbox.x2 >= image_width - edge
-        })
+}
+
+/// The failure of a view with door boxes but no handle box.
+pub fn no_handle(doors: usize, door_class: &str) -> crate::bt::Failure {
+    fail(
+        "NoHandleFound",
+        format!("{doors} '{door_class}' box(es) but no handle"),
+    )
 }
 
 /// Whether a detector class is the door class a tree asks for. Drawer fronts are detected
@@ -148,11 +148,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let any_class: bool = ctx.input("any_door_class")?;
         let need_handle: bool = ctx.input("need_handle")?;
         // The best door box, kept for the failure message when nothing passes the threshold.
-        let best_door = boxes
-            .iter()
-            .filter(|d| !d.is_handle())
-            .map(|d| d.score)
-            .max_by(f64::total_cmp);
+        let best_score = best_door(&boxes).map(|d| d.score);
         let boxes: Vec<Detection> = boxes.into_iter().filter(|d| d.score >= threshold).collect();
         let wanted = |d: &Detection| {
             d.is_handle() || !detector.knows_classes() || class_matches(&d.class, &door_class)
@@ -179,7 +175,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             id
         };
         if doors == 0 {
-            let best = best_door.map_or(String::new(), |b| {
+            let best = best_score.map_or(String::new(), |b| {
                 format!("; best door box {b:.2}, threshold {threshold:.2}")
             });
             return Err(fail(
@@ -191,13 +187,12 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             ));
         }
         if handles == 0 && need_handle {
-            return Err(fail(
-                "NoHandleFound",
-                format!("{doors} '{door_class}' box(es) but no handle"),
-            ));
+            return Err(no_handle(doors, &door_class));
         }
-        ctx.set_output("door_cut", door_cut(&boxes, frame.cloud.width as f64))?;
-        match door_point(&frame, &boxes) {
+        let door = best_door(&boxes);
+        let cut = door.is_some_and(|d| door_cut(d, frame.cloud.width as f64));
+        ctx.set_output("door_cut", cut)?;
+        match door.and_then(|d| door_point(&frame, d)) {
             Some(p) => ctx.set_output("door_point", p)?,
             None => ctx.set_output("door_point", Value::Null)?,
         }
@@ -216,7 +211,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
 
 #[cfg(test)]
 mod tests {
-    use super::{class_matches, door_cut};
+    use super::{best_door, class_matches, door_cut};
     use crate::perception::detection::BoundingBox;
     use crate::perception::Detection;
 
@@ -231,15 +226,16 @@ mod tests {
 
     #[test]
     fn a_door_box_near_the_image_side_is_cut_by_it() {
-        assert!(!door_cut(&[door(0.8, 150.0, 500.0)], 640.0));
-        assert!(door_cut(&[door(0.8, 150.0, 600.0)], 640.0));
-        assert!(door_cut(&[door(0.8, 10.0, 400.0)], 640.0));
-        // Only the most confident door box counts.
-        assert!(!door_cut(
-            &[door(0.3, 300.0, 640.0), door(0.8, 150.0, 500.0)],
-            640.0
-        ));
-        assert!(!door_cut(&[], 640.0));
+        assert!(!door_cut(&door(0.8, 150.0, 500.0), 640.0));
+        assert!(door_cut(&door(0.8, 150.0, 600.0), 640.0));
+        assert!(door_cut(&door(0.8, 10.0, 400.0), 640.0));
+    }
+
+    #[test]
+    fn the_most_confident_door_box_counts() {
+        let boxes = [door(0.3, 300.0, 640.0), door(0.8, 150.0, 500.0)];
+        assert_eq!(best_door(&boxes).map(|d| d.score), Some(0.8));
+        assert!(best_door(&[]).is_none());
     }
 
     #[test]

@@ -11,6 +11,7 @@ use crate::perception::outlier_removal::OutlierRemovalParams;
 use crate::perception::pipeline::{estimate_grasps, HandleEstimate, PipelineParams};
 use crate::perception::Detection;
 
+use super::detect_door::no_handle;
 use super::detector::perception_cloud;
 use super::failures::fail;
 use super::services::Services;
@@ -71,11 +72,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let near: Option<[f64; 3]> = ctx.input_opt("near")?;
         let params = params(&ctx, &services.perception)?;
         if !detections.boxes.iter().any(|d| d.is_handle()) {
-            let doors = detections.boxes.len();
-            return Err(fail(
-                "NoHandleFound",
-                format!("{doors} '{}' box(es) but no handle", detections.door_class),
-            ));
+            return Err(no_handle(detections.boxes.len(), &detections.door_class));
         }
         let frame = services.session().frame_of(&detections)?;
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;

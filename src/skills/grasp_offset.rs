@@ -121,15 +121,24 @@ impl RawTrajectory {
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_raw_trajectory_is_followed_again_with_each_model() {
-        let door = ArticulationModel::Revolute {
+    /// A door hinged on the z axis through the origin.
+    fn hinged_at_origin(radius: f64) -> ArticulationModel {
+        ArticulationModel::Revolute {
             center: Vector3::zeros(),
             axis: Vector3::z(),
-            radius: 0.6,
+            radius,
             reference: Vector3::x(),
-        };
-        let at = |r: f64, z: f64, a: f64| Vector3::new(r * a.cos(), r * a.sin(), z);
+        }
+    }
+
+    /// The point `r` from the hinge at height `z`, the door open by `a` rad.
+    fn at(r: f64, z: f64, a: f64) -> Vector3<f64> {
+        Vector3::new(r * a.cos(), r * a.sin(), z)
+    }
+
+    #[test]
+    fn a_raw_trajectory_is_followed_again_with_each_model() {
+        let door = hinged_at_origin(0.6);
         let mut raw = RawTrajectory::starting(vec![at(0.6, 0.0, 0.0), at(0.6, 0.0, 0.1)], 1);
         raw.extend(1, &[at(0.6, 0.0, 0.1), at(0.6, 0.0, 0.2)]);
         // The hand slips at 0.2 rad and grasps 0.1 m nearer the hinge.
@@ -153,13 +162,7 @@ mod tests {
     fn a_regrasp_on_a_swinging_door_follows_the_first_grasp_point() {
         // Hinge on the z axis at the origin; first grasp 0.6 m out, re-grasp 0.5 m out and
         // 3 cm higher (another point of a bar), both at 0.4 rad when the hand re-grasps.
-        let door = ArticulationModel::Revolute {
-            center: Vector3::zeros(),
-            axis: Vector3::z(),
-            radius: 0.6,
-            reference: Vector3::x(),
-        };
-        let at = |r: f64, z: f64, a: f64| Vector3::new(r * a.cos(), r * a.sin(), z);
+        let door = hinged_at_origin(0.6);
         let g = GraspOffset::between(&at(0.6, 0.0, 0.4), &at(0.5, 0.03, 0.4));
         for a in [0.4, 0.7, 1.2] {
             let followed = g.followed_point(&at(0.5, 0.03, a), Some(&door));
