@@ -32,7 +32,7 @@ fn open_door_through_the_action_opens_the_simulated_door() {
     let seen = counter.clone();
     opts.on_feedback = Some(Box::new(move |_| seen.set(seen.get() + 1)));
     // A 0.8 rad opening (46°) is open and takes fewer steps than the default 1.4.
-    let outcome = call(domain, goal("open_door", "target: 0.8\n"), opts);
+    let outcome = call(&dir, domain, goal("open_door", "target: 0.8\n"), opts);
     feedback += counter.get();
     let r = &outcome.result;
     assert!(
@@ -69,7 +69,7 @@ fn cancelling_mid_way_halts_the_tree_and_the_arm_stops() {
     let mut opts = options(120.0);
     // Cancel once the robot works on the handle.
     opts.cancel_when = Some(Box::new(|f| f.active_path.contains("GraspHandle")));
-    let outcome = call(domain, goal("open_door", ""), opts);
+    let outcome = call(&dir, domain, goal("open_door", ""), opts);
     assert!(
         outcome.cancelled,
         "never reached GraspHandle\n{}",
@@ -103,23 +103,34 @@ fn goals_outside_the_tree_directories_and_bad_params_are_refused_with_reasons() 
     let domain = private_domain(3);
     let _sim = sim_node(&dir, domain, 1.0);
     let _server = serve(&dir, domain);
-    let traversal = call(domain, goal("../../etc/passwd", ""), options(30.0));
+    let traversal = call(&dir, domain, goal("../../etc/passwd", ""), options(30.0));
     assert!(!traversal.result.success);
     assert_eq!(traversal.status, GoalStatusEnum::Aborted);
     let why = &traversal.result.failure_reason;
     assert!(why.starts_with("rejected: tree:"), "{why}");
     assert!(why.contains("plain name"), "{why}");
 
-    let malformed = call(domain, goal("open_door", "target: [1, 2"), options(30.0));
+    let malformed = call(
+        &dir,
+        domain,
+        goal("open_door", "target: [1, 2"),
+        options(30.0),
+    );
     assert!(!malformed.result.success);
     let why = &malformed.result.failure_reason;
     assert!(why.contains("params_yaml is not YAML"), "{why}");
 
-    let wrong_type = call(domain, goal("open_door", "target: wide\n"), options(30.0));
+    let wrong_type = call(
+        &dir,
+        domain,
+        goal("open_door", "target: wide\n"),
+        options(30.0),
+    );
     let why = &wrong_type.result.failure_reason;
     assert!(why.contains("parameter 'target'"), "{why}");
 
     let unknown_port = call(
+        &dir,
         domain,
         goal("open_door", "no_such_port: 3\n"),
         options(30.0),
@@ -141,14 +152,14 @@ fn a_second_goal_while_one_runs_is_refused_as_busy() {
     let running = Arc::new(AtomicBool::new(false));
     let release = Arc::new(AtomicBool::new(false));
     let first = {
-        let (running, release) = (running.clone(), release.clone());
+        let (running, release, dir) = (running.clone(), release.clone(), dir.clone());
         std::thread::spawn(move || {
             let mut opts = options(120.0);
             opts.cancel_when = Some(Box::new(move |_| {
                 running.store(true, Ordering::SeqCst);
                 release.load(Ordering::SeqCst)
             }));
-            call(domain, goal("open_door", ""), opts)
+            call(&dir, domain, goal("open_door", ""), opts)
         })
     };
     let started = std::time::Instant::now();
@@ -160,7 +171,7 @@ fn a_second_goal_while_one_runs_is_refused_as_busy() {
         );
         std::thread::sleep(Duration::from_millis(50));
     }
-    let second = call(domain, goal("open_door", ""), options(30.0));
+    let second = call(&dir, domain, goal("open_door", ""), options(30.0));
     release.store(true, Ordering::SeqCst);
     let why = &second.result.failure_reason;
     assert!(!second.result.success);
@@ -191,7 +202,7 @@ fn losing_the_robot_mid_run_ends_the_goal_with_a_failure_instead_of_hanging() {
         }
     }));
     let started = std::time::Instant::now();
-    let outcome = call(domain, goal("open_door", ""), opts);
+    let outcome = call(&dir, domain, goal("open_door", ""), opts);
     assert!(!outcome.result.success, "{:?}", outcome.result);
     assert_eq!(outcome.status, GoalStatusEnum::Aborted);
     let why = &outcome.result.failure_reason;
@@ -219,11 +230,11 @@ fn with_the_preempt_policy_a_new_goal_cancels_the_running_one() {
     let server = serve(&dir, domain);
     let running = Arc::new(AtomicBool::new(false));
     let first = {
-        let running = running.clone();
+        let (running, dir) = (running.clone(), dir.clone());
         std::thread::spawn(move || {
             let mut opts = options(120.0);
             opts.on_feedback = Some(Box::new(move |_| running.store(true, Ordering::SeqCst)));
-            call(domain, goal("open_door", ""), opts)
+            call(&dir, domain, goal("open_door", ""), opts)
         })
     };
     let started = std::time::Instant::now();
@@ -238,7 +249,7 @@ fn with_the_preempt_policy_a_new_goal_cancels_the_running_one() {
     let mut opts = options(60.0);
     // The new goal runs: stop it at its first feedback.
     opts.cancel_when = Some(Box::new(|_| true));
-    let second = call(domain, goal("open_door", ""), opts);
+    let second = call(&dir, domain, goal("open_door", ""), opts);
     let first = first.join().unwrap();
     assert_eq!(first.status, GoalStatusEnum::Canceled, "{:?}", first.result);
     assert!(

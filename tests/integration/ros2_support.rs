@@ -131,8 +131,9 @@ pub fn serve(dir: &Path, domain: u16) -> Running {
     )
 }
 
-/// Calls `/jamb/run_tree` on `domain` from this process.
-pub fn call(domain: u16, goal: RunTreeGoal, options: CallOptions) -> CallOutcome {
+/// Calls `/jamb/run_tree` on `domain` from this process. A call that ends without a result
+/// panics with the logs of the processes the test started in `dir`.
+pub fn call(dir: &Path, domain: u16, goal: RunTreeGoal, options: CallOptions) -> CallOutcome {
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(1)
         .enable_all()
@@ -152,8 +153,26 @@ pub fn call(domain: u16, goal: RunTreeGoal, options: CallOptions) -> CallOutcome
         });
         call_run_tree(&node, &client, goal, options)
             .await
-            .unwrap_or_else(|e| panic!("run_tree call: {e}"))
+            .unwrap_or_else(|e| panic!("run_tree call: {e}\n{}", process_logs(dir)))
     })
+}
+
+/// The logs of every process started in `dir`, for failure messages.
+fn process_logs(dir: &Path) -> String {
+    let mut logs: Vec<_> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "log"))
+        .collect();
+    logs.sort();
+    logs.iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(p).unwrap_or_default();
+            format!("--- {}:\n{text}", p.display())
+        })
+        .collect()
 }
 
 /// Options bounding every wait of a test call.

@@ -60,15 +60,12 @@ where
 {
     let seconds = Duration::from_secs_f64;
     let asked = std::time::Instant::now();
-    tokio::time::timeout(
-        seconds(discovery_timeout),
-        client.goal_client().wait_for_service(node),
-    )
-    .await
-    .map_err(|_| RobotError::Timeout {
-        what: format!("discovering the {what} action server"),
-        seconds: discovery_timeout,
-    })?;
+    super::discovery::wait_for_service(node, client.goal_client(), seconds(discovery_timeout))
+        .await
+        .map_err(|_| RobotError::Timeout {
+            what: format!("discovering the {what} action server"),
+            seconds: discovery_timeout,
+        })?;
     let grace = super::run_tree_client::DISCOVERY_GRACE;
     if asked.elapsed() > grace / 10 {
         // Just discovered: let the server discover us too, or its reply goes to no one.

@@ -736,9 +736,10 @@ impl Arm for Ros2Backend {
             };
             let t = &self.config.timeouts;
             let name = &self.config.services.compliance;
-            tokio::time::timeout(
+            super::discovery::wait_for_service(
+                &self.node,
+                &self.compliance,
                 std::time::Duration::from_secs_f64(t.discovery),
-                self.compliance.wait_for_service(&self.node),
             )
             .await
             .map_err(|_| RobotError::Timeout {

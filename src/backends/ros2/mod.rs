@@ -11,6 +11,7 @@ pub mod cloud_decode;
 pub mod cloud_encode;
 pub mod config;
 pub mod context;
+pub mod discovery;
 pub mod latest;
 pub mod msg;
 pub mod qos;

@@ -9,6 +9,7 @@ use ros2_client::action::{ActionClient, GoalStatusEnum};
 use ros2_client::{ActionTypeName, Node, ServiceMapping};
 
 use super::context::ros_name;
+use super::discovery::wait_for_service;
 use super::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
 use super::qos;
 use super::Ros2Error;
@@ -28,8 +29,8 @@ pub enum CallError {
     NoResponse(f64),
     #[error("the goal was not accepted")]
     NotAccepted,
-    #[error("no result within {0} s")]
-    NoResult(f64),
+    #[error("no result within {0} s ({1})")]
+    NoResult(f64, String),
     #[error("{0}")]
     Dds(String),
 }
@@ -90,18 +91,14 @@ pub async fn call_run_tree(
 ) -> Result<CallOutcome, CallError> {
     let secs = Duration::from_secs_f64;
     let created = Instant::now();
-    tokio::time::timeout(
-        secs(options.discovery_timeout),
-        client.goal_client().wait_for_service(node),
-    )
-    .await
-    .map_err(|_| CallError::NoServer(options.discovery_timeout))?;
-    tokio::time::timeout(
-        secs(options.discovery_timeout),
-        client.result_client().wait_for_service(node),
-    )
-    .await
-    .map_err(|_| CallError::NoServer(options.discovery_timeout))?;
+    let no_server = |_| CallError::NoServer(options.discovery_timeout);
+    let discovery = secs(options.discovery_timeout);
+    wait_for_service(node, client.goal_client(), discovery)
+        .await
+        .map_err(no_server)?;
+    wait_for_service(node, client.result_client(), discovery)
+        .await
+        .map_err(no_server)?;
     let discovery_seconds = created.elapsed().as_secs_f64();
     if discovery_seconds > DISCOVERY_GRACE.as_secs_f64() / 10.0 {
         // We see the server's endpoints; give the server time to see ours, or its first
@@ -121,6 +118,7 @@ pub async fn call_run_tree(
     }
     let accept_seconds = sent.elapsed().as_secs_f64();
     let cancelled = std::cell::Cell::new(false);
+    let last_feedback = std::cell::RefCell::new(None::<RunTreeFeedback>);
     let result = client.async_request_result(goal_id);
     let feedback = async {
         let stream = client.feedback_stream(goal_id);
@@ -133,6 +131,7 @@ pub async fn call_run_tree(
                 cancelled.set(true);
                 let _ = client.cancel_goal(goal_id);
             }
+            *last_feedback.borrow_mut() = Some(f);
         }
         futures::future::pending::<std::convert::Infallible>().await
     };
@@ -144,7 +143,13 @@ pub async fn call_run_tree(
         }
     })
     .await
-    .map_err(|_| CallError::NoResult(options.result_timeout))?
+    .map_err(|_| {
+        let last = match last_feedback.borrow().as_ref() {
+            Some(f) => format!("last feedback: at {}, {}", f.active_path, f.last_event),
+            None => "no feedback".to_owned(),
+        };
+        CallError::NoResult(options.result_timeout, last)
+    })?
     .map_err(|e| CallError::Dds(format!("{e:?}")))?;
     Ok(CallOutcome {
         status: bounded.0,

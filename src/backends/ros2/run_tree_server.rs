@@ -116,17 +116,43 @@ enum Event {
     Feedback,
 }
 
+/// One line of the server's log, for whoever runs `jamb serve`.
+fn log(line: std::fmt::Arguments) {
+    eprintln!("jamb serve: {line}");
+}
+
+/// Ends a goal: logs its end and answers the client's result request.
 async fn finish(
     server: &RunTreeActionServer,
     handle: ExecutingGoalHandle<RunTreeGoal>,
     status: GoalEndStatus,
     result: RunTreeResult,
 ) {
-    let _ = tokio::time::timeout(
+    let goal = short_id(&handle);
+    let why = if result.failure_reason.is_empty() {
+        String::new()
+    } else {
+        format!(": {}", result.failure_reason)
+    };
+    log(format_args!("goal {goal} ended {status:?}{why}"));
+    match tokio::time::timeout(
         RESULT_REQUEST_TIMEOUT,
         server.send_result_response(handle, status, result),
     )
-    .await;
+    .await
+    {
+        Ok(Ok(())) => {}
+        Ok(Err(e)) => log(format_args!("goal {goal}: result not sent: {e:?}")),
+        Err(_) => log(format_args!(
+            "goal {goal}: no client asked for the result within {} s",
+            RESULT_REQUEST_TIMEOUT.as_secs()
+        )),
+    }
+}
+
+/// The first bytes of a goal's UUID, enough to tell goals apart in the log.
+fn short_id(handle: &ExecutingGoalHandle<RunTreeGoal>) -> String {
+    handle.goal_id().uuid.to_string().chars().take(8).collect()
 }
 
 /// Starts a checked goal: the mission runs as a local future.
@@ -292,6 +318,11 @@ pub async fn serve_run_tree(
                         }
                     }
                 }
+                log(format_args!(
+                    "goal {} runs `{}`",
+                    short_id(&handle),
+                    goal.tree
+                ));
                 current = Some(start(executive.clone(), handle, goal, params));
                 last_sent = None;
             }
