@@ -48,6 +48,12 @@ pub fn private_domain(offset: u16) -> u16 {
         % 101
 }
 
+/// Topic ages for these tests: the simulator node is a debug build running at 5x real time
+/// on a machine that runs other tests too, and can fall silent for over a second, which the
+/// defaults for a real robot (1 s) would report as a lost sensor.
+const LOADED_MACHINE_MAX_AGE: &str =
+    "max_age: {joint_states: 3.0, odometry: 3.0, wrist_wrench: 3.0, tf: 3.0, clock: 4.0}\n";
+
 /// A fresh directory with a ROS 2 config (simulated time, loopback only) and a mission
 /// config on the ROS 2 backend with the geometric detector.
 pub fn setup(name: &str) -> PathBuf {
@@ -62,7 +68,7 @@ pub fn setup_with(name: &str, ros2_extra: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(
         dir.join("hsr_ros2.yaml"),
-        format!("use_sim_time: true\nlocalhost_only: true\n{ros2_extra}"),
+        format!("use_sim_time: true\nlocalhost_only: true\n{LOADED_MACHINE_MAX_AGE}{ros2_extra}"),
     )
     .unwrap();
     let r = |p: &str| root.join(p).display().to_string();

@@ -9,6 +9,7 @@ use futures::future::{select, Either};
 use ros2_client::action::{ActionClient, GoalId, GoalStatusEnum};
 use ros2_client::{Message, Node};
 
+use super::requests::{request_result, send_goal};
 use crate::robot::interface::RobotError;
 
 /// Cancels the goal when dropped unless disarmed.
@@ -72,13 +73,13 @@ where
         tokio::time::sleep(grace).await;
     }
     let (goal_id, response) =
-        tokio::time::timeout(seconds(response_timeout), client.async_send_goal(goal))
+        tokio::time::timeout(seconds(response_timeout), send_goal(client, goal))
             .await
             .map_err(|_| RobotError::Timeout {
                 what: format!("{what} goal response (server lost?)"),
                 seconds: response_timeout,
             })?
-            .map_err(|e| RobotError::Backend(format!("{what} goal: {e:?}")))?;
+            .map_err(|e| RobotError::Backend(format!("{what}: {e}")))?;
     if !response.accepted {
         return Err(RobotError::rejected(
             what,
@@ -90,11 +91,11 @@ where
         goal: goal_id,
         armed: true,
     };
-    let result = client.async_request_result(goal_id);
+    let result = request_result(client, goal_id);
     futures::pin_mut!(result, deadline);
     let outcome = match select(result, deadline).await {
         Either::Left((Ok((status, result)), _)) => Ok(Finished { status, result }),
-        Either::Left((Err(e), _)) => Err(RobotError::Backend(format!("{what} result: {e:?}"))),
+        Either::Left((Err(e), _)) => Err(RobotError::Backend(format!("{what}: {e}"))),
         Either::Right((Ok(limit), _)) => Err(RobotError::Timeout {
             what: what.to_owned(),
             seconds: limit,

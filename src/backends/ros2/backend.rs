@@ -748,14 +748,14 @@ impl Arm for Ros2Backend {
             })?;
             let response = tokio::time::timeout(
                 std::time::Duration::from_secs_f64(t.response),
-                self.compliance.async_call_service(request),
+                super::requests::call_service(&self.compliance, request),
             )
             .await
             .map_err(|_| RobotError::Timeout {
                 what: name.clone(),
                 seconds: t.response,
             })?
-            .map_err(|e| RobotError::Backend(format!("{name}: {e:?}")))?;
+            .map_err(|e| RobotError::Backend(format!("{name}: {e}")))?;
             if response.accepted {
                 Ok(())
             } else {

@@ -15,6 +15,7 @@ pub mod discovery;
 pub mod latest;
 pub mod msg;
 pub mod qos;
+pub mod requests;
 pub mod run_tree_client;
 pub mod run_tree_server;
 pub mod sim_motion;

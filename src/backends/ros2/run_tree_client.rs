@@ -12,6 +12,7 @@ use super::context::ros_name;
 use super::discovery::wait_for_service;
 use super::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
 use super::qos;
+use super::requests::{request_result, send_goal};
 use super::Ros2Error;
 
 /// After discovering a server, how long to let it discover us before the first request.
@@ -106,20 +107,18 @@ pub async fn call_run_tree(
         tokio::time::sleep(DISCOVERY_GRACE).await;
     }
     let sent = Instant::now();
-    let (goal_id, response) = tokio::time::timeout(
-        secs(options.discovery_timeout),
-        client.async_send_goal(goal),
-    )
-    .await
-    .map_err(|_| CallError::NoResponse(options.discovery_timeout))?
-    .map_err(|e| CallError::Dds(format!("{e:?}")))?;
+    let (goal_id, response) =
+        tokio::time::timeout(secs(options.discovery_timeout), send_goal(client, goal))
+            .await
+            .map_err(|_| CallError::NoResponse(options.discovery_timeout))?
+            .map_err(CallError::Dds)?;
     if !response.accepted {
         return Err(CallError::NotAccepted);
     }
     let accept_seconds = sent.elapsed().as_secs_f64();
     let cancelled = std::cell::Cell::new(false);
     let last_feedback = std::cell::RefCell::new(None::<RunTreeFeedback>);
-    let result = client.async_request_result(goal_id);
+    let result = request_result(client, goal_id);
     let feedback = async {
         let stream = client.feedback_stream(goal_id);
         futures::pin_mut!(stream);
@@ -150,7 +149,7 @@ pub async fn call_run_tree(
         };
         CallError::NoResult(options.result_timeout, last)
     })?
-    .map_err(|e| CallError::Dds(format!("{e:?}")))?;
+    .map_err(CallError::Dds)?;
     Ok(CallOutcome {
         status: bounded.0,
         result: bounded.1,

@@ -49,6 +49,9 @@ pub struct PointCloud2 {
     pub is_bigendian: bool,
     pub point_step: u32,
     pub row_step: u32,
+    /// Read and written as one block: element by element, a 640x480 cloud costs 5 million
+    /// calls of the CDR (de)serializer.
+    #[serde(with = "serde_bytes")]
     pub data: Vec<u8>,
     pub is_dense: bool,
 }
@@ -63,6 +66,7 @@ pub struct Image {
     pub encoding: String,
     pub is_bigendian: u8,
     pub step: u32,
+    #[serde(with = "serde_bytes")]
     pub data: Vec<u8>,
 }
 ros_message!(Image, "sensor_msgs", "Image");
