@@ -7,6 +7,7 @@ use std::time::{Duration, Instant};
 use anyhow::anyhow;
 use futures::FutureExt;
 use ros2_client::action::GoalEndStatus;
+use ros2_client::dds::rustdds::cdr_encoding;
 use ros2_client::ServiceMapping;
 
 use crate::backends::ros2::action_serve::{serve_action, Start};
@@ -15,6 +16,7 @@ use crate::backends::ros2::config::RunTreeConfig;
 use crate::backends::ros2::context::create_node;
 use crate::backends::ros2::decode_cloud;
 use crate::backends::ros2::msg::jamb::{RunTreeGoal, RunTreeResult};
+use crate::backends::ros2::msg::sensor::PointCloud2;
 use crate::backends::ros2::msg::std_msgs::Header;
 use crate::backends::ros2::run_tree_client::{call_run_tree, create_run_tree_client, CallOptions};
 use crate::backends::ros2::run_tree_server::create_run_tree_server;
@@ -55,6 +57,22 @@ fn bench_decode(repeats: usize) -> anyhow::Result<()> {
         "pointcloud2_decode_640x480: median {median:.2} ms, p99 {p99:.2} ms, max {max:.2} ms \
          ({repeats} runs, {valid} valid points, {} bytes)",
         msg.data.len()
+    );
+    // What a subscriber does with each sample: the CDR bytes off the wire into the message,
+    // then the message into a cloud.
+    let wire = cdr_encoding::to_vec::<_, byteorder::LittleEndian>(&msg)?;
+    let mut times = Vec::with_capacity(repeats);
+    for _ in 0..repeats {
+        let t = Instant::now();
+        let (received, _) =
+            cdr_encoding::from_bytes::<PointCloud2, byteorder::LittleEndian>(&wire)?;
+        decode_cloud(&received).map_err(|e| anyhow!("{e}"))?;
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let (median, p99, max) = stats(times);
+    println!(
+        "pointcloud2_from_cdr_640x480 (CDR bytes -> message -> cloud): median {median:.2} ms, \
+         p99 {p99:.2} ms, max {max:.2} ms ({repeats} runs)"
     );
     Ok(())
 }

@@ -18,8 +18,9 @@ use ros2_client::{Message, RmwRequestId};
 /// How often a request is sent again while no answer has come.
 pub const RESEND: Duration = Duration::from_secs(1);
 
-/// How often the replies are read.
-const POLL: Duration = Duration::from_millis(10);
+/// How often the replies are read: ros2-client wakes no one for a reply to any of several
+/// requests, so they are polled, often enough to add no more than this to a round trip.
+const POLL: Duration = Duration::from_millis(1);
 
 /// Sends `goal` under one goal id until the server answers. Unbounded: callers race it
 /// against their own deadline.
