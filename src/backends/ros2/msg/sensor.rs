@@ -98,3 +98,54 @@ pub struct CameraInfo {
     pub roi: RegionOfInterest,
 }
 ros_message!(CameraInfo, "sensor_msgs", "CameraInfo");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use byteorder::LittleEndian;
+    use ros2_client::dds::rustdds::cdr_encoding;
+
+    /// `Image` as a plain sequence of bytes, the way every other ROS 2 implementation writes it.
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    struct SequenceImage {
+        header: Header,
+        height: u32,
+        width: u32,
+        encoding: String,
+        is_bigendian: u8,
+        step: u32,
+        data: Vec<u8>,
+    }
+
+    #[test]
+    fn block_data_has_the_wire_format_of_a_byte_sequence() {
+        // `encoding` (5 bytes with its NUL) and the u8 after it leave the writer off a
+        // 4-byte boundary, so both encodings must pad the same way before `data`.
+        let image = Image {
+            header: Header {
+                frame_id: "cam".into(),
+                ..Header::default()
+            },
+            height: 1,
+            width: 3,
+            encoding: "rgb8".into(),
+            is_bigendian: 0,
+            step: 9,
+            data: (0..9).collect(),
+        };
+        let plain = SequenceImage {
+            header: image.header.clone(),
+            height: 1,
+            width: 3,
+            encoding: "rgb8".into(),
+            is_bigendian: 0,
+            step: 9,
+            data: image.data.clone(),
+        };
+        let ours = cdr_encoding::to_vec::<_, LittleEndian>(&image).unwrap();
+        let theirs = cdr_encoding::to_vec::<_, LittleEndian>(&plain).unwrap();
+        assert_eq!(ours, theirs);
+        let (back, _) = cdr_encoding::from_bytes::<Image, LittleEndian>(&theirs).unwrap();
+        assert_eq!(back, image);
+    }
+}
