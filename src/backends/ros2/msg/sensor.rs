@@ -119,8 +119,7 @@ mod tests {
 
     #[test]
     fn block_data_has_the_wire_format_of_a_byte_sequence() {
-        // `encoding` (5 bytes with its NUL) and the u8 after it leave the writer off a
-        // 4-byte boundary, so both encodings must pad the same way before `data`.
+        // The whole message is compared, the padding between fields included.
         let image = Image {
             header: Header {
                 frame_id: "cam".into(),
