@@ -12,8 +12,10 @@
 
 use std::time::Duration;
 
-use ros2_client::action::{ActionClient, GoalId, GoalStatusEnum, SendGoalResponse};
-use ros2_client::{Message, RmwRequestId};
+use ros2_client::action::{
+    ActionClient, GetResultRequest, GoalId, GoalStatusEnum, SendGoalRequest, SendGoalResponse,
+};
+use ros2_client::{Client, Message, RmwRequestId};
 
 /// How often a request is sent again while no answer has come.
 pub const RESEND: Duration = Duration::from_secs(1);
@@ -34,23 +36,8 @@ where
     F: Message,
 {
     let goal_id = GoalId::new_random();
-    let goals = client.goal_client();
-    let response = ask_until_answered(
-        || {
-            goals
-                .send_request(ros2_client::action::SendGoalRequest {
-                    goal_id,
-                    goal: goal.clone(),
-                })
-                .map_err(|e| format!("goal request: {e:?}"))
-        },
-        || {
-            goals
-                .receive_response()
-                .map_err(|e| format!("goal reply: {e:?}"))
-        },
-    )
-    .await?;
+    let request = SendGoalRequest { goal_id, goal };
+    let response = call_service(client.goal_client(), request).await?;
     Ok((goal_id, response))
 }
 
@@ -65,26 +52,14 @@ where
     R: Message + Clone + 'static,
     F: Message,
 {
-    let results = client.result_client();
-    let reply = ask_until_answered(
-        || {
-            client
-                .request_result(goal)
-                .map_err(|e| format!("result request: {e:?}"))
-        },
-        || {
-            results
-                .receive_response()
-                .map_err(|e| format!("result reply: {e:?}"))
-        },
-    )
-    .await?;
+    let request = GetResultRequest { goal_id: goal };
+    let reply = call_service(client.result_client(), request).await?;
     Ok((reply.status, reply.result))
 }
 
 /// Calls an idempotent service until it answers. Unbounded, like [`send_goal`].
 pub async fn call_service<Req, Resp>(
-    client: &ros2_client::Client<Req, Resp>,
+    client: &Client<Req, Resp>,
     request: Req,
 ) -> Result<Resp, String>
 where
