@@ -12,7 +12,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use jamb::backends::sim::SimBackend;
-use jamb::http::{HttpServer, Settings};
+use jamb::frontends::http::{HttpServer, Settings};
 use jamb::mission::{DetectorChoice, Executive, MissionConfig};
 use jamb::perception::geometric_detector::GeometricDetectorParams;
 use jamb::skills::DoorDetector;
@@ -25,7 +25,8 @@ fn executive(data: &Path) -> Arc<Executive> {
     config.detector = DetectorChoice::Geometric;
     config.data_dir = Some(data.to_path_buf());
     let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
-    Arc::new(Executive::with_sim(config, SimBackend::default_home().unwrap(), detector).unwrap())
+    let sim = SimBackend::default_home().unwrap();
+    Arc::new(Executive::with_robot(config, sim.robot(), detector).unwrap())
 }
 
 fn settings() -> Settings {

@@ -1,6 +1,7 @@
 name: Unlatch
 description: "Unlatches the grasped handle without knowing its mechanism (thesis 5.2.2, 'if it moves, it works'): turns the wrist one way while watching the torque about the hand z axis, turns back and tries the other way if it passes the threshold, then pulls a little to confirm the door is free."
 ports:
+  hold: { direction: inout, type: Hold, default: null, description: "the grasp (Grasp); its wrench zero is taken again once the handle is free. Without one, the trajectory starts empty" }
   turn: { direction: output, type: float, description: "the wrist turn that released the latch (rad, 0 for a fixed handle)" }
   trajectory: { direction: output, type: Trajectory, description: "the handle's path so far: the grasp and where the confirming pull left it" }
 parameters:

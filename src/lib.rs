@@ -1,13 +1,13 @@
 //! jamb: a behaviour-tree task executive for home service robots.
 //!
 //! `bt` is the engine and knows nothing about robots; the other modules are the
-//! robot side (see DESIGN.md for the layering).
+//! robot side. `docs/architecture.md` has the layers and who may import whom.
 
 pub mod backends;
 pub mod bt;
 pub mod cli;
+pub mod frontends;
 pub mod geometry;
-pub mod http;
 pub mod learning;
 pub mod manipulation;
 pub mod mission;

@@ -28,17 +28,17 @@ trees:
         # An unknown door is searched for (ahead, then left and right) and approached.
         - ForceSuccess:
             FindDoor: { door_class: "{door_class}", _skipIf: "known" }
-        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", centre_door: "{unknown}", handle: "{handle}", handle_point: "{handle_point}" }
+        - GraspHandle: { door_class: "{door_class}", near: "{stored_handle}", centre_door: "{unknown}", handle: "{handle}", handle_point: "{handle_point}", hold: "{hold}" }
         # A slip while unlatching re-grasps the handle where it was seen and unlatches again.
         - Fallback:
             name: recover_unlatch_slip
             children:
-              - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
+              - Unlatch: { hold: "{hold}", turn: "{turn}", trajectory: "{trajectory}" }
               - Sequence:
                   _skipIf: "last_failure != GripperSlipped"
                   children:
-                    - Regrasp: { door_class: "{door_class}", near: "{handle_point}", handle: "{handle}" }
-                    - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
+                    - Regrasp: { door_class: "{door_class}", near: "{handle_point}", handle: "{handle}", hold: "{hold}" }
+                    - Unlatch: { hold: "{hold}", turn: "{turn}", trajectory: "{trajectory}" }
         - RetryUntilSuccessful:
             name: recover_slips
             num_attempts: "{open_attempts}"
@@ -48,7 +48,7 @@ trees:
                 # stance; then let go and grasp again from a new one.
                 - Fallback:
                     - IsHolding: { _skipIf: "last_failure == IkUnreachable" }
-                    - Regrasp: { door_class: "{door_class}", near: "{handle_at}", handle: "{handle}" }
+                    - Regrasp: { door_class: "{door_class}", near: "{handle_at}", handle: "{handle}", hold: "{hold}" }
                 - StepUntilOpen:
                     door_class: "{door_class}"
                     target: "{target}"
@@ -57,10 +57,13 @@ trees:
                     trajectory: "{trajectory}"
                     opening: "{opening}"
                     handle_at: "{handle_at}"
+                    hold: "{hold}"
         - Release: {}
         - Retreat: {}
         - RecordSemanticMap:
             door_class: "{door_class}"
+            door: "{known_door}"
+            hold: "{hold}"
             model: "{model}"
             trajectory: "{trajectory}"
             opening: "{opening}"

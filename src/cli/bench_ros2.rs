@@ -18,8 +18,8 @@ use crate::backends::ros2::decode_cloud;
 use crate::backends::ros2::msg::jamb::{RunTreeGoal, RunTreeResult};
 use crate::backends::ros2::msg::sensor::PointCloud2;
 use crate::backends::ros2::msg::std_msgs::Header;
-use crate::backends::ros2::run_tree_client::{call_run_tree, create_run_tree_client, CallOptions};
-use crate::backends::ros2::run_tree_server::create_run_tree_server;
+use crate::frontends::ros2_action::client::{call_run_tree, create_run_tree_client, CallOptions};
+use crate::frontends::ros2_action::server::create_run_tree_server;
 
 /// `(median, p99, max)` of durations in milliseconds.
 fn stats(mut ms: Vec<f64>) -> (f64, f64, f64) {

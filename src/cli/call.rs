@@ -10,8 +10,8 @@ use anyhow::anyhow;
 use super::run::mission_config;
 use crate::backends::ros2::context::create_node;
 use crate::backends::ros2::msg::jamb::RunTreeGoal;
-use crate::backends::ros2::run_tree_client::{call_run_tree, create_run_tree_client, CallOptions};
 use crate::backends::ros2::Ros2Config;
+use crate::frontends::ros2_action::client::{call_run_tree, create_run_tree_client, CallOptions};
 
 /// Start a tree on a running `jamb serve` and wait for its result.
 #[derive(Debug, clap::Args)]

@@ -5,6 +5,7 @@ use std::io::{IsTerminal, Write as _};
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 
 use anyhow::{anyhow, Context};
 
@@ -13,9 +14,11 @@ use crate::bt::testing::parse_outcome_list;
 use crate::bt::trace::JsonLinesObserver;
 use crate::bt::visual::TRACE_HEADER_KEY;
 use crate::bt::{Observer, Status, Value};
+use crate::mission::executive::load_detector;
 use crate::mission::progress::EventSink;
 use crate::mission::{
-    Executive, MissionConfig, MissionError, Outcome, Params, Progress, RunOptions,
+    simulator_for, Executive, MissionConfig, MissionError, Outcome, Params, Progress, RunOptions,
+    SimulatorScorer,
 };
 
 /// Run a tree until it finishes.
@@ -120,7 +123,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     if let Some(skills) = &args.skills {
         config.skills = skills.clone();
     }
-    let executive = Executive::from_mission_config(config)?;
+    let sim = simulator_for(&config)?;
+    let detector = Arc::new(load_detector(&config)?);
+    let executive = Executive::with_robot(config, sim.robot(), detector)?;
 
     let mut mocks = Vec::new();
     for m in &args.mock {
@@ -137,6 +142,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         main: args.main.clone(),
         mocks,
         allow_paths: true,
+        // The report gets the simulator's truth; the skills never see it.
+        scorers: vec![Box::new(SimulatorScorer::new(&sim))],
         ..RunOptions::default()
     };
     let outline = match executive.outline(&args.tree, &options) {

@@ -11,8 +11,8 @@ use anyhow::Context;
 
 use super::run::mission_config;
 use super::serve_ros2;
-use crate::http::auth::check_bind;
-use crate::http::{HttpServer, Settings, Token};
+use crate::frontends::http::auth::check_bind;
+use crate::frontends::http::{HttpServer, Settings, Token};
 use crate::mission::Executive;
 
 /// Serve missions to a mission layer: the HTTP API with --http, else the ROS 2 node.

@@ -9,8 +9,8 @@ use anyhow::Context;
 
 use super::run::mission_config;
 use crate::backends::ros2::context::create_node;
-use crate::backends::ros2::run_tree_server::{create_run_tree_server, serve_run_tree};
 use crate::backends::ros2::{Ros2Backend, Ros2Config};
+use crate::frontends::ros2_action::server::{create_run_tree_server, serve_run_tree};
 use crate::mission::config::BackendChoice;
 use crate::mission::executive::load_detector;
 use crate::mission::Executive;
@@ -47,7 +47,7 @@ pub fn run(config: Option<PathBuf>) -> anyhow::Result<ExitCode> {
         if let Err(e) = backend.wait_until_connected(ros2.timeouts.discovery).await {
             eprintln!("jamb serve: no robot data yet ({e}); goals will fail until it arrives");
         }
-        let executive = Arc::new(Executive::with_robot(mission, backend.robot(), detector)?);
+        let executive = Executive::with_robot(mission, backend.robot(), detector)?;
         let mut node = create_node(
             ros2.domain_id,
             ros2.localhost_only,

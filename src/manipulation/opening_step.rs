@@ -20,7 +20,7 @@ use super::stepping::{waypoint_regions, SteppingError, SteppingPlanner};
 use super::wrench::{held_point as deflected, Tare};
 use crate::learning::ArticulationModel;
 use crate::robot::interface::{
-    frames, Compliance, JointTrajectory, Robot, RobotError, TrajectoryPoint,
+    frames, Compliance, JointTrajectory, MotionGuard, Robot, RobotError, TrajectoryPoint,
 };
 
 /// Parameters of one opening step.
@@ -150,7 +150,36 @@ pub async fn opening_step(
         linear: Vector3::repeat(params.stiffness_across),
         angular: Vector3::repeat(params.stiffness_angular),
     };
-    robot.arm.set_compliance(Some(relaxed)).await?;
+    let hand_guard = MotionGuard::compliant(robot, relaxed).await?;
+    let result = step_along(
+        robot,
+        &hand_guard,
+        planner,
+        hypothesis,
+        tare,
+        params,
+        palm,
+        relaxed,
+    )
+    .await;
+    let stiff = hand_guard.finish().await;
+    let record = result?;
+    stiff?;
+    Ok(record)
+}
+
+/// The step itself, from the palm pose `palm` with the hand already `relaxed` by `guard`.
+#[allow(clippy::too_many_arguments)]
+async fn step_along(
+    robot: &Robot,
+    guard: &MotionGuard,
+    planner: &mut SteppingPlanner,
+    hypothesis: Option<&ArticulationModel>,
+    tare: &Tare,
+    params: &OpeningStepParams,
+    palm: Isometry3<f64>,
+    relaxed: Compliance,
+) -> Result<StepRecord, OpeningStepError> {
     let f_rest = tare.read(robot).await?.force;
     let pull = palm.rotation * -Vector3::z();
     let straight = ArticulationModel::Prismatic {
@@ -196,7 +225,7 @@ pub async fn opening_step(
         .try_normalize(1e-9)
         .unwrap_or(pull);
     let compliance = compliance_for(&(hand.rotation.inverse() * first_tangent), params);
-    robot.arm.set_compliance(Some(compliance)).await?;
+    guard.set_compliance(compliance).await?;
     let f0 = tare.read(robot).await?.force;
     let mut record = StepRecord {
         hand_positions: vec![hand.translation.vector],

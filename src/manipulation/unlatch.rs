@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use super::wrench::Tare;
 use crate::robot::ik::{IkSolver, PoseTarget};
 use crate::robot::interface::{
-    frames, Compliance, JointTrajectory, Robot, RobotError, TrajectoryPoint,
+    frames, Compliance, JointTrajectory, MotionGuard, Robot, RobotError, TrajectoryPoint,
 };
 
 /// Joint the handle is turned with.
@@ -193,15 +193,30 @@ async fn try_turn(
 
 /// Runs the strategy on a grasped handle. `ik` is a whole-body solver from `odom` to the
 /// palm (e.g. [`crate::robot::hsr::whole_body_ik`]) used for the pull. The hand's compliance
-/// is set to `params.compliance` for the turn and to `params.pull_compliance` for the pull,
-/// and left so.
+/// is `params.compliance` for the turn and `params.pull_compliance` for the pull; a door
+/// found free then has its handle let turn back. However the strategy ends (success,
+/// failure, halt), the arm then holds where it is, stiff.
 pub async fn unlatch(
     robot: &Robot,
     ik: &mut IkSolver,
     params: &UnlatchParams,
 ) -> Result<UnlatchReport, UnlatchError> {
     params.check()?;
-    robot.arm.set_compliance(Some(params.compliance)).await?;
+    let hand = MotionGuard::compliant(robot, params.compliance).await?;
+    let result = turn_and_pull(robot, &hand, ik, params).await;
+    let stiff = hand.finish().await;
+    let report = result?;
+    stiff?;
+    Ok(report)
+}
+
+/// The strategy itself, with the hand made compliant by `hand`.
+async fn turn_and_pull(
+    robot: &Robot,
+    hand: &MotionGuard,
+    ik: &mut IkSolver,
+    params: &UnlatchParams,
+) -> Result<UnlatchReport, UnlatchError> {
     let tare = Tare::take(robot).await?;
     let start = wrist_roll(robot).await?;
     let mut peak_torque = [0.0; 2];
@@ -215,10 +230,7 @@ pub async fn unlatch(
         }
     }
     // Pull back along the palm's −z with the handle held as turned.
-    robot
-        .arm
-        .set_compliance(Some(params.pull_compliance))
-        .await?;
+    hand.set_compliance(params.pull_compliance).await?;
     let k_pull = params.pull_compliance.linear.z.max(1e-9);
     let hand0 = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
     let pull_dir = hand0.rotation * -Vector3::z();
@@ -281,6 +293,12 @@ pub async fn unlatch(
             displacement,
             report,
         });
+    }
+    // The door is ajar and cannot latch again: let the handle turn back, still compliant,
+    // so its spring does not load the grasp while opening.
+    if let Release::Turned { direction } = release {
+        let roll = wrist_roll(robot).await?;
+        command_roll(robot, roll - direction * params.turn_angle, 1.0).await?;
     }
     Ok(report)
 }

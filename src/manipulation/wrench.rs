@@ -25,8 +25,9 @@ pub fn held_point(palm: &Isometry3<f64>, f_palm: &Vector3<f64>, k: &Compliance) 
     palm.translation.vector + palm.rotation * f_palm.component_div(&k.linear)
 }
 
-/// A palm wrench relative to a tare (bias and static load removed).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A palm wrench relative to a tare (bias and static load removed). It travels between
+/// skills inside a `Hold` port value, so it serialises.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Tare {
     force: Vector3<f64>,
     torque: Vector3<f64>,

@@ -53,7 +53,7 @@ pub fn run_episode(
     let _ = std::fs::remove_dir_all(&data);
     let mut config = base.clone();
     config.data_dir = Some(data.clone());
-    let executive = Executive::with_sim(config, sim, detector.clone())?;
+    let executive = Executive::with_robot(config, sim.robot(), detector.clone())?;
     let mut params = Params::new();
     params.insert("door_class".into(), e.class.into());
     params.insert("target".into(), e.target.into());
@@ -69,9 +69,9 @@ pub fn run_episode(
         },
     ))?;
     let _ = std::fs::remove_dir_all(&data);
-    let truth = executive
-        .sim()
-        .and_then(|s| s.ground_truth().door(DOOR_NAME))
+    let truth = sim
+        .ground_truth()
+        .door(DOOR_NAME)
         .ok_or_else(|| anyhow::anyhow!("the episode has no door"))?;
     let open_enough = truth.position >= TARGET_FRACTION * e.target;
     let success = report.outcome == Outcome::Success && open_enough;

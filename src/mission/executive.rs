@@ -1,22 +1,22 @@
-//! The executive: one robot, its skills, and the trees it can run. A mission layer calls
-//! [`Executive::run`] (or [`Executive::run_with`] for progress, cancellation and mocks).
+//! The executive: one robot, its skills, and the trees it can run. A mission layer starts a
+//! run with [`Executive::start`] (or runs one to its end with [`Executive::run`]); one run
+//! holds the robot at a time.
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
-use std::time::Instant;
-
-use futures::future::{select, Either};
+use std::sync::Arc;
+use std::time::Duration;
 
 use super::cancel::CancelToken;
 use super::config::{BackendChoice, DetectorChoice, MissionConfig};
-use super::progress::{EventSink, MissionObserver};
-use super::report::{DoorScore, LearnedModel, MissionReport, Outcome};
+use super::progress::EventSink;
+use super::report::MissionReport;
+use super::run::{Mission, MissionHandle, RunParts};
+use super::scoring::Scorer;
+use super::slot::{BusyPolicy, MissionSlot};
 use crate::backends::sim::SimBackend;
-use crate::bt::loader::LeafOverride;
 use crate::bt::manifest::load_manifests;
-use crate::bt::testing::{declare_mock, mock_override, MockOutcome, MockScript};
-use crate::bt::{Blackboard, BuildOptions, NodeSpec, Observer, Registry, Status, TreeSet, Value};
+use crate::bt::testing::{declare_mock, MockOutcome};
+use crate::bt::{BuildOptions, NodeSpec, Observer, Registry, TreeSet, Value};
 use crate::learning::config::LearningConfig;
 use crate::learning::FitParams;
 use crate::perception::geometric_detector::GeometricDetectorParams;
@@ -24,11 +24,10 @@ use crate::perception::Detector;
 use crate::robot::interface::Robot;
 use crate::robot::RobotModel;
 use crate::semantic_map::SemanticMap;
-use crate::skills::values::ModelValue;
-use crate::skills::{self, DoorDetector, Services};
+use crate::skills::{self, DoorDetector, RunScope, Services};
 
 /// Parameters of a mission: the main tree's ports by name.
-pub type Params = BTreeMap<String, Value>;
+pub type Params = std::collections::BTreeMap<String, Value>;
 
 /// Why a mission could not start (once started, a mission always ends in a report).
 #[derive(Debug, thiserror::Error)]
@@ -42,6 +41,18 @@ pub enum MissionError {
     /// The robot, the skills or the configuration could not be set up.
     #[error("setup: {0}")]
     Setup(String),
+    /// Another mission holds the robot (one mission at a time).
+    #[error("busy: mission {id} ({tree}) is running; one mission at a time")]
+    Busy { id: String, tree: String },
+}
+
+impl MissionError {
+    fn busy(running: &MissionHandle) -> Self {
+        MissionError::Busy {
+            id: running.id().to_string(),
+            tree: running.tree().to_string(),
+        }
+    }
 }
 
 /// A loaded tree file, its checked parameters, and the palette it was loaded against.
@@ -56,20 +67,32 @@ pub struct RunOptions {
     pub on_event: Option<EventSink>,
     /// Extra observers (trace files, live views).
     pub observers: Vec<Box<dyn Observer>>,
-    /// Halts the tree and stops the robot when cancelled.
+    /// The run's cancel switch (a new one when `None`); [`MissionHandle::cancel`] trips it.
     pub cancel: Option<CancelToken>,
     /// Leaves (instance name or kind) replaced by scripted outcomes.
     pub mocks: Vec<(String, Vec<MockOutcome>)>,
     /// Accept a tree file path as well as a tree name (command line use).
     pub allow_paths: bool,
+    /// The mission's id (a new UUID when `None`): a front-end that keeps its own records
+    /// of missions names them alike.
+    pub id: Option<String>,
+    /// Add truth the robot does not see to the finished report (the simulator's, for
+    /// scoring).
+    pub scorers: Vec<Box<dyn Scorer>>,
 }
 
-/// One robot with its skills, ready to run trees.
-pub struct Executive {
+struct Inner {
     config: MissionConfig,
-    sim: Option<SimBackend>,
     services: Arc<Services>,
     manifests: Vec<NodeSpec>,
+    slot: Arc<MissionSlot>,
+}
+
+/// One robot with its skills, ready to run trees. Cloning is cheap and shares the robot
+/// and its mission slot.
+#[derive(Clone)]
+pub struct Executive {
+    inner: Arc<Inner>,
 }
 
 impl Executive {
@@ -78,45 +101,20 @@ impl Executive {
         Self::from_mission_config(MissionConfig::load(path)?)
     }
 
-    /// Sets up what an already read (and perhaps amended) configuration describes.
+    /// Sets up what an already read (and perhaps amended) configuration describes: the
+    /// built-in simulator's world of the configuration. Whoever wants the simulator's
+    /// truth in reports builds the [`SimBackend`] itself and attaches a
+    /// [`super::SimulatorScorer`] to the runs.
     pub fn from_mission_config(config: MissionConfig) -> anyhow::Result<Self> {
-        if config.backend == BackendChoice::Ros2 {
-            anyhow::bail!(
-                "the ros2 backend connects inside `jamb serve` (Executive::with_robot); \
-                 this command runs the simulator"
-            );
-        }
-        let sim = match &config.world {
-            Some(world) => SimBackend::from_file(world)?,
-            None => SimBackend::default_home()?,
-        };
+        let sim = simulator_for(&config)?;
         let detector = Arc::new(load_detector(&config)?);
-        Ok(Self::with_sim(config, sim, detector)?)
+        Ok(Self::with_robot(config, sim.robot(), detector)?)
     }
 
-    /// An executive on a given simulator (benchmarks and tests reuse one loaded detector).
-    pub fn with_sim(
-        config: MissionConfig,
-        sim: SimBackend,
-        detector: Arc<DoorDetector>,
-    ) -> Result<Self, MissionError> {
-        let robot = sim.robot();
-        Self::build(config, robot, Some(sim), detector)
-    }
-
-    /// An executive on any robot backend (the ROS 2 HSR): no simulator truth to score with.
+    /// An executive on any robot backend (the simulator, the ROS 2 HSR).
     pub fn with_robot(
         config: MissionConfig,
         robot: Robot,
-        detector: Arc<DoorDetector>,
-    ) -> Result<Self, MissionError> {
-        Self::build(config, robot, None, detector)
-    }
-
-    fn build(
-        config: MissionConfig,
-        robot: Robot,
-        sim: Option<SimBackend>,
         detector: Arc<DoorDetector>,
     ) -> Result<Self, MissionError> {
         let setup = |e: String| MissionError::Setup(e);
@@ -150,41 +148,65 @@ impl Executive {
             )
         })?;
         Ok(Executive {
-            config,
-            sim,
-            services,
-            manifests,
+            inner: Arc::new(Inner {
+                config,
+                services,
+                manifests,
+                slot: Arc::new(MissionSlot::default()),
+            }),
         })
     }
 
     pub fn config(&self) -> &MissionConfig {
-        &self.config
-    }
-
-    /// The simulator, when the backend is one (for scoring, never for deciding).
-    pub fn sim(&self) -> Option<&SimBackend> {
-        self.sim.as_ref()
+        &self.inner.config
     }
 
     pub fn services(&self) -> &Arc<Services> {
-        &self.services
+        &self.inner.services
     }
 
-    /// The node palette: built-ins plus every manifest, with the Rust skills attached.
+    /// The mission running now, if any.
+    pub fn running(&self) -> Option<MissionHandle> {
+        self.inner.slot.running()
+    }
+
+    /// The node palette: built-ins plus every manifest, with the Rust skills attached to
+    /// a fresh run scope (for checking and drawing trees; each run gets its own).
     pub fn registry(&self) -> Registry {
+        let scope = RunScope::new(self.inner.services.clone()).ok();
         let mut registry = Registry::with_builtins();
-        skills::register(&mut registry, self.manifests.clone(), &self.services);
+        match scope {
+            Some(scope) => {
+                skills::register(&mut registry, self.inner.manifests.clone(), &scope);
+            }
+            None => {
+                for spec in self.inner.manifests.clone() {
+                    registry.register_declared(spec);
+                }
+            }
+        }
         registry
     }
 
     /// The trees a mission may start by name.
     pub fn tree_names(&self) -> Vec<String> {
-        self.config.tree_names()
+        self.inner.config.tree_names()
     }
 
     /// Runs a tree (by name) with parameters to the end.
     pub async fn run(&self, tree: &str, params: Params) -> Result<MissionReport, MissionError> {
         self.run_with(tree, params, RunOptions::default()).await
+    }
+
+    /// Runs a tree with progress callbacks, cancellation and mocks to the end; refused
+    /// while another mission runs.
+    pub async fn run_with(
+        &self,
+        tree: &str,
+        params: Params,
+        options: RunOptions,
+    ) -> Result<MissionReport, MissionError> {
+        Ok(self.start(tree, params, options)?.run().await)
     }
 
     fn tree_file(&self, tree: &str, allow_paths: bool) -> Result<PathBuf, MissionError> {
@@ -196,7 +218,8 @@ impl Executive {
                 Err(MissionError::Tree(format!("{tree}: no such file")))
             };
         }
-        self.config
+        self.inner
+            .config
             .tree_file(tree)
             .map_err(|e| MissionError::Tree(e.to_string()))
     }
@@ -208,8 +231,17 @@ impl Executive {
         params: &Params,
         options: &RunOptions,
     ) -> Result<Prepared, MissionError> {
+        self.prepare_in(tree, params, options, self.registry())
+    }
+
+    fn prepare_in(
+        &self,
+        tree: &str,
+        params: &Params,
+        options: &RunOptions,
+        mut registry: Registry,
+    ) -> Result<Prepared, MissionError> {
         let file = self.tree_file(tree, options.allow_paths)?;
-        let mut registry = self.registry();
         for (name, outcomes) in &options.mocks {
             declare_mock(&mut registry, name, outcomes);
         }
@@ -236,175 +268,88 @@ impl Executive {
         Ok(built.outline())
     }
 
-    /// Runs a tree with progress callbacks, cancellation and mocks.
-    pub async fn run_with(
+    /// Checks a request and takes the robot for it: the returned [`Mission`] holds the
+    /// executive's one mission slot until it has run (or is dropped). Refused with
+    /// [`MissionError::Busy`] while another mission holds it; nothing moves before
+    /// [`Mission::run`].
+    pub fn start(
         &self,
         tree: &str,
         params: Params,
         options: RunOptions,
-    ) -> Result<MissionReport, MissionError> {
-        let (set, checked, registry) = self.prepare(tree, &params, &options)?;
-        let RunOptions {
-            on_event,
-            observers,
-            cancel,
-            mocks,
-            ..
-        } = options;
-        self.services.reset_session();
-        let blackboard = Blackboard::new();
-        for (k, v) in checked {
-            blackboard.set(&k, v);
-        }
-        let scripts: HashMap<String, Arc<Mutex<MockScript>>> = mocks
-            .into_iter()
-            .map(|(name, outcomes)| (name, MockScript::new(outcomes)))
-            .collect();
-        let override_fn = mock_override(scripts);
-        let mut tree_instance = set
-            .instantiate(
-                &set.main,
-                BuildOptions {
-                    blackboard: Some(blackboard),
-                    clock: None,
-                    leaf_override: Some(&override_fn as &LeafOverride),
-                },
-            )
+    ) -> Result<Mission, MissionError> {
+        let scope = RunScope::new(self.inner.services.clone())
+            .map_err(|e| MissionError::Setup(e.to_string()))?;
+        let mut registry = Registry::with_builtins();
+        skills::register(&mut registry, self.inner.manifests.clone(), &scope);
+        let (set, checked, registry) = self.prepare_in(tree, &params, &options, registry)?;
+        set.instantiate(&set.main, BuildOptions::default())
             .map_err(|e| MissionError::Tree(e.to_string()))?;
-        let builtins: BTreeSet<String> = Registry::with_builtins()
-            .specs()
-            .map(|s| s.kind.clone())
-            .collect();
-        let actions: BTreeSet<String> = registry
-            .specs()
-            .filter(|s| !s.condition && !builtins.contains(&s.kind))
-            .map(|s| s.kind.clone())
-            .collect();
-        let observer = Arc::new(Mutex::new(MissionObserver::new(actions, on_event)));
-        tree_instance.add_observer(Box::new(observer.clone()));
-        for o in observers {
-            tree_instance.add_observer(o);
-        }
+        let id = options
+            .id
+            .unwrap_or_else(|| uuid::Uuid::new_v4().to_string());
+        let handle = MissionHandle::new(id, tree, options.cancel.unwrap_or_default());
+        let claim = self
+            .inner
+            .slot
+            .claim(&handle)
+            .map_err(|running| MissionError::busy(&running))?;
+        let parts = RunParts {
+            on_event: options.on_event,
+            observers: options.observers,
+            mocks: options.mocks,
+            scorers: options.scorers,
+        };
+        Ok(Mission::new(
+            handle,
+            self.clone(),
+            set,
+            checked,
+            registry,
+            scope,
+            parts,
+            claim,
+        ))
+    }
 
-        let robot = self.services.robot.clone();
-        let robot_start = robot.clock.now();
-        let started = Instant::now();
-        let cancel = cancel.unwrap_or_default();
-        let status = {
-            let run = tree_instance.run();
-            let cancelled = cancel.cancelled();
-            futures::pin_mut!(run, cancelled);
-            match select(run, cancelled).await {
-                Either::Left((status, _)) => Some(status),
-                Either::Right(_) => None,
-            }
+    /// [`Executive::start`] under a busy policy: with [`BusyPolicy::Preempt`] a running
+    /// mission is cancelled (its tree halted, the robot stopped) and waited for, at most
+    /// `wait`, before this one starts. A request that does not check out never cancels
+    /// the running mission. The running mission must be driven elsewhere (its own thread
+    /// or task) for the wait to end.
+    pub async fn start_with_policy(
+        &self,
+        tree: &str,
+        params: Params,
+        options: RunOptions,
+        policy: BusyPolicy,
+        wait: Duration,
+    ) -> Result<Mission, MissionError> {
+        self.prepare(tree, &params, &options)?;
+        let running = match (self.running(), policy) {
+            (None, _) | (Some(_), BusyPolicy::Refuse) => return self.start(tree, params, options),
+            (Some(running), BusyPolicy::Preempt) => running,
         };
-        let outcome = match status {
-            Some(Status::Success | Status::Skipped) => Outcome::Success,
-            Some(_) => Outcome::Failure,
-            None => {
-                tree_instance.halt();
-                let _ = robot.arm.stop().await;
-                Outcome::Cancelled
-            }
-        };
-        let duration_s = started.elapsed().as_secs_f64();
-        let robot_time_s = robot.clock.now() - robot_start;
-
-        let obs = observer.lock().unwrap_or_else(|e| e.into_inner());
-        let mut recoveries = obs.faults.clone();
-        let last_fault = if outcome == Outcome::Failure {
-            recoveries.pop()
-        } else {
-            None
-        };
-        let failure = tree_instance.failure().cloned();
-        let mut by_reason = BTreeMap::new();
-        for f in &recoveries {
-            *by_reason.entry(f.reason.clone()).or_insert(0) += 1;
+        if !running.stop(wait).await {
+            // Still holding the robot: the new mission cannot have it.
+            return Err(MissionError::busy(&running));
         }
-        let bb = tree_instance.blackboard();
-        let session = self.services.session();
-        // A tree that opens the door in a subtree (`open_fridge.yaml` wraps `OpenDoor`)
-        // keeps these in the subtree's scope: then the learner's last output tells.
-        let (last_model, last_opening) = session
-            .last_model
-            .clone()
-            .map_or((None, None), |(m, o)| (m, Some(o)));
-        let opening = bb.get("opening").and_then(|v| v.as_f64()).or(last_opening);
-        let final_model: Option<ModelValue> = bb
-            .get("model")
-            .and_then(|v| serde_json::from_value(v).ok())
-            .or(last_model);
-        let model = final_model.map(|m| LearnedModel {
-            kind: m.kind().name().to_string(),
-            posterior: m.posterior,
-            observations: m.observations,
-            parameters: serde_json::to_value(m.model).unwrap_or(Value::Null),
-            posteriors: session
-                .selection
-                .as_ref()
-                .map(|s| {
-                    s.candidates
-                        .iter()
-                        .map(|c| (c.kind().name().to_string(), c.posterior))
-                        .collect()
-                })
-                .unwrap_or_default(),
-            converged_after: session.converged_after(),
-            merged_with_experience: session.prior_used.map(|(i, _)| i),
-        });
-        let door_id = session.known_door.clone();
-        drop(session);
-        let door = door_id.and_then(|id| {
-            self.services
-                .with_map(|m| m.door(&id))
-                .and_then(|r| r.ok().flatten())
-        });
-        Ok(MissionReport {
-            tree: set.main.clone(),
-            outcome,
-            failure_reason: match outcome {
-                Outcome::Failure => failure
-                    .as_ref()
-                    .map(|f| f.code.clone())
-                    .or(last_fault.as_ref().map(|f| f.reason.clone())),
-                Outcome::Cancelled => Some("Cancelled".into()),
-                Outcome::Success => None,
-            },
-            failure_message: match outcome {
-                Outcome::Failure => failure.map(|f| f.message),
-                _ => None,
-            },
-            failed_at: last_fault.map(|f| f.path),
-            duration_s,
-            robot_time_s,
-            ticks: tree_instance.ticks(),
-            skills: obs.skills.clone(),
-            recoveries_by_reason: by_reason,
-            recoveries,
-            opening,
-            model,
-            door,
-            simulator: self.sim.as_ref().map(score_doors),
-        })
+        self.start(tree, params, options)
     }
 }
 
-/// Every simulated door's true state (scoring only).
-pub fn score_doors(sim: &SimBackend) -> Vec<DoorScore> {
-    let truth = sim.ground_truth();
-    truth
-        .door_names()
-        .iter()
-        .filter_map(|n| truth.door(n))
-        .map(|d| DoorScore {
-            name: d.name.clone(),
-            opening: d.position,
-            revolute: d.kind == crate::backends::sim::world::DoorKind::Revolute,
-            open: d.open,
-        })
-        .collect()
+/// The built-in simulator with the configuration's world (the default home without one).
+pub fn simulator_for(config: &MissionConfig) -> anyhow::Result<SimBackend> {
+    if config.backend == BackendChoice::Ros2 {
+        anyhow::bail!(
+            "the ros2 backend connects inside `jamb serve` (Executive::with_robot); \
+             this command runs the simulator"
+        );
+    }
+    Ok(match &config.world {
+        Some(world) => SimBackend::from_file(world)?,
+        None => SimBackend::default_home()?,
+    })
 }
 
 /// Lowest detection score the skills' detector returns. `DetectDoor` applies its own

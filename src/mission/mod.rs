@@ -1,6 +1,7 @@
 //! The mission layer's entry point: [`Executive`] starts a tree by name with parameters on
-//! the configured robot, reports progress while it runs, can be cancelled (the tree is
-//! halted and the robot stopped), and returns a [`MissionReport`].
+//! the configured robot and hands back a [`Mission`]; its [`MissionHandle`]s report
+//! progress, cancel it (the tree is halted and the robot stopped) and await the
+//! [`MissionReport`]. One mission runs at a time, whichever front-end starts it.
 //!
 //! ```no_run
 //! # async fn demo() -> anyhow::Result<()> {
@@ -18,9 +19,15 @@ pub mod episodes;
 pub mod executive;
 pub mod progress;
 pub mod report;
+pub mod run;
+pub mod scoring;
+pub mod slot;
 
 pub use cancel::CancelToken;
 pub use config::{DetectorChoice, HttpConfig, MissionConfig};
-pub use executive::{Executive, MissionError, Params, RunOptions};
+pub use executive::{simulator_for, Executive, MissionError, Params, RunOptions};
 pub use progress::Progress;
 pub use report::{MissionReport, Outcome};
+pub use run::{Mission, MissionHandle, MissionState};
+pub use scoring::{Scorer, SimulatorScorer};
+pub use slot::BusyPolicy;

@@ -72,12 +72,38 @@ pub struct MissionReport {
     pub model: Option<LearnedModel>,
     /// The door's entry in the semantic map afterwards.
     pub door: Option<DoorRecord>,
-    /// With the simulator: every door's true state afterwards (scoring only).
+    /// Why the robot could not be confirmed stopped and stiff at the end (a lost backend).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub safe_stop_error: Option<String>,
+    /// Every simulated door's true state afterwards, when a scorer with the simulator's
+    /// truth was attached to the run (scoring only; never seen by the skills).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub simulator: Option<Vec<DoorScore>>,
 }
 
 impl MissionReport {
+    /// The report of a run whose tree could not be built.
+    pub fn not_started(tree: &str, why: String) -> Self {
+        MissionReport {
+            tree: tree.to_string(),
+            outcome: Outcome::Failure,
+            failure_reason: Some("TreeBuild".into()),
+            failure_message: Some(why),
+            failed_at: None,
+            duration_s: 0.0,
+            robot_time_s: 0.0,
+            ticks: 0,
+            skills: BTreeMap::new(),
+            recoveries: Vec::new(),
+            recoveries_by_reason: BTreeMap::new(),
+            opening: None,
+            model: None,
+            door: None,
+            safe_stop_error: None,
+            simulator: None,
+        }
+    }
+
     /// A few human-readable lines.
     pub fn summary(&self) -> String {
         let mut s = String::new();
@@ -139,6 +165,12 @@ impl MissionReport {
         }
         if let Some(d) = &self.door {
             let _ = writeln!(s, "  semantic map: door '{}' ({})", d.id, d.class.name());
+        }
+        if let Some(e) = &self.safe_stop_error {
+            let _ = writeln!(
+                s,
+                "  WARNING: the robot was not confirmed stopped and stiff: {e}"
+            );
         }
         if let Some(doors) = &self.simulator {
             let text: Vec<String> = doors

@@ -7,36 +7,31 @@ use std::sync::Arc;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::learning::DoorClass;
 use crate::perception::pipeline::estimate_grasps;
 
 use super::detect_door::class_matches;
 use super::detector::perception_cloud;
 use super::failures::fail;
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::{DetectionsValue, PoseValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "ApproachDoor",
     ports: &["detections", "goal", "standoff_m"],
-    defaults,
     run,
 };
 
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("standoff_m", 0.8.into())]
-}
-
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let detections: DetectionsValue = ctx.input("detections")?;
         let standoff: f64 = ctx.input("standoff_m")?;
         if !standoff.is_finite() || standoff <= 0.0 {
             return Err(fail("PortType", "standoff_m must be positive"));
         }
-        let frame = services.session().frame_of(&detections)?;
+        let frame = services.memory().frame_of(&detections)?;
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let estimate = estimate_grasps(&cloud, &detections.boxes, &services.perception)
             .map_err(|e| fail("DegenerateCloud", e.to_string()))?;

@@ -1,5 +1,5 @@
 //! `DetectDoor`: captures a head-camera frame and runs the door detector on it, keeping the
-//! boxes of the wanted door class and the handles. The frame stays in the session so
+//! boxes of the wanted door class and the handles. The frame stays in the run's memory so
 //! `EstimateGrasp` uses the cloud the boxes came from.
 
 use std::sync::Arc;
@@ -11,7 +11,7 @@ use crate::perception::cloud::is_finite;
 use crate::perception::Detection;
 
 use super::failures::{fail, robot_failure};
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::DetectionsValue;
 use super::SkillDef;
 
@@ -26,17 +26,8 @@ pub const DEF: SkillDef = SkillDef {
         "door_point",
         "door_cut",
     ],
-    defaults,
     run,
 };
-
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![
-        ("score_threshold", 0.25.into()),
-        ("any_door_class", true.into()),
-        ("need_handle", true.into()),
-    ]
-}
 
 /// Handles found in the cloud alone (the geometric detector) inside the doors a trained
 /// detector saw without a handle: small, thin handles are its weakest class, and the cloud
@@ -131,7 +122,7 @@ pub fn class_matches(detected: &str, wanted: &str) -> bool {
     d == w || (w == "drawer" && d == "cabinet door")
 }
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let door_class: String = ctx.input("door_class")?;
         let threshold: f64 = ctx.input("score_threshold")?;
@@ -168,10 +159,10 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let doors = boxes.iter().filter(|d| !d.is_handle()).count();
         let handles = boxes.len() - doors;
         let id = {
-            let mut session = services.session();
-            session.frames_taken += 1;
-            let id = session.frames_taken;
-            session.frame = Some((id, frame.clone()));
+            let mut memory = services.memory();
+            memory.frames_taken += 1;
+            let id = memory.frames_taken;
+            memory.frame = Some((id, frame.clone()));
             id
         };
         if doors == 0 {

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use nalgebra::{Point3, Vector3};
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::perception::outlier_removal::OutlierRemovalParams;
 use crate::perception::pipeline::{estimate_grasps, HandleEstimate, PipelineParams};
 use crate::perception::Detection;
@@ -14,7 +14,7 @@ use crate::perception::Detection;
 use super::detect_door::no_handle;
 use super::detector::perception_cloud;
 use super::failures::fail;
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::{DetectionsValue, HandleValue, PoseValue};
 use super::SkillDef;
 
@@ -33,21 +33,8 @@ pub const DEF: SkillDef = SkillDef {
         "grasp_depth_m",
         "handle_box_margin",
     ],
-    defaults,
     run,
 };
-
-fn defaults() -> Vec<(&'static str, Value)> {
-    let p = PipelineParams::default();
-    vec![
-        ("outlier_k", p.outlier_removal.k.into()),
-        ("outlier_alpha", p.outlier_removal.alpha.into()),
-        ("voxel_m", p.voxel_leaf.into()),
-        ("plane_threshold_m", p.door_ransac.distance_threshold.into()),
-        ("grasp_depth_m", GRASP_DEPTH.into()),
-        ("handle_box_margin", 0.4.into()),
-    ]
-}
 
 /// Distance from the palm to the centre of the closed fingers of the HSR hand (m): the
 /// palm stops this far in front of the handle.
@@ -66,7 +53,7 @@ fn params(ctx: &LeafContext, base: &PipelineParams) -> Result<PipelineParams, cr
     Ok(p)
 }
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let detections: DetectionsValue = ctx.input("detections")?;
         let near: Option<[f64; 3]> = ctx.input_opt("near")?;
@@ -74,7 +61,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         if !detections.boxes.iter().any(|d| d.is_handle()) {
             return Err(no_handle(detections.boxes.len(), &detections.door_class));
         }
-        let frame = services.session().frame_of(&detections)?;
+        let frame = services.memory().frame_of(&detections)?;
         let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let margin: f64 = ctx.input("handle_box_margin")?;
         let boxes: Vec<Detection> = detections
@@ -111,7 +98,6 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             frame: PoseValue::from_isometry(&handle.frame_odom),
             grasp: PoseValue::from_isometry(&handle.grasp_odom),
         };
-        services.session().last_handle = Some((value.clone(), handle.frame_odom));
         ctx.set_output("grasp", value.grasp)?;
         ctx.set_output("handle_point", value.centroid)?;
         ctx.set_output("handle", value)

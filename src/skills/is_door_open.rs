@@ -5,11 +5,11 @@
 
 use std::sync::Arc;
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::learning::ModelKind;
 
 use super::failures::fail;
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::ModelValue;
 use super::SkillDef;
 
@@ -19,13 +19,8 @@ pub const MIN_POSTERIOR: f64 = 0.95;
 pub const DEF: SkillDef = SkillDef {
     name: "IsDoorOpen",
     ports: &["opening", "target", "model", "door_class", "min_posterior"],
-    defaults,
     run,
 };
-
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("min_posterior", MIN_POSTERIOR.into())]
-}
 
 /// The kind a door class opens by.
 pub fn expected_kind(door_class: &str) -> ModelKind {
@@ -37,7 +32,7 @@ pub fn expected_kind(door_class: &str) -> ModelKind {
     }
 }
 
-fn run(_services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(_services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let opening: f64 = ctx.input("opening")?;
         let target: f64 = ctx.input("target")?;

@@ -5,17 +5,16 @@ use std::sync::Arc;
 use crate::bt::{LeafContext, LeafFuture};
 
 use super::failures::{fail, robot_failure};
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "IsHolding",
     ports: &[],
-    defaults: Vec::new,
     run,
 };
 
-fn run(services: Arc<Services>, _ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, _ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let state = services
             .robot

@@ -7,11 +7,11 @@ use std::sync::Arc;
 
 use nalgebra::{Point3, Vector3};
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::robot::interface::frames;
 
 use super::failures::{fail, robot_failure};
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::SkillDef;
 
 /// Head pan limits (rad) of the HSR.
@@ -28,18 +28,8 @@ pub const DEF: SkillDef = SkillDef {
         "pan_only",
         "settle_s",
     ],
-    defaults,
     run,
 };
-
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![
-        ("pan_rad", 0.0.into()),
-        ("tilt_default_rad", (-0.35).into()),
-        ("pan_only", false.into()),
-        ("settle_s", 0.3.into()),
-    ]
-}
 
 /// Pan and tilt that point the camera at `target` from the base frame's view: pan about the
 /// base's z, tilt from the camera's height.
@@ -50,7 +40,7 @@ pub fn pan_tilt(target_in_base: &Vector3<f64>, camera_in_base: &Vector3<f64>) ->
     (pan, tilt)
 }
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let target: Option<[f64; 3]> = ctx.input_opt("target")?;
         let pan_default: f64 = ctx.input("pan_rad")?;

@@ -25,26 +25,26 @@ pub mod recall_door;
 pub mod record_semantic_map;
 pub mod release;
 pub mod retreat;
+pub mod run_scope;
 pub mod services;
-pub mod session;
 pub mod unlatch;
 pub mod update_model;
 pub mod values;
 
 use std::sync::Arc;
 
-use crate::bt::{FnSkill, LeafContext, LeafFuture, NodeSpec, Registry, Skill, Value};
+use crate::bt::{FnSkill, LeafContext, LeafFuture, NodeSpec, Registry, Skill};
 
 pub use detector::DoorDetector;
+pub use run_scope::{RunMemory, RunScope};
 pub use services::{Services, ServicesError};
 
-/// One Rust skill: its kind, every port and parameter name it reads or writes, the
-/// defaults its parameters take from the algorithm modules, and its body.
+/// One Rust skill: its kind, every port and parameter name it reads or writes, and its body.
+/// Parameter defaults live in the skill's manifest only.
 pub struct SkillDef {
     pub name: &'static str,
     pub ports: &'static [&'static str],
-    pub defaults: fn() -> Vec<(&'static str, Value)>,
-    pub run: fn(Arc<Services>, LeafContext) -> LeafFuture,
+    pub run: fn(Arc<RunScope>, LeafContext) -> LeafFuture,
 }
 
 /// Every skill implemented in Rust.
@@ -73,11 +73,12 @@ pub fn find(name: &str) -> Option<&'static SkillDef> {
 }
 
 /// Attaches the Rust skill to each manifest spec that has one (the others stay declared:
-/// trees using them load and fail with `NoSkill` when ticked). Returns the kinds attached.
+/// trees using them load and fail with `NoSkill` when ticked), bound to one run's scope.
+/// Returns the kinds attached.
 pub fn register(
     registry: &mut Registry,
     specs: Vec<NodeSpec>,
-    services: &Arc<Services>,
+    services: &Arc<RunScope>,
 ) -> Vec<&'static str> {
     let mut attached = Vec::new();
     for name in failures::ROBOT_FAILURES {

@@ -8,7 +8,7 @@ use crate::robot::ik::PoseTarget;
 use crate::robot::interface::{JointTrajectory, Robot, TrajectoryPoint};
 
 use super::failures::{fail, robot_failure};
-use super::services::Services;
+use super::run_scope::RunScope;
 
 /// Joint speed used to time motions (rad/s or m/s): slow enough for a home.
 const JOINT_SPEED: f64 = 0.6;
@@ -33,7 +33,7 @@ pub fn duration_between(from: &[f64], to: &[f64]) -> f64 {
 
 /// Moves the palm to `target` (in `odom`) with whole-body IK, the base moving only when the
 /// arm alone cannot reach. `IkUnreachable` when no configuration reaches it.
-pub async fn move_hand(services: &Services, target: &Isometry3<f64>) -> Result<(), Failure> {
+pub async fn move_hand(services: &RunScope, target: &Isometry3<f64>) -> Result<(), Failure> {
     let robot = &services.robot;
     let (names, q0, q1) = {
         let mut motion = services.motion.lock().await;

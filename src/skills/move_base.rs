@@ -1,25 +1,20 @@
 //! `MoveBase`: drives the omni base to a planar pose in `odom`.
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use std::sync::Arc;
 
 use super::failures::{fail, robot_failure};
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::PoseValue;
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "MoveBase",
     ports: &["goal", "max_duration_s"],
-    defaults,
     run,
 };
 
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("max_duration_s", 30.0.into())]
-}
-
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let goal: PoseValue = ctx.input("goal")?;
         let limit: f64 = ctx.input("max_duration_s")?;

@@ -7,20 +7,21 @@ use std::sync::Arc;
 
 use nalgebra::Vector3;
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::learning::models::unwrap_angle;
 use crate::learning::ArticulationModel;
 use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams, Tare};
 
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
-use super::services::Services;
-use super::values::{trajectory_points, ModelValue, TrajectoryValue};
+use super::run_scope::RunScope;
+use super::values::{trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "OpenWithTSR",
     ports: &[
+        "hold",
         "model",
         "trajectory",
         "opening",
@@ -29,18 +30,8 @@ pub const DEF: SkillDef = SkillDef {
         "step_m",
         "mismatch_force_n",
     ],
-    defaults,
     run,
 };
-
-fn defaults() -> Vec<(&'static str, Value)> {
-    let p = OpeningStepParams::default();
-    vec![
-        ("step_rad", p.angle_increment.into()),
-        ("step_m", p.distance_increment.into()),
-        ("mismatch_force_n", p.constraint_force_limit.into()),
-    ]
-}
 
 /// The opening the trajectory shows along `model`: the angle swept for a revolute model,
 /// the distance along the axis for a prismatic one, the straight distance without a model.
@@ -62,7 +53,7 @@ pub fn opening_along(model: Option<&ArticulationModel>, points: &[Vector3<f64>])
     }
 }
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let model: Option<ModelValue> = ctx.input_opt("model")?;
         let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
@@ -73,11 +64,12 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             ..OpeningStepParams::default()
         };
         let robot = &services.robot;
-        let tare = services.session().tare;
-        let tare = match tare {
-            Some(t) => t,
+        let hold: Option<HoldValue> = ctx.input_opt("hold")?;
+        let tare = match hold {
+            Some(h) => h.tare,
             None => Tare::take(robot).await.map_err(robot_failure)?,
         };
+        let grasp = hold.map_or(0, |h| h.grasp);
         let hypothesis = model.as_ref().map(|m| m.model);
         let step = {
             let mut motion = services.motion.lock().await;
@@ -94,7 +86,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             OpeningStepError::Robot(r) => {
                 let failure = robot_failure(r);
                 if failure.code == "GripperSlipped" {
-                    services.session().slips += 1;
+                    services.memory().slips += 1;
                 }
                 failure
             }
@@ -104,9 +96,8 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         // After a re-grasp the trajectory goes on following the first grasp's point, the
         // whole of it followed again along this step's hypothesis.
         let trajectory: TrajectoryValue = {
-            let mut session = services.session();
-            let grasp = session.grasps;
-            let mut raw = match session.raw_trajectory.take() {
+            let mut memory = services.memory();
+            let mut raw = match memory.raw_trajectory.take() {
                 Some(raw) if raw.written == trajectory => raw,
                 _ => RawTrajectory::starting(trajectory_points(&trajectory), grasp),
             };
@@ -117,7 +108,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 .map(|p| [p.x, p.y, p.z])
                 .collect();
             let written = raw.written.clone();
-            session.raw_trajectory = Some(raw);
+            memory.raw_trajectory = Some(raw);
             written
         };
         let opening = opening_along(hypothesis.as_ref(), &trajectory_points(&trajectory));
@@ -128,7 +119,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             ctx.set_output("handle_at", [last.x, last.y, last.z])?;
         }
         if record.mismatch {
-            services.session().mismatches += 1;
+            services.memory().mismatches += 1;
             return Err(fail(
                 "ModelMismatch",
                 format!(

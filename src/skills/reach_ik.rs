@@ -9,18 +9,17 @@ use crate::bt::{LeafContext, LeafFuture};
 
 use super::failures::fail;
 use super::motion::move_hand;
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::PoseValue;
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "ReachIK",
     ports: &["target", "standoff_m"],
-    defaults: Vec::new,
     run,
 };
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let target: PoseValue = ctx.input("target")?;
         let standoff: f64 = ctx.input("standoff_m")?;

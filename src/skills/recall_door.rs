@@ -4,12 +4,12 @@
 
 use std::sync::Arc;
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::learning::DoorClass;
 use crate::robot::interface::frames;
 
 use super::failures::{fail, robot_failure};
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::values::ModelValue;
 use super::SkillDef;
 
@@ -22,15 +22,10 @@ pub const DEF: SkillDef = SkillDef {
         "handle_position",
         "max_distance_m",
     ],
-    defaults,
     run,
 };
 
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("max_distance_m", 2.5.into())]
-}
-
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let door_class: String = ctx.input("door_class")?;
         let max_distance: f64 = ctx.input("max_distance_m")?;
@@ -63,7 +58,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 format!("no stored '{door_class}' within {max_distance} m"),
             ));
         };
-        services.session().known_door = Some(door.id.clone());
+        services.memory().known_door = Some(door.id.clone());
         let p = door.handle_pose.position;
         ctx.set_output("handle_position", [p.x, p.y, p.z])?;
         if let Some(model) = door.model {

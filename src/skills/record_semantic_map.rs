@@ -10,18 +10,25 @@ use crate::learning::DoorClass;
 use crate::semantic_map::{DoorRecord, HandlePose};
 
 use super::failures::fail;
-use super::services::Services;
-use super::values::{trajectory_points, ModelValue, TrajectoryValue};
+use super::run_scope::RunScope;
+use super::values::{trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "RecordSemanticMap",
-    ports: &["door_class", "model", "trajectory", "opening", "door_id"],
-    defaults: Vec::new,
+    ports: &[
+        "door_class",
+        "door",
+        "hold",
+        "model",
+        "trajectory",
+        "opening",
+        "door_id",
+    ],
     run,
 };
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let door_class: String = ctx.input("door_class")?;
         let model: Option<ModelValue> = ctx.input_opt("model")?;
@@ -29,13 +36,12 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         let opening: f64 = ctx.input("opening")?;
         let class = DoorClass::from_name(&door_class)
             .ok_or_else(|| fail("PortType", format!("unknown door class '{door_class}'")))?;
-        let (known, handle) = {
-            let s = services.session();
-            (s.known_door.clone(), s.first_handle.clone())
-        };
-        let Some((_, handle_frame)) = handle else {
+        let known = ctx.input_opt::<DoorRecord>("door")?.map(|d| d.id);
+        let anchor = ctx.input_opt::<HoldValue>("hold")?.and_then(|h| h.anchor);
+        let Some(anchor) = anchor else {
             return Err(fail("StoreFailed", "no handle was grasped in this mission"));
         };
+        let handle_frame = anchor.to_isometry()?;
         let points = trajectory_points(&trajectory);
         let fit = services.fit;
         let now = std::time::SystemTime::now()
@@ -80,7 +86,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 return Err(fail("StoreFailed", e.to_string()));
             }
         }
-        services.session().known_door = Some(id.clone());
+        services.memory().known_door = Some(id.clone());
         ctx.set_output("door_id", id)
     })
 }

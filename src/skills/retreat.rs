@@ -5,27 +5,22 @@ use std::sync::Arc;
 
 use nalgebra::Translation3;
 
-use crate::bt::{LeafContext, LeafFuture, Value};
+use crate::bt::{LeafContext, LeafFuture};
 use crate::robot::hsr;
 use crate::robot::interface::frames;
 
 use super::failures::robot_failure;
 use super::motion::{current_joints, follow, move_hand};
-use super::services::Services;
+use super::run_scope::RunScope;
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "Retreat",
     ports: &["distance_m", "fold"],
-    defaults,
     run,
 };
 
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![("distance_m", 0.15.into()), ("fold", true.into())]
-}
-
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let distance: f64 = ctx.input("distance_m")?;
         let fold: bool = ctx.input("fold")?;

@@ -1,9 +1,9 @@
 //! What every skill shares: the robot handle, the robot's kinematic model and solvers, the
-//! door detector, the learner's settings, the semantic map, and the mission's session state.
+//! door detector, the learner's settings, and the semantic map. Per-run state is in [`super::run_scope`].
 
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::{Arc, Mutex};
 
-use crate::learning::{ExperienceStore, FitParams};
+use crate::learning::FitParams;
 use crate::manipulation::{ProjectionOptions, Projector, SteppingParams, SteppingPlanner};
 use crate::perception::PipelineParams;
 use crate::robot::ik::IkSolver;
@@ -12,7 +12,6 @@ use crate::robot::{hsr, KinematicChain, RobotModel};
 use crate::semantic_map::SemanticMap;
 
 use super::detector::DoorDetector;
-use super::session::Session;
 
 /// The solvers that plan motions; one motion is planned at a time.
 pub struct Motion {
@@ -22,8 +21,7 @@ pub struct Motion {
     pub planner: SteppingPlanner,
 }
 
-/// The skills' shared world. Built once per robot; [`Services::reset_session`] starts a
-/// new mission.
+/// The skills' shared world, built once per robot and shared by its runs.
 pub struct Services {
     pub robot: Robot,
     pub model: RobotModel,
@@ -33,7 +31,6 @@ pub struct Services {
     /// The semantic map, when a data directory is configured.
     pub map: Option<Mutex<SemanticMap>>,
     pub motion: tokio::sync::Mutex<Motion>,
-    session: Mutex<Session>,
 }
 
 /// Why the services could not be set up.
@@ -72,10 +69,6 @@ impl Services {
             },
         )
         .map_err(|e| ServicesError::Model(e.to_string()))?;
-        let experiences = match &map {
-            Some(m) => m.experiences()?,
-            None => ExperienceStore::new(),
-        };
         Ok(Arc::new(Services {
             robot,
             model,
@@ -84,23 +77,7 @@ impl Services {
             fit,
             map: map.map(Mutex::new),
             motion: tokio::sync::Mutex::new(Motion { ik, planner }),
-            session: Mutex::new(Session::new(experiences)),
         }))
-    }
-
-    /// The mission's state (short critical sections only; never held across an await).
-    pub fn session(&self) -> MutexGuard<'_, Session> {
-        self.session.lock().unwrap_or_else(|e| e.into_inner())
-    }
-
-    /// Forgets the last mission's frames, grasp and hypotheses; reloads the priors.
-    pub fn reset_session(&self) {
-        let experiences = self
-            .map
-            .as_ref()
-            .and_then(|m| m.lock().ok().and_then(|m| m.experiences().ok()))
-            .unwrap_or_default();
-        *self.session() = Session::new(experiences);
     }
 
     /// Runs `f` on the semantic map, if there is one.

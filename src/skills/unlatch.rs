@@ -3,21 +3,20 @@
 
 use std::sync::Arc;
 
-use crate::bt::{LeafContext, LeafFuture, Value};
-use crate::manipulation::unlatch::{command_roll, wrist_roll};
-use crate::manipulation::wrench::held_point;
+use crate::bt::{LeafContext, LeafFuture};
 use crate::manipulation::{unlatch, Release, Tare, UnlatchError, UnlatchParams};
 use crate::robot::interface::frames;
 
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
-use super::services::Services;
-use super::values::trajectory_points;
+use super::run_scope::RunScope;
+use super::values::{trajectory_points, HoldValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
     name: "Unlatch",
     ports: &[
+        "hold",
         "turn",
         "trajectory",
         "turn_angle_rad",
@@ -26,22 +25,10 @@ pub const DEF: SkillDef = SkillDef {
         "pull_force_limit_n",
         "min_displacement_m",
     ],
-    defaults,
     run,
 };
 
-fn defaults() -> Vec<(&'static str, Value)> {
-    let p = UnlatchParams::default();
-    vec![
-        ("turn_angle_rad", p.turn_angle.into()),
-        ("torque_threshold_nm", p.torque_threshold.into()),
-        ("pull_distance_m", p.pull_distance.into()),
-        ("pull_force_limit_n", p.pull_force_limit.into()),
-        ("min_displacement_m", p.min_displacement.into()),
-    ]
-}
-
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let params = UnlatchParams {
             turn_angle: ctx.input("turn_angle_rad")?,
@@ -63,37 +50,30 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
             UnlatchError::Ik(m) => fail("IkUnreachable", m),
             UnlatchError::Robot(r) => robot_failure(r),
         })?;
-        // The door is ajar and cannot latch again: let the handle turn back so its spring
-        // does not load the grasp while opening, then zero the wrench there.
-        if let Release::Turned { direction } = report.release {
-            let roll = wrist_roll(robot).await.map_err(robot_failure)?;
-            command_roll(robot, roll - direction * params.turn_angle, 1.0)
-                .await
-                .map_err(robot_failure)?;
-        }
         // The handle's path so far: the grasp, and where the confirming pull left it (the
-        // palm plus its compliant deflection), so the opening is counted from the grasp.
-        let (grasp_tare, grasp_point) = {
-            let s = services.session();
-            (s.tare, s.grasp_point)
-        };
+        // arm holds it stiff now, so the palm is where the hand holds the handle), so the
+        // opening is counted from the grasp.
+        let hold: Option<HoldValue> = ctx.input_opt("hold")?;
         let mut trajectory = Vec::new();
-        if let (Some(tare), Some(start)) = (grasp_tare, grasp_point) {
+        if let Some(hold) = &hold {
             let palm = robot
                 .frames
                 .pose_of(frames::HAND_PALM, frames::ODOM)
                 .map_err(robot_failure)?;
-            let f = tare.read(robot).await.map_err(robot_failure)?.force;
-            let now = held_point(&palm, &f, &params.pull_compliance);
-            trajectory = vec![[start.x, start.y, start.z], [now.x, now.y, now.z]];
+            let p = palm.translation.vector;
+            trajectory = vec![hold.point, [p.x, p.y, p.z]];
         }
+        // The free handle no longer pulls on the hand: the wrench zero of the steps.
         let tare = Tare::take(robot).await.map_err(robot_failure)?;
+        let grasp = hold.as_ref().map_or(0, |h| h.grasp);
+        if let Some(hold) = hold {
+            ctx.set_output("hold", HoldValue { tare, ..hold })?;
+        }
         {
-            let mut session = services.session();
-            session.tare = Some(tare);
-            let mut raw = RawTrajectory::starting(trajectory_points(&trajectory), session.grasps);
+            let mut memory = services.memory();
+            let mut raw = RawTrajectory::starting(trajectory_points(&trajectory), grasp);
             raw.written = trajectory.clone();
-            session.raw_trajectory = Some(raw);
+            memory.raw_trajectory = Some(raw);
         }
         let turn = match report.release {
             Release::Turned { direction } => direction * params.turn_angle,

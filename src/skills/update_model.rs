@@ -14,8 +14,8 @@ use crate::learning::{learn_with_seeds, ArticulationModel, DoorClass, FitParams,
 
 use super::failures::fail;
 use super::open_with_tsr::opening_along;
-use super::services::Services;
-use super::values::{trajectory_points, ModelValue, TrajectoryValue};
+use super::run_scope::RunScope;
+use super::values::{trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 /// Observations a fit needs before it replaces the stored door's model or the straight pull.
@@ -43,6 +43,7 @@ const REFOLLOW_TOLERANCE_M: f64 = 1e-3;
 pub const DEF: SkillDef = SkillDef {
     name: "UpdateModel",
     ports: &[
+        "hold",
         "trajectory",
         "door_class",
         "prior",
@@ -52,29 +53,21 @@ pub const DEF: SkillDef = SkillDef {
         "sigma_m",
         "min_radius_m",
     ],
-    defaults,
     run,
 };
-
-fn defaults() -> Vec<(&'static str, Value)> {
-    vec![
-        ("sigma_m", FitParams::default().sigma.into()),
-        ("min_radius_m", MIN_RADIUS.into()),
-    ]
-}
 
 /// The fit of `points` (odom) with the class's experiences when the grasp frame anchors
 /// them: Algorithm 6.2's decision, models brought back to `odom`. Returns the selection
 /// and the experience merged with, if any.
 fn fit(
-    services: &Services,
+    services: &RunScope,
     points: &[Vector3<f64>],
     class: Option<DoorClass>,
     params: &FitParams,
     seeds: &[ArticulationModel],
+    anchor: Option<Isometry3<f64>>,
 ) -> Result<(Selection, Option<(usize, f64)>), Failure> {
-    let session = services.session();
-    let anchor: Option<Isometry3<f64>> = session.first_handle.as_ref().map(|(_, f)| *f);
+    let session = services.memory();
     let learn_error = |e: crate::learning::LearningError| fail("NoModel", e.to_string());
     if let (Some(class), Some(frame)) = (class, anchor) {
         if session.experiences.of_class(class).next().is_some() {
@@ -107,13 +100,13 @@ fn fit(
 /// it, so `IsDoorOpen` judges the opening along the same model it trusts (the step that
 /// produced the trajectory may have followed another one, in other units).
 fn set_model(
-    services: &Services,
+    services: &RunScope,
     ctx: &LeafContext,
     points: &[Vector3<f64>],
     model: Option<ModelValue>,
 ) -> Result<(), Failure> {
     let opening = opening_along(model.as_ref().map(|m| &m.model), points);
-    services.session().last_model = Some((model.clone(), opening));
+    services.memory().last_model = Some((model.clone(), opening));
     ctx.set_output("opening", opening)?;
     match model {
         Some(m) => ctx.set_output("model", m),
@@ -121,13 +114,17 @@ fn set_model(
     }
 }
 
-fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
+fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
         let door_class: String = ctx.input("door_class")?;
         let prior: Option<ModelValue> = ctx.input_opt("prior")?;
         let mismatch: bool = ctx.input("mismatch")?;
         let current: Option<ModelValue> = ctx.input_opt("model")?;
+        let anchor = match ctx.input_opt::<HoldValue>("hold")?.and_then(|h| h.anchor) {
+            Some(pose) => Some(pose.to_isometry()?),
+            None => None,
+        };
         let params = FitParams {
             sigma: ctx.input("sigma_m")?,
             ..services.fit
@@ -135,7 +132,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         // A failed straight pull is a failed prismatic hypothesis.
         let mut failed =
             mismatch.then(|| current.as_ref().map_or(ModelKind::Prismatic, |m| m.kind()));
-        if let (Some(kind), Some(selection)) = (failed, services.session().selection.as_ref()) {
+        if let (Some(kind), Some(selection)) = (failed, services.memory().selection.as_ref()) {
             let confident = selection.candidates.iter().all(|c| {
                 if c.kind() == kind {
                     c.posterior >= CONFIDENT_POSTERIOR
@@ -147,7 +144,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                 failed = None;
             }
         }
-        services.session().ruled_out = failed;
+        services.memory().ruled_out = failed;
         let min_radius: f64 = ctx.input("min_radius_m")?;
         let allowed = |k: ModelKind| k != ModelKind::Rigid && Some(k) != failed;
         let plausible = |m: &ArticulationModel| match m {
@@ -174,11 +171,11 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         seeds.extend(prior.iter().map(|m| m.model));
         seeds.extend(current.iter().map(|m| m.model));
         let class = DoorClass::from_name(&door_class);
-        let (mut selection, mut merged) = fit(&services, &points, class, &params, &seeds)?;
+        let (mut selection, mut merged) = fit(&services, &points, class, &params, &seeds, anchor)?;
         // After a re-grasp the followed point depends on the model: follow it again along
         // the motion this fit found, and refit, until the trajectory stays put.
         let raw = services
-            .session()
+            .memory()
             .raw_trajectory
             .clone()
             .filter(|r| r.written == trajectory && !r.regrasps.is_empty());
@@ -201,7 +198,7 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
                     break;
                 }
                 points = refollowed;
-                (selection, merged) = fit(&services, &points, class, &params, &seeds)?;
+                (selection, merged) = fit(&services, &points, class, &params, &seeds, anchor)?;
             }
         }
 
@@ -223,12 +220,12 @@ fn run(services: Arc<Services>, ctx: LeafContext) -> LeafFuture {
         }
         let rigid_best = selection.best == ModelKind::Rigid;
         {
-            let mut session = services.session();
-            session.prior_used = merged;
+            let mut memory = services.memory();
+            memory.prior_used = merged;
             if let Some(c) = chosen.filter(|_| !rigid_best) {
-                session.model_history.push((points.len(), c.kind()));
+                memory.model_history.push((points.len(), c.kind()));
             }
-            session.selection = Some(selection.clone());
+            memory.selection = Some(selection.clone());
         }
         match chosen {
             // The handle has barely moved: no hypothesis beats standing still yet.

@@ -101,6 +101,20 @@ impl ModelValue {
 /// A handle trajectory (port type `Trajectory`): positions in `odom`, oldest first.
 pub type TrajectoryValue = Vec<[f64; 3]>;
 
+/// A firm grasp as `Grasp` leaves it (port type `Hold`), valid until the hand opens: the
+/// wrench zero at rest after the fingers closed (`Unlatch` re-zeroes it once the handle is
+/// free), where the palm was (odom), the grasp's number in this run (a re-grasp counts
+/// again, which tells the learner where a new grasp's points begin), and the frame of the
+/// handle as first grasped, in which the class's experiences are stored and recalled.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HoldValue {
+    pub tare: crate::manipulation::Tare,
+    pub point: [f64; 3],
+    pub grasp: u32,
+    #[serde(default)]
+    pub anchor: Option<PoseValue>,
+}
+
 /// The trajectory as vectors.
 pub fn trajectory_points(t: &TrajectoryValue) -> Vec<Vector3<f64>> {
     t.iter().map(|p| Vector3::from(*p)).collect()

@@ -10,7 +10,7 @@ use std::time::Duration;
 
 use futures::StreamExt;
 use jamb::backends::sim::SimBackend;
-use jamb::http::{HttpServer, Settings, Token};
+use jamb::frontends::http::{HttpServer, Settings, Token};
 use jamb::mission::{DetectorChoice, Executive, MissionConfig};
 use jamb::perception::geometric_detector::GeometricDetectorParams;
 use jamb::skills::DoorDetector;
@@ -46,7 +46,8 @@ fn tempdir(name: &str) -> PathBuf {
 
 /// An executive on the default home with the geometric detector, the project's trees and
 /// a directory holding `keep_moving`.
-fn executive(dir: &Path) -> Arc<Executive> {
+/// An executive on a fresh default home, and the simulator behind it (for truth only).
+fn executive(dir: &Path) -> (Arc<Executive>, SimBackend) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let extra = dir.join("trees");
     std::fs::create_dir_all(&extra).unwrap();
@@ -56,7 +57,9 @@ fn executive(dir: &Path) -> Arc<Executive> {
     config.data_dir = Some(dir.join("data"));
     config.trees.push(extra);
     let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
-    Arc::new(Executive::with_sim(config, SimBackend::default_home().unwrap(), detector).unwrap())
+    let sim = SimBackend::default_home().unwrap();
+    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
+    (Arc::new(exec), sim)
 }
 
 fn settings(token: Option<&str>, allow_preempt: bool) -> Settings {
@@ -144,7 +147,7 @@ impl Api {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn every_route_needs_the_token_but_healthz_and_the_document_matches_the_router() {
     let dir = tempdir("routes");
-    let exec = executive(&dir);
+    let (exec, _sim) = executive(&dir);
     // Another address than loopback without a token is refused.
     let mut open = settings(None, false);
     open.bind = SocketAddr::from(([0, 0, 0, 0], 0));
@@ -161,8 +164,8 @@ async fn every_route_needs_the_token_but_healthz_and_the_document_matches_the_ro
     let (status, document) = api.get("/openapi.json").await;
     assert_eq!(status, StatusCode::OK);
     assert!(document["openapi"].as_str().unwrap().starts_with("3."));
-    let operations = jamb::http::openapi::operations(&document);
-    let mut routes: Vec<(String, String)> = jamb::http::routes::routes()
+    let operations = jamb::frontends::http::openapi::operations(&document);
+    let mut routes: Vec<(String, String)> = jamb::frontends::http::routes::routes()
         .iter()
         .map(|r| (r.method.to_string(), r.path.to_string()))
         .collect();
@@ -248,7 +251,7 @@ async fn every_route_needs_the_token_but_healthz_and_the_document_matches_the_ro
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn bad_requests_are_refused_with_a_message_before_anything_moves() {
     let dir = tempdir("bad");
-    let exec = executive(&dir);
+    let (exec, sim) = executive(&dir);
     let server = HttpServer::start(exec.clone(), settings(Some(TOKEN), false))
         .await
         .unwrap();
@@ -319,11 +322,7 @@ async fn bad_requests_are_refused_with_a_message_before_anything_moves() {
     assert_eq!(status, StatusCode::NOT_FOUND);
     let (status, _) = api.post("/v1/missions/nope/cancel", &json!({})).await;
     assert_eq!(status, StatusCode::NOT_FOUND);
-    assert_eq!(
-        exec.sim().unwrap().ground_truth().time(),
-        0.0,
-        "nothing moved"
-    );
+    assert_eq!(sim.ground_truth().time(), 0.0, "nothing moved");
     server.shutdown().await;
 }
 
@@ -378,7 +377,7 @@ async fn read_events(api: &Api, id: &str) -> (Vec<Value>, Value) {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_mission_streams_its_trace_and_its_report_outlives_the_server() {
     let dir = tempdir("report");
-    let exec = executive(&dir);
+    let (exec, _sim) = executive(&dir);
     let server = HttpServer::start(exec.clone(), settings(None, false))
         .await
         .unwrap();
@@ -433,7 +432,7 @@ async fn a_mission_streams_its_trace_and_its_report_outlives_the_server() {
     drop(exec);
 
     // A new robot session over the same data directory still knows the mission.
-    let restarted = HttpServer::start(executive(&dir), settings(None, false))
+    let restarted = HttpServer::start(executive(&dir).0, settings(None, false))
         .await
         .unwrap();
     let api = Api::new(&restarted, None);
@@ -453,15 +452,15 @@ async fn a_mission_streams_its_trace_and_its_report_outlives_the_server() {
 }
 
 /// The simulated time and hand pose now.
-fn robot_now(exec: &Executive) -> (f64, nalgebra::Vector3<f64>) {
-    let truth = exec.sim().unwrap().ground_truth();
+fn robot_now(sim: &SimBackend) -> (f64, nalgebra::Vector3<f64>) {
+    let truth = sim.ground_truth();
     (truth.time(), truth.commanded_hand_pose().translation.vector)
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn one_mission_at_a_time_cancel_stops_the_arm_and_preempting_is_opt_in() {
     let dir = tempdir("cancel");
-    let exec = executive(&dir);
+    let (exec, sim) = executive(&dir);
     let server = HttpServer::start(exec.clone(), settings(None, false))
         .await
         .unwrap();
@@ -492,7 +491,7 @@ async fn one_mission_at_a_time_cancel_stops_the_arm_and_preempting_is_opt_in() {
     // The robot is moving.
     let mut samples = Vec::new();
     for _ in 0..100 {
-        samples.push(robot_now(&exec));
+        samples.push(robot_now(&sim));
         let (t0, p0) = samples[0];
         let (t1, p1) = *samples.last().unwrap();
         if t1 > t0 + 1.0 && (p1 - p0).norm() > 1e-3 {
@@ -514,9 +513,9 @@ async fn one_mission_at_a_time_cancel_stops_the_arm_and_preempting_is_opt_in() {
     assert_eq!(cancelled["status"], "cancelled");
     assert_eq!(cancelled["report"]["outcome"], "cancelled");
     // Nothing moves any more: a simulated second later the commanded hand is where it was.
-    let (_, before) = robot_now(&exec);
+    let (_, before) = robot_now(&sim);
     exec.services().robot.clock.sleep(1.0).await.unwrap();
-    let (_, after) = robot_now(&exec);
+    let (_, after) = robot_now(&sim);
     assert!(
         (after - before).norm() < 1e-6,
         "the hand keeps moving after the cancel"

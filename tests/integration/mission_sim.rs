@@ -11,13 +11,35 @@ use jamb::mission::{
 use jamb::perception::geometric_detector::GeometricDetectorParams;
 use jamb::skills::DoorDetector;
 
-fn executive(data: &std::path::Path) -> Executive {
+/// An executive on the simulator, and the simulator (for truth only; the executive
+/// knows no simulator).
+struct SimExecutive {
+    exec: Executive,
+    sim: SimBackend,
+}
+
+impl SimExecutive {
+    fn sim(&self) -> Option<&SimBackend> {
+        Some(&self.sim)
+    }
+}
+
+impl std::ops::Deref for SimExecutive {
+    type Target = Executive;
+    fn deref(&self) -> &Executive {
+        &self.exec
+    }
+}
+
+fn executive(data: &std::path::Path) -> SimExecutive {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut config = MissionConfig::defaults_in(root);
     config.detector = DetectorChoice::Geometric;
     config.data_dir = Some(data.to_path_buf());
     let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
-    Executive::with_sim(config, SimBackend::default_home().unwrap(), detector).unwrap()
+    let sim = SimBackend::default_home().unwrap();
+    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
+    SimExecutive { exec, sim }
 }
 
 fn run(executive: &Executive, tree: &str, options: RunOptions) -> jamb::mission::MissionReport {
@@ -46,6 +68,16 @@ fn open_door_opens_the_room_door_and_a_second_run_uses_what_was_learned() {
         truth.position.to_degrees() > 70.0,
         "door at {:.1}°",
         truth.position.to_degrees()
+    );
+    let after = first_exec.sim().unwrap().ground_truth();
+    assert_eq!(
+        after.compliance(),
+        None,
+        "the mission ends with the hand stiff"
+    );
+    assert!(
+        !after.motion_commanded(),
+        "the mission ends with nothing moving"
     );
     let model = first.model.as_ref().expect("a learned model");
     assert_eq!(model.kind, "revolute");
@@ -182,4 +214,116 @@ fn tempdir(name: &str) -> std::path::PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+/// Cancels `open_door` when the first `kind` leaf starts; the report and the simulator after.
+fn cancel_at(kind: &'static str, name: &str) -> (jamb::mission::MissionReport, SimExecutive) {
+    let data = tempdir(name);
+    let exec = executive(&data);
+    let cancel = CancelToken::new();
+    let trigger = cancel.clone();
+    let options = RunOptions {
+        cancel: Some(cancel),
+        on_event: Some(Box::new(move |_, e| {
+            if e.node.kind == kind && e.to == jamb::bt::Status::Running {
+                trigger.cancel();
+            }
+        })),
+        ..RunOptions::default()
+    };
+    let report = run(&exec, "open_door", options);
+    (report, exec)
+}
+
+#[test]
+fn cancelling_while_unlatching_or_stepping_leaves_the_robot_stopped_and_stiff() {
+    for kind in ["Unlatch", "OpenWithTSR"] {
+        let (report, exec) = cancel_at(kind, &format!("mission-cancel-{kind}"));
+        assert_eq!(report.outcome, Outcome::Cancelled, "{}", report.summary());
+        assert!(
+            report.skills.get(kind).is_some_and(|c| c.halted == 1),
+            "{kind} was halted: {:?}",
+            report.skills.get(kind)
+        );
+        assert_eq!(report.safe_stop_error, None);
+        let truth = exec.sim().unwrap().ground_truth();
+        assert_eq!(truth.compliance(), None, "{kind}: the hand stays compliant");
+        assert!(!truth.motion_commanded(), "{kind}: a motion goes on");
+    }
+}
+
+/// One executive, two missions: while one runs a second is refused (naming the first); a
+/// preempting one cancels the first, waits for it, and runs with a run state of its own.
+#[test]
+fn one_executive_runs_one_mission_at_a_time() {
+    let data = tempdir("mission-two");
+    let exec = executive(&data);
+    let first = exec
+        .start("open_door", Params::new(), RunOptions::default())
+        .unwrap();
+    let first_handle = first.handle();
+    let refused = exec.start("open_door", Params::new(), RunOptions::default());
+    match refused {
+        Err(jamb::mission::MissionError::Busy { id, .. }) => assert_eq!(id, first_handle.id()),
+        Err(e) => panic!("refused for another reason: {e}"),
+        Ok(_) => panic!("a second mission started while one runs"),
+    }
+    // The first runs on its own thread, as a front-end would run it.
+    let runner = std::thread::spawn(move || {
+        tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap()
+            .block_on(first.run())
+    });
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let second_report = rt.block_on(async {
+        // Preempt once the first is grasping (it has moved and learned nothing yet).
+        while first_handle.progress().active_path.is_empty()
+            || !first_handle.progress().active_path.contains("ReachIK")
+        {
+            tokio::time::sleep(std::time::Duration::from_millis(2)).await;
+        }
+        let second = exec
+            .start_with_policy(
+                "open_door",
+                Params::new(),
+                RunOptions::default(),
+                jamb::mission::BusyPolicy::Preempt,
+                std::time::Duration::from_secs(30),
+            )
+            .await
+            .expect("the preempting mission starts");
+        assert!(
+            first_handle.is_finished(),
+            "the first ended before the second started"
+        );
+        second.run().await
+    });
+    let first_report = runner.join().unwrap();
+    assert_eq!(
+        first_report.outcome,
+        Outcome::Cancelled,
+        "{}",
+        first_report.summary()
+    );
+    assert_eq!(
+        second_report.outcome,
+        Outcome::Success,
+        "{}",
+        second_report.summary()
+    );
+    // The second run's learner started afresh: every observation is its own.
+    let first_unlatches = first_report.skills.get("Unlatch").map_or(0, |c| c.started);
+    assert_eq!(
+        first_unlatches, 0,
+        "the first was preempted before unlatching"
+    );
+    assert!(exec.running().is_none(), "the slot is free after both");
+    let truth = exec.sim().unwrap().ground_truth();
+    assert_eq!(truth.compliance(), None);
+    assert!(!truth.motion_commanded());
 }

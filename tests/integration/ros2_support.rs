@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use jamb::backends::ros2::context::create_node;
 use jamb::backends::ros2::msg::jamb::RunTreeGoal;
-use jamb::backends::ros2::run_tree_client::{
+use jamb::frontends::ros2_action::client::{
     call_run_tree, create_run_tree_client, CallOptions, CallOutcome,
 };
 

@@ -1,6 +1,6 @@
 //! The skill manifests in `skills/` and the Rust skills agree: every manifest has a Rust
-//! skill and back, with the same port and parameter names, and the manifests' parameter
-//! defaults are the algorithm modules' defaults.
+//! skill and back, with the same port and parameter names; parameters take their defaults
+//! from the manifest alone (its loader refuses a parameter without one).
 
 use std::collections::BTreeSet;
 use std::path::PathBuf;
@@ -19,27 +19,6 @@ fn manifests_and_rust_skills_agree() {
         let declared: BTreeSet<&str> = spec.ports.iter().map(|p| p.name.as_str()).collect();
         let used: BTreeSet<&str> = def.ports.iter().copied().collect();
         assert_eq!(declared, used, "ports of {}", spec.kind);
-        for (name, value) in (def.defaults)() {
-            let port = spec.find_port(name).unwrap_or_else(|| {
-                panic!(
-                    "{}: the Rust default of '{name}' has no manifest entry",
-                    spec.kind
-                )
-            });
-            let manifest = port
-                .default
-                .as_ref()
-                .unwrap_or_else(|| panic!("{}.{name} has no default in the manifest", spec.kind));
-            let same = match (manifest.as_f64(), value.as_f64()) {
-                (Some(a), Some(b)) => (a - b).abs() <= 1e-12 * b.abs().max(1.0),
-                _ => manifest == &value,
-            };
-            assert!(
-                same,
-                "{}.{name}: manifest default {manifest} but the Rust default is {value}",
-                spec.kind
-            );
-        }
     }
 }
 

@@ -15,6 +15,7 @@ trees:
       handle: { type: Handle, default: null }
       handle_point: { type: Point, default: null, description: "where the handle was last estimated (odom)" }
       centre_door: { type: bool, default: true, description: "turn to the middle of the door before the handle is first estimated (false when `near` already says where the handle is)" }
+      hold: { direction: inout, type: Hold, default: null, description: "the grasp Grasp leaves: wrench zero, palm point, grasp number, anchor frame (the hold it replaces in)" }
     root:
       Sequence:
         - Script: { code: "tries := 0; estimated := false" }
@@ -50,7 +51,7 @@ trees:
                 - Release: {}
                 - ReachIK: { target: "{grasp}", standoff_m: "{pregrasp_m}" }
                 - ReachIK: { target: "{grasp}" }
-                - Grasp: {}
+                - Grasp: { handle: "{handle}", hold: "{hold}" }
 
   # Find a door of the class: straight ahead first; else look to the left and to the right,
   # and drive in front of the first one seen there.
@@ -81,12 +82,13 @@ trees:
       door_class: { type: string, default: door }
       near: { type: Point, default: null, description: "the handle's last known position (odom)" }
       handle: { type: Handle, default: null }
+      hold: { direction: inout, type: Hold, default: null, description: "the grasp, replaced by the new one" }
     root:
       Sequence:
         - Release: {}
         - ForceSuccess:
             Retreat: { distance_m: 0.12 }
-        - GraspHandle: { door_class: "{door_class}", near: "{near}", handle: "{handle}", centre_door: false }
+        - GraspHandle: { door_class: "{door_class}", near: "{near}", handle: "{handle}", hold: "{hold}", centre_door: false }
 
   # One opening step along the current hypothesis, then a model update, until the target
   # opening is reached. A mismatch makes the learner rule that hypothesis out for the next
@@ -101,6 +103,7 @@ trees:
       trajectory: { type: Trajectory, default: null }
       opening: { type: float, default: 0.0 }
       handle_at: { type: Point, default: null }
+      hold: { type: Hold, default: null, description: "the grasp the steps hold (its wrench zero, its anchor for the priors)" }
     root:
       ReactiveSequence:
         - IsHolding: {}
@@ -112,13 +115,13 @@ trees:
                 - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
                 - Sequence:
                     - Fallback:
-                        - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                        - OpenWithTSR: { hold: "{hold}", model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
                         # Skipped for any other failure, which then keeps its own reason.
                         - Sequence:
                             name: revise_model
                             _skipIf: "last_failure != ModelMismatch"
                             children:
-                              - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}", opening: "{opening}" }
+                              - UpdateModel: { hold: "{hold}", trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", mismatch: true, model: "{model}", opening: "{opening}" }
                               - AlwaysFailure: {}
-                    - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
+                    - UpdateModel: { hold: "{hold}", trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
                     - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }

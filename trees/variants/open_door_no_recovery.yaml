@@ -21,8 +21,8 @@ trees:
         - Release: {}
         - ReachIK: { target: "{grasp}", standoff_m: 0.07 }
         - ReachIK: { target: "{grasp}" }
-        - Grasp: {}
-        - Unlatch: { turn: "{turn}", trajectory: "{trajectory}" }
+        - Grasp: { handle: "{handle}", hold: "{hold}" }
+        - Unlatch: { hold: "{hold}", turn: "{turn}", trajectory: "{trajectory}" }
         - Script: { code: "opening := 0.0" }
         # Step until open; any fault stops the steps, and the door is then not open.
         - ForceSuccess:
@@ -30,8 +30,8 @@ trees:
               num_cycles: "{max_steps}"
               child:
                 Sequence:
-                  - OpenWithTSR: { model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
-                  - UpdateModel: { trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
+                  - OpenWithTSR: { hold: "{hold}", model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                  - UpdateModel: { hold: "{hold}", trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
                   - Inverter:
                       IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
         - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
@@ -39,6 +39,8 @@ trees:
         - Retreat: {}
         - RecordSemanticMap:
             door_class: "{door_class}"
+            door: "{known_door}"
+            hold: "{hold}"
             model: "{model}"
             trajectory: "{trajectory}"
             opening: "{opening}"

@@ -67,7 +67,7 @@ where
             what: format!("discovering the {what} action server"),
             seconds: discovery_timeout,
         })?;
-    let grace = super::run_tree_client::DISCOVERY_GRACE;
+    let grace = super::discovery::DISCOVERY_GRACE;
     if asked.elapsed() > grace / 10 {
         // Just discovered: let the server discover us too, or its reply goes to no one.
         tokio::time::sleep(grace).await;

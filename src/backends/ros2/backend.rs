@@ -627,6 +627,16 @@ impl Base for Ros2Backend {
         }
         .boxed()
     }
+
+    fn stop(&self) -> RobotFuture<'_, ()> {
+        let cancelled = self.base.cancel_all_goals();
+        let published = self.cmd_vel.publish(Twist::default());
+        async move {
+            cancelled.map_err(|e| RobotError::Backend(format!("base goals: {e:?}")))?;
+            published.map_err(|e| RobotError::Backend(format!("cmd_vel: {e:?}")))
+        }
+        .boxed()
+    }
 }
 
 impl Arm for Ros2Backend {

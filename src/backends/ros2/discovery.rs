@@ -11,6 +11,9 @@ use std::time::{Duration, Instant};
 
 use ros2_client::{Message, Node};
 
+/// After discovering a server, how long to let it discover us before the first request.
+pub const DISCOVERY_GRACE: std::time::Duration = std::time::Duration::from_millis(300);
+
 /// How long one window waits for a discovery event before the tables are read again.
 const RECHECK: Duration = Duration::from_millis(250);
 

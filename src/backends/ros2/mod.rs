@@ -1,6 +1,7 @@
 //! The HSR over ROS 2 (ros2-client on RustDDS: no ROS installation needed): the robot
-//! backend, the built-in simulator as a ROS 2 node speaking the same topics and actions, and
-//! the mission layer's `/jamb/run_tree` action server. Names, max ages and timeouts come
+//! backend, and the built-in simulator as a ROS 2 node speaking the same topics and actions.
+//! The mission layer's `/jamb/run_tree` action is a front-end, in
+//! [`crate::frontends::ros2_action`]. Names, max ages and timeouts come
 //! from `config/hsr_ros2.yaml`.
 
 pub mod action_call;
@@ -16,8 +17,6 @@ pub mod latest;
 pub mod msg;
 pub mod qos;
 pub mod requests;
-pub mod run_tree_client;
-pub mod run_tree_server;
 pub mod sim_motion;
 pub mod sim_node;
 pub mod tf;

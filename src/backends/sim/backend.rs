@@ -277,6 +277,15 @@ impl Base for SimBackend {
         }
         .boxed()
     }
+
+    fn stop(&self) -> RobotFuture<'_, ()> {
+        let mut s = lock(&self.shared);
+        s.base_velocity = None;
+        for v in s.robot.base_variables {
+            s.reference[v] = s.q[v];
+        }
+        async { Ok(()) }.boxed()
+    }
 }
 
 impl Arm for SimBackend {
@@ -410,7 +419,11 @@ impl Arm for SimBackend {
         let result = match compliance.map(|c| c.validate()) {
             Some(Err(reason)) => Err(RobotError::rejected("compliance", reason)),
             _ => {
-                lock(&self.shared).compliance = compliance;
+                let mut s = lock(&self.shared);
+                if compliance.is_none() && s.compliance.is_some() {
+                    s.hold_true_hand();
+                }
+                s.compliance = compliance;
                 Ok(())
             }
         };

@@ -9,7 +9,7 @@ use super::scene::build_scene;
 use super::state::SlipEvent;
 use super::world::DoorKind;
 use crate::geometry::Plane;
-use crate::robot::interface::{CameraIntrinsics, Wrench};
+use crate::robot::interface::{CameraIntrinsics, Compliance, Wrench};
 
 /// The true state of one door.
 #[derive(Debug, Clone, PartialEq)]
@@ -138,6 +138,17 @@ impl GroundTruth {
     /// Where the held hand truly is (the handle's grip holds it), if holding.
     pub fn true_hand_pose(&self) -> Option<Isometry3<f64>> {
         lock(&self.shared).true_hand
+    }
+
+    /// The hand's compliance now (`None`: stiff position control).
+    pub fn compliance(&self) -> Option<Compliance> {
+        lock(&self.shared).compliance
+    }
+
+    /// Whether a motion is commanded now: an arm trajectory or a base velocity.
+    pub fn motion_commanded(&self) -> bool {
+        let s = lock(&self.shared);
+        s.arm_motion.is_some() || s.base_velocity.is_some()
     }
 
     /// The commanded hand pose from the joints (`hand_palm_link` in `odom`).

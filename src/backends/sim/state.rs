@@ -222,6 +222,43 @@ impl SimState {
         self.link_poses[self.robot.camera_link]
     }
 
+    /// Turning a compliant hand stiff while it holds a handle: a real controller then holds
+    /// the joints where they are measured, and under impedance control they have moved by
+    /// the deflection. Here the deflection is the offset of the true hand from the joints'
+    /// hand pose, so the joints are moved onto the true hand (a seeded IK from the current
+    /// configuration) and told to stay there: the door feels no jerk. Nothing changes when
+    /// the hand holds nothing, or the true hand cannot be reached.
+    pub fn hold_true_hand(&mut self) {
+        let (Some(target), Some(_)) = (self.true_hand, self.grasp) else {
+            return;
+        };
+        let Ok(mut ik) = crate::robot::hsr::whole_body_ik(&self.robot.model) else {
+            return;
+        };
+        let chain = ik.chain().clone();
+        let mut seed = vec![0.0; chain.dof()];
+        if chain.extract(&self.q, &mut seed).is_err() {
+            return;
+        }
+        let Ok(solution) = ik.solve(&crate::robot::ik::PoseTarget { target }, Some(&seed)) else {
+            return;
+        };
+        // A deflection is centimetres: a far solution is a restart's, not the arm's.
+        if seed
+            .iter()
+            .zip(&solution.q)
+            .any(|(a, b)| (a - b).abs() > 0.3)
+        {
+            return;
+        }
+        if chain.insert(&solution.q, &mut self.q).is_err() {
+            return;
+        }
+        let _ = chain.insert(&solution.q, &mut self.reference);
+        self.arm_motion = None;
+        self.update_kinematics();
+    }
+
     /// Whether every joint has reached its reference.
     pub fn converged(&self, variables: &[usize]) -> bool {
         variables

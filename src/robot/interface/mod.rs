@@ -10,12 +10,14 @@
 pub mod cloud;
 pub mod error;
 pub mod frames;
+pub mod guard;
 pub mod handle;
 pub mod traits;
 pub mod types;
 
 pub use cloud::{CameraIntrinsics, OrganizedCloud};
 pub use error::RobotError;
+pub use guard::{make_safe, MotionGuard};
 pub use handle::Robot;
 pub use traits::{Arm, Base, Camera, Clock, ForceTorqueSensor, FrameLookup, Gripper, RobotFuture};
 pub use types::{

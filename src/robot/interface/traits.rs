@@ -30,6 +30,8 @@ pub trait Base: Send + Sync {
     fn move_to(&self, goal: Isometry3<f64>) -> RobotFuture<'_, ()>;
     /// Drives at a velocity in `base_footprint` for `seconds`, then stops.
     fn drive(&self, velocity: BaseVelocity, seconds: f64) -> RobotFuture<'_, ()>;
+    /// Stops the base where it is: any goal or velocity command ends.
+    fn stop(&self) -> RobotFuture<'_, ()>;
 }
 
 /// The whole-body arm (arm joints and, optionally, the base joints).

@@ -6,7 +6,7 @@
 //! ```no_run
 //! # async fn demo() -> anyhow::Result<()> {
 //! use std::sync::Arc;
-//! use jamb::http::{HttpServer, Settings};
+//! use jamb::frontends::http::{HttpServer, Settings};
 //! use jamb::mission::{Executive, MissionConfig};
 //! let config = MissionConfig::load("config/default.yaml")?;
 //! let settings = Settings::from_config(&config.http)?;

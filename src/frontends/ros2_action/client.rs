@@ -8,15 +8,12 @@ use futures::StreamExt;
 use ros2_client::action::{ActionClient, GoalStatusEnum};
 use ros2_client::{ActionTypeName, Node, ServiceMapping};
 
-use super::context::ros_name;
-use super::discovery::wait_for_service;
-use super::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
-use super::qos;
-use super::requests::{request_result, send_goal};
-use super::Ros2Error;
-
-/// After discovering a server, how long to let it discover us before the first request.
-pub const DISCOVERY_GRACE: Duration = Duration::from_millis(300);
+use crate::backends::ros2::context::ros_name;
+use crate::backends::ros2::discovery::{wait_for_service, DISCOVERY_GRACE};
+use crate::backends::ros2::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
+use crate::backends::ros2::qos;
+use crate::backends::ros2::requests::{request_result, send_goal};
+use crate::backends::ros2::Ros2Error;
 
 /// The client type.
 pub type RunTreeClient = ActionClient<RunTreeGoal, RunTreeResult, RunTreeFeedback>;

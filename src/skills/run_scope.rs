@@ -1,30 +1,58 @@
-//! The state one mission accumulates across skills: the last camera frame (so boxes and
-//! cloud come from the same instant), the wrench tare of the current grasp, the handle
-//! that was grasped, the learner's view of the door, and what the report needs.
+//! What a skill reaches during one run: the executive's shared services and the run's
+//! private memory. Data that one skill hands to another goes through ports (the tree's YAML
+//! shows it); what stays here is private to the run: the frame cache (a cloud is too big
+//! for the blackboard; detections name their frame), the learner's history, the stored
+//! priors, and the counts the report needs. Each run gets its own scope, so two runs
+//! never share it.
 
-use nalgebra::Isometry3;
+use std::ops::Deref;
+use std::sync::{Arc, Mutex, MutexGuard};
 
 use crate::learning::{ExperienceStore, ModelKind, Selection};
-use crate::manipulation::Tare;
 use crate::robot::interface::CameraFrame;
 
 use super::grasp_offset::RawTrajectory;
-use super::values::{DetectionsValue, HandleValue, ModelValue};
+use super::services::Services;
+use super::values::{DetectionsValue, ModelValue};
 
-/// Mission state shared by the skills.
-pub struct Session {
+/// The scope of one run: [`Services`] (by `Deref`) and the run's [`RunMemory`].
+pub struct RunScope {
+    shared: Arc<Services>,
+    memory: Mutex<RunMemory>,
+}
+
+impl RunScope {
+    /// A new run's scope: empty memory, the priors as the semantic map has them now.
+    pub fn new(shared: Arc<Services>) -> Result<Arc<Self>, crate::semantic_map::MapError> {
+        let experiences = shared
+            .with_map(|m| m.experiences())
+            .transpose()?
+            .unwrap_or_default();
+        Ok(Arc::new(RunScope {
+            shared,
+            memory: Mutex::new(RunMemory::new(experiences)),
+        }))
+    }
+
+    /// The run's memory (short critical sections only; never held across an await).
+    pub fn memory(&self) -> MutexGuard<'_, RunMemory> {
+        self.memory.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+impl Deref for RunScope {
+    type Target = Services;
+    fn deref(&self) -> &Services {
+        &self.shared
+    }
+}
+
+/// What one run remembers privately across its skills.
+pub struct RunMemory {
     /// The last captured frame and its number.
     pub frame: Option<(u64, CameraFrame)>,
     pub frames_taken: u64,
-    /// Wrench zero of the current grasp.
-    pub tare: Option<Tare>,
-    /// The palm position (odom) when the handle was grasped: where its trajectory starts.
-    pub grasp_point: Option<nalgebra::Vector3<f64>>,
-    /// The handle `EstimateGrasp` found last, and its frame in `odom`.
-    pub last_handle: Option<(HandleValue, Isometry3<f64>)>,
-    /// The handle as first grasped in this mission: its frame anchors the priors.
-    pub first_handle: Option<(HandleValue, Isometry3<f64>)>,
-    /// The stored door this mission works on, when the map knew it.
+    /// The stored door this run works on (recalled or recorded), for the report.
     pub known_door: Option<String>,
     /// Priors of every class, from the semantic map.
     pub experiences: ExperienceStore,
@@ -43,22 +71,18 @@ pub struct Session {
     /// The hypothesis `UpdateModel` output last and the opening along it: the report's
     /// source when the tree keeps them in a subtree's scope.
     pub last_model: Option<(Option<ModelValue>, f64)>,
-    /// Successful grasps so far (a re-grasp after a slip counts again).
+    /// Successful grasps so far (a re-grasp after a slip counts again): numbers the holds.
     pub grasps: u32,
     /// The raw observations behind the trajectory the skills wrote last, with its
     /// re-grasps: the learner follows the first grasp's point again with each model.
     pub raw_trajectory: Option<RawTrajectory>,
 }
 
-impl Session {
+impl RunMemory {
     pub fn new(experiences: ExperienceStore) -> Self {
-        Session {
+        RunMemory {
             frame: None,
             frames_taken: 0,
-            tare: None,
-            grasp_point: None,
-            last_handle: None,
-            first_handle: None,
             known_door: None,
             experiences,
             ruled_out: None,

@@ -9,9 +9,9 @@
 //! parameters that do not match the tree's ports, busy) is accepted and at once aborted with
 //! `success = false` and `failure_reason` starting `rejected:`, because the action protocol's
 //! goal response cannot carry a reason. Nothing moves for such a goal: it is checked with
-//! [`Executive::prepare`] before the tree starts.
+//! [`Executive::start`] before the tree starts. Busy means the executive's mission slot is
+//! taken, whichever front-end took it.
 
-use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use futures::future::{pending, LocalBoxFuture};
@@ -19,14 +19,15 @@ use futures::FutureExt;
 use ros2_client::action::{AsyncActionServer, ExecutingGoalHandle, GoalEndStatus};
 use ros2_client::{ActionTypeName, Node, ServiceMapping};
 
-use super::config::{BusyPolicy, RunTreeConfig};
-use super::context::ros_name;
-use super::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
-use super::qos;
-use super::Ros2Error;
+use crate::backends::ros2::config::{BusyPolicy, RunTreeConfig};
+use crate::backends::ros2::context::ros_name;
+use crate::backends::ros2::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
+use crate::backends::ros2::qos;
+use crate::backends::ros2::Ros2Error;
 use crate::bt::Value;
 use crate::mission::{
-    CancelToken, Executive, MissionError, MissionReport, Outcome, Params, Progress, RunOptions,
+    Executive, Mission, MissionError, MissionHandle, MissionReport, Outcome, Params, Progress,
+    RunOptions,
 };
 
 /// The action server type.
@@ -100,12 +101,10 @@ pub fn mission_result(report: &MissionReport) -> RunTreeResult {
     }
 }
 
-/// A goal being run.
+/// A goal being run: the mission runs as a local future of the serving loop.
 struct Running {
     handle: ExecutingGoalHandle<RunTreeGoal>,
-    tree: String,
-    cancel: CancelToken,
-    progress: Arc<Mutex<Option<Progress>>>,
+    mission: MissionHandle,
     work: LocalBoxFuture<'static, (GoalEndStatus, RunTreeResult)>,
 }
 
@@ -155,45 +154,40 @@ fn short_id(handle: &ExecutingGoalHandle<RunTreeGoal>) -> String {
     handle.goal_id().uuid.to_string().chars().take(8).collect()
 }
 
-/// Starts a checked goal: the mission runs as a local future.
-fn start(
-    executive: Arc<Executive>,
-    handle: ExecutingGoalHandle<RunTreeGoal>,
-    goal: RunTreeGoal,
-    params: Params,
-) -> Running {
-    let cancel = CancelToken::new();
-    let progress = Arc::new(Mutex::new(None));
-    let sink_progress = progress.clone();
-    let options = RunOptions {
-        main: (!goal.main.is_empty()).then(|| goal.main.clone()),
-        cancel: Some(cancel.clone()),
-        on_event: Some(Box::new(move |p: &Progress, _e| {
-            *sink_progress.lock().unwrap_or_else(|e| e.into_inner()) = Some(p.clone());
-        })),
-        ..RunOptions::default()
+/// The goal's end for a finished mission.
+fn goal_end(report: &MissionReport) -> (GoalEndStatus, RunTreeResult) {
+    let status = match report.outcome {
+        Outcome::Success => GoalEndStatus::Succeeded,
+        Outcome::Cancelled => GoalEndStatus::Canceled,
+        Outcome::Failure => GoalEndStatus::Aborted,
     };
-    let tree = goal.tree.clone();
-    let work = async move {
-        match executive.run_with(&goal.tree, params, options).await {
-            Ok(report) => {
-                let status = match report.outcome {
-                    Outcome::Success => GoalEndStatus::Succeeded,
-                    Outcome::Cancelled => GoalEndStatus::Canceled,
-                    Outcome::Failure => GoalEndStatus::Aborted,
-                };
-                (status, mission_result(&report))
-            }
-            Err(e) => (GoalEndStatus::Aborted, refusal(e)),
-        }
-    }
-    .boxed_local();
+    (status, mission_result(report))
+}
+
+/// Runs a started mission for a goal.
+fn run_goal(handle: ExecutingGoalHandle<RunTreeGoal>, mission: Mission) -> Running {
+    let watch = mission.handle();
+    let work = async move { goal_end(&mission.run().await) }.boxed_local();
     Running {
         handle,
-        tree,
-        cancel,
-        progress,
+        mission: watch,
         work,
+    }
+}
+
+/// Why a goal was refused, as `failure_reason` says it.
+fn refusal_reason(e: MissionError, busy: BusyPolicy) -> String {
+    match e {
+        MissionError::Tree(t) => format!("tree: {t}"),
+        MissionError::Params(p) => format!("params_yaml: {p}"),
+        MissionError::Setup(s) => format!("setup: {s}"),
+        MissionError::Busy { tree, .. } => format!(
+            "busy running `{tree}` (one goal at a time; run_tree.busy is {})",
+            match busy {
+                BusyPolicy::Reject => "reject",
+                BusyPolicy::Preempt => "preempt",
+            }
+        ),
     }
 }
 
@@ -201,7 +195,7 @@ fn start(
 /// (single-threaded) executor next to the tree.
 pub async fn serve_run_tree(
     server: RunTreeActionServer,
-    executive: Arc<Executive>,
+    executive: Executive,
     config: RunTreeConfig,
 ) {
     let mut current: Option<Running> = None;
@@ -233,21 +227,19 @@ pub async fn serve_run_tree(
             }
             Event::Feedback => {
                 let Some(r) = current.as_ref() else { continue };
-                let p = r.progress.lock().unwrap_or_else(|e| e.into_inner()).clone();
-                if let Some(p) = p {
-                    if last_sent.as_ref() != Some(&p) {
-                        let _ = server
-                            .publish_feedback(
-                                r.handle.clone(),
-                                RunTreeFeedback {
-                                    active_path: p.active_path.clone(),
-                                    last_event: p.last_event.clone(),
-                                    recoveries: p.recoveries,
-                                },
-                            )
-                            .await;
-                        last_sent = Some(p);
-                    }
+                let p = r.mission.progress();
+                if p != Progress::default() && last_sent.as_ref() != Some(&p) {
+                    let _ = server
+                        .publish_feedback(
+                            r.handle.clone(),
+                            RunTreeFeedback {
+                                active_path: p.active_path.clone(),
+                                last_event: p.last_event.clone(),
+                                recoveries: p.recoveries,
+                            },
+                        )
+                        .await;
+                    last_sent = Some(p);
                 }
             }
             Event::Cancel(cancel) => {
@@ -262,7 +254,7 @@ pub async fn serve_run_tree(
                 if hit.is_some() {
                     if let Some(r) = current.as_ref() {
                         // The tree halts and the robot stops; the run then ends as cancelled.
-                        r.cancel.cancel();
+                        r.mission.cancel();
                     }
                 }
             }
@@ -285,45 +277,43 @@ pub async fn serve_run_tree(
                         continue;
                     }
                 };
-                let options = RunOptions {
+                let options = || RunOptions {
                     main: (!goal.main.is_empty()).then(|| goal.main.clone()),
                     ..RunOptions::default()
                 };
-                if let Err(e) = executive.prepare(&goal.tree, &params, &options) {
-                    let why = match e {
-                        MissionError::Tree(t) => format!("tree: {t}"),
-                        MissionError::Params(p) => format!("params_yaml: {p}"),
-                        MissionError::Setup(s) => format!("setup: {s}"),
-                    };
+                // A goal that does not check out never preempts the running one.
+                if let Err(e) = executive.prepare(&goal.tree, &params, &options()) {
+                    let why = refusal_reason(e, config.busy);
                     finish(&server, handle, GoalEndStatus::Aborted, refusal(why)).await;
                     continue;
                 }
-                if let Some(mut running) = current.take() {
-                    match config.busy {
-                        BusyPolicy::Reject => {
-                            let why = format!(
-                                "busy running `{}` (one goal at a time; run_tree.busy is reject)",
-                                running.tree
-                            );
-                            current = Some(running);
-                            finish(&server, handle, GoalEndStatus::Aborted, refusal(why)).await;
-                            continue;
-                        }
-                        BusyPolicy::Preempt => {
-                            running.cancel.cancel();
-                            let (_, mut result) = (&mut running.work).await;
-                            result.failure_reason =
-                                format!("preempted by a new goal ({})", result.failure_reason);
-                            finish(&server, running.handle, GoalEndStatus::Canceled, result).await;
-                        }
+                let mut started = executive.start(&goal.tree, params.clone(), options());
+                if let (Err(MissionError::Busy { .. }), BusyPolicy::Preempt) =
+                    (&started, config.busy)
+                {
+                    if let Some(mut running) = current.take() {
+                        running.mission.cancel();
+                        let (_, mut result) = (&mut running.work).await;
+                        result.failure_reason =
+                            format!("preempted by a new goal ({})", result.failure_reason);
+                        finish(&server, running.handle, GoalEndStatus::Canceled, result).await;
+                        started = executive.start(&goal.tree, params, options());
                     }
                 }
+                let mission = match started {
+                    Ok(mission) => mission,
+                    Err(e) => {
+                        let why = refusal_reason(e, config.busy);
+                        finish(&server, handle, GoalEndStatus::Aborted, refusal(why)).await;
+                        continue;
+                    }
+                };
                 log(format_args!(
                     "goal {} runs `{}`",
                     short_id(&handle),
                     goal.tree
                 ));
-                current = Some(start(executive.clone(), handle, goal, params));
+                current = Some(run_goal(handle, mission));
                 last_sent = None;
             }
         }

@@ -1,6 +1,7 @@
-//! Starting, running and cancelling missions. One robot, one mission: a request while one
-//! runs gets `409`, unless it asks to preempt and the configuration allows it, in which case
-//! the running mission is cancelled (tree halted, arm stopped) before the new one starts.
+//! Starting, running and cancelling missions over HTTP. One robot, one mission (the
+//! executive's slot decides): a request while one runs gets `409`, unless it asks to preempt
+//! and the configuration allows it, in which case the running mission is cancelled (tree
+//! halted, robot stopped) before the new one starts.
 //!
 //! A mission runs on a blocking tokio task with its own current-thread runtime: the
 //! simulator's discrete-event clock wants a single-threaded executor, and the HTTP workers
@@ -16,7 +17,7 @@ use super::persistence;
 use super::state::{unix_now, AppState, MissionEntry, MissionStatus};
 use crate::bt::visual::TraceLine;
 use crate::bt::{Observer, Status, TraceEvent};
-use crate::mission::{Executive, Outcome, Params, RunOptions};
+use crate::mission::{BusyPolicy, Executive, Mission, MissionError, Outcome, Params, RunOptions};
 use crate::robot::interface::Clock;
 use crate::semantic_map::MissionRecord;
 
@@ -63,7 +64,7 @@ fn run_to_end(
     executive: &Executive,
     metrics: &Arc<Metrics>,
     entry: &Arc<MissionEntry>,
-    params: Params,
+    mission: Mission,
 ) {
     let runtime = match tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -71,61 +72,42 @@ fn run_to_end(
     {
         Ok(r) => r,
         Err(e) => {
+            // Dropping the mission frees the executive's slot.
+            drop(mission);
             metrics.mission_finished("error", None);
             entry.finish(MissionStatus::Error, None, Some(format!("runtime: {e}")));
             return;
         }
     };
-    let progress_entry = entry.clone();
-    let options = RunOptions {
-        main: entry.main.clone(),
-        on_event: Some(Box::new(move |p, _| progress_entry.set_progress(p))),
-        observers: vec![Box::new(StreamObserver {
-            entry: entry.clone(),
-            metrics: metrics.clone(),
-            clock: executive.services().robot.clock.clone(),
-            started: HashMap::new(),
-        })],
-        cancel: Some(entry.cancel.clone()),
-        mocks: Vec::new(),
-        allow_paths: false,
-    };
-    match runtime.block_on(executive.run_with(&entry.tree, params, options)) {
-        Ok(report) => {
-            let status = status_of(report.outcome);
-            let json = serde_json::to_value(&report).ok();
-            if let Some(json) = &json {
-                let record = MissionRecord {
-                    id: entry.id.clone(),
-                    tree: entry.tree.clone(),
-                    outcome: status.name().to_string(),
-                    started_unix: entry.started_unix,
-                    finished_unix: unix_now(),
-                    report: json.clone(),
-                };
-                // The outcome stays readable in memory if the database refuses it.
-                if let Err(e) = persistence::store(executive, &record) {
-                    eprintln!("mission {}: report not stored: {e}", entry.id);
-                }
-            }
-            metrics.mission_finished(status.name(), Some(&report));
-            entry.finish(status, json, None);
-        }
-        Err(e) => {
-            metrics.mission_finished("error", None);
-            entry.finish(MissionStatus::Error, None, Some(e.to_string()));
+    let report = runtime.block_on(mission.run());
+    let status = status_of(report.outcome);
+    let json = serde_json::to_value(&report).ok();
+    if let Some(json) = &json {
+        let record = MissionRecord {
+            id: entry.id.clone(),
+            tree: entry.tree.clone(),
+            outcome: status.name().to_string(),
+            started_unix: entry.started_unix,
+            finished_unix: unix_now(),
+            report: json.clone(),
+        };
+        // The outcome stays readable in memory if the database refuses it.
+        if let Err(e) = persistence::store(executive, &record) {
+            eprintln!("mission {}: report not stored: {e}", entry.id);
         }
     }
+    metrics.mission_finished(status.name(), Some(&report));
+    entry.finish(status, json, None);
 }
 
-/// Starts `entry` on its own task.
-fn launch(state: &AppState, entry: Arc<MissionEntry>, params: Params) {
+/// Runs `mission` for `entry` on its own blocking task.
+fn launch(state: &AppState, entry: Arc<MissionEntry>, mission: Mission) {
     let executive = state.executive.clone();
     let metrics = state.metrics.clone();
     metrics.mission_started();
     let (run_entry, run_metrics) = (entry.clone(), metrics.clone());
     let task = tokio::task::spawn_blocking(move || {
-        run_to_end(&executive, &run_metrics, &run_entry, params)
+        run_to_end(&executive, &run_metrics, &run_entry, mission)
     });
     tokio::spawn(async move {
         if let Err(join) = task.await {
@@ -147,7 +129,8 @@ pub async fn stop(entry: &MissionEntry) -> bool {
         .is_ok()
 }
 
-/// Starts a checked mission request, or refuses it while another mission runs.
+/// Starts a checked mission request through the executive's mission slot: refused (`409`)
+/// while another mission runs, unless the request preempts and the server allows it.
 pub async fn start(
     state: &AppState,
     tree: &str,
@@ -155,46 +138,52 @@ pub async fn start(
     params: Params,
     preempt: bool,
 ) -> Result<Arc<MissionEntry>, ApiError> {
-    let mut preempted = false;
-    loop {
-        let running = {
-            let mut registry = state.registry();
-            match registry.running() {
-                None => {
-                    let entry = MissionEntry::new(tree, main);
-                    registry.insert_running(entry.clone());
-                    drop(registry);
-                    launch(state, entry.clone(), params);
-                    return Ok(entry);
-                }
-                Some(running) => running,
-            }
-        };
-        if !preempt {
-            return Err(ApiError::conflict(format!(
-                "mission {} ({}) is running; one mission at a time",
-                running.id, running.tree
-            )));
-        }
-        if !state.allow_preempt {
+    if preempt && !state.allow_preempt {
+        if let Some(running) = state.executive.running() {
             return Err(ApiError::conflict(format!(
                 "mission {} ({}) is running and this server does not allow preempting it (http.allow_preempt)",
-                running.id, running.tree
+                running.id(),
+                running.tree()
             )));
         }
-        if preempted {
-            // Someone else started a mission in the moment after ours was stopped.
-            return Err(ApiError::conflict(format!(
-                "mission {} ({}) started meanwhile",
-                running.id, running.tree
-            )));
-        }
-        if !stop(&running).await {
-            return Err(ApiError::new(
-                axum::http::StatusCode::SERVICE_UNAVAILABLE,
-                format!("mission {} did not stop within {STOP_WAIT:?}", running.id),
-            ));
-        }
-        preempted = true;
     }
+    let entry = MissionEntry::new(tree, main.clone());
+    let progress_entry = entry.clone();
+    let options = RunOptions {
+        main,
+        on_event: Some(Box::new(move |p, _| progress_entry.set_progress(p))),
+        observers: vec![Box::new(StreamObserver {
+            entry: entry.clone(),
+            metrics: state.metrics.clone(),
+            clock: state.executive.services().robot.clock.clone(),
+            started: HashMap::new(),
+        })],
+        cancel: Some(entry.cancel.clone()),
+        id: Some(entry.id.clone()),
+        ..RunOptions::default()
+    };
+    let policy = if preempt {
+        BusyPolicy::Preempt
+    } else {
+        BusyPolicy::Refuse
+    };
+    let previous = state.registry().running();
+    let mission = state
+        .executive
+        .start_with_policy(tree, params, options, policy, STOP_WAIT)
+        .await
+        .map_err(|e| match e {
+            MissionError::Busy { .. } => ApiError::conflict(e.to_string()),
+            MissionError::Setup(s) => ApiError::internal(s),
+            MissionError::Tree(_) | MissionError::Params(_) => {
+                ApiError::unprocessable(e.to_string())
+            }
+        })?;
+    // A preempted mission has ended; its record is written a moment later.
+    if let Some(previous) = previous.filter(|_| preempt) {
+        let _ = tokio::time::timeout(STOP_WAIT, previous.finished()).await;
+    }
+    state.registry().insert_running(entry.clone());
+    launch(state, entry.clone(), mission);
+    Ok(entry)
 }
