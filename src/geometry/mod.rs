@@ -1,6 +1,7 @@
-//! SE(3) helpers on nalgebra: RPY angles, 4x4 matrices, pose errors, named frame trees,
+//! SE(3) helpers on nalgebra: angle wrapping, RPY angles, 4x4 matrices, pose errors, named frame trees,
 //! planes, and the one place where nalgebra values become the glam types parry3d uses.
 
+pub mod angle;
 pub mod error;
 pub mod frame;
 pub mod glam_convert;
@@ -8,6 +9,7 @@ pub mod plane;
 pub mod pose;
 pub mod rpy;
 
+pub use angle::wrap_angle;
 pub use error::GeometryError;
 pub use frame::{FrameError, FrameTree};
 pub use plane::Plane;

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::hypotheses::{circle_through, line_through, rigid_from};
 use super::mixture::{fit_mixture_log, log_gaussian_normaliser, log_uniform_blurred, MixtureFit};
 use super::models::{
-    any_perpendicular, unwrap_angle, wrap_angle, ArticulationModel, ModelKind, TravelledRange,
+    any_perpendicular, unwrap_angle, ArticulationModel, ModelKind, TravelledRange,
 };
 use super::orientation::{
     orientation_residuals, revolute_from_poses, revolute_pose_log_densities, SO3_VOLUME,
@@ -18,6 +18,7 @@ use super::orientation::{
 use super::params::FitParams;
 use super::refine::{refine_prismatic, refine_revolute, refine_rigid};
 use super::LearningError;
+use crate::geometry::wrap_angle;
 
 /// One model fitted to a trajectory.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

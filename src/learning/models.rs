@@ -8,6 +8,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::geometry::wrap_angle;
+
 /// Which of the candidate models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -247,12 +249,6 @@ impl ArticulationModel {
     }
 }
 
-/// `a` brought into `(-π, π]`.
-pub fn wrap_angle(a: f64) -> f64 {
-    let two_pi = std::f64::consts::TAU;
-    a - two_pi * ((a + std::f64::consts::PI) / two_pi).ceil() + two_pi
-}
-
 /// Brings angle `a` to the branch closest to `previous` (adds multiples of 2π),
 /// so a sequence of revolute configurations stays continuous past ±π.
 pub fn unwrap_angle(a: f64, previous: f64) -> f64 {
@@ -322,14 +318,6 @@ mod tests {
         let before = model.point_at(-1.0);
         let expected = (before - model.point_at(0.0)).norm();
         assert!((model.residual_in_range(&before, &range) - expected).abs() < 1e-12);
-        for a in [-7.0, -3.2, -0.1, 0.0, 3.1, 3.2, 9.0] {
-            let w = wrap_angle(a);
-            assert!(w > -std::f64::consts::PI - 1e-12 && w <= std::f64::consts::PI + 1e-12);
-            assert!(
-                ((a - w) / std::f64::consts::TAU).fract().abs() < 1e-9
-                    || ((a - w) / std::f64::consts::TAU).fract().abs() > 1.0 - 1e-9
-            );
-        }
     }
 
     #[test]

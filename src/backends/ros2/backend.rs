@@ -37,6 +37,7 @@ use super::msg::trajectory::{JointTrajectory as TrajectoryMsg, JointTrajectoryPo
 use super::msg::RosType;
 use super::qos;
 use super::tf::TfBuffer;
+use crate::geometry::wrap_angle;
 use crate::robot::interface::{
     frames, Arm, Base, BaseVelocity, Camera, CameraFrame, CameraIntrinsics, Clock, Compliance,
     ForceTorqueSensor, FrameLookup, Gripper, GripperState, JointState, JointTrajectory,
@@ -540,10 +541,6 @@ fn planar(pose: &Isometry3<f64>) -> [f64; 3] {
         pose.translation.y,
         pose.rotation.euler_angles().2,
     ]
-}
-
-fn wrap_angle(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 impl Clock for Ros2Backend {

@@ -11,6 +11,7 @@ use futures::future::{select, select_all, Either};
 use tokio::sync::oneshot;
 
 use crate::backends::sim::SimBackend;
+use crate::geometry::wrap_angle;
 use crate::robot::interface::{Arm, Camera, Gripper, JointTrajectory, RobotError, TrajectoryPoint};
 
 /// One controller's part of a motion, waiting for its start.
@@ -115,10 +116,6 @@ fn merge(parts: &[Part]) -> Result<JointTrajectory, RobotError> {
         })
         .collect();
     Ok(t)
-}
-
-fn wrap_angle(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 /// Runs one merged motion on the simulator.

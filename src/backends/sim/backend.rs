@@ -17,6 +17,7 @@ use super::state::{
     HAND_OPEN,
 };
 use super::world::{WorldError, WorldSpec};
+use crate::geometry::wrap_angle;
 use crate::robot::interface::{
     frames, Arm, Base, BaseVelocity, Camera, CameraFrame, CameraIntrinsics, Clock, Compliance,
     ForceTorqueSensor, FrameLookup, Gripper, GripperState, JointState, JointTrajectory, Robot,
@@ -199,10 +200,6 @@ impl HoldOnDrop {
             armed: true,
         }
     }
-}
-
-fn wrap_angle(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 /// Seconds a set of joints needs to reach its references at their velocity limits.

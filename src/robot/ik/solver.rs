@@ -25,6 +25,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::objective::IkObjective;
+use crate::geometry::wrap_angle;
 use crate::robot::chain::{joint_motion, KinematicChain};
 use crate::robot::jacobian::chain_jacobian_unchecked;
 
@@ -571,12 +572,6 @@ fn evaluate<O: IkObjective + ?Sized>(
 /// (‖linear‖, ‖angular‖) of a 6-D error.
 fn split_norms(e: &Vector6<f64>) -> (f64, f64) {
     (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm())
-}
-
-/// Wraps an angle into `[-π, π)`.
-fn wrap_angle(v: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    v - TAU * ((v + PI) / TAU).floor()
 }
 
 #[cfg(test)]
