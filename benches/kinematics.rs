@@ -10,6 +10,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use jamb::robot::ik::{IkOptions, IkSolver, PoseTarget};
+use jamb::robot::interface::frames;
 use jamb::robot::jacobian::chain_jacobian;
 use jamb::robot::{hsr, KinematicChain, RobotModel};
 use nalgebra::Matrix6xX;
@@ -120,7 +121,7 @@ fn run_ik(name: &str, solver: &mut IkSolver, ranges: &[(usize, f64, f64)], watch
 fn main() {
     let hsr_model = RobotModel::from_urdf_file(HSR).unwrap();
     let arm7_model = RobotModel::from_urdf_file(ARM7).unwrap();
-    let hsr_chain = KinematicChain::new(&hsr_model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let hsr_chain = KinematicChain::new(&hsr_model, frames::ODOM, frames::HAND_PALM).unwrap();
     let arm7_chain = KinematicChain::new(&arm7_model, "arm7_link0", "arm7_hand_tcp").unwrap();
 
     // --- FK and Jacobian ---
@@ -178,7 +179,8 @@ fn main() {
         ],
         &base,
     );
-    let arm_chain = KinematicChain::new(&hsr_model, hsr::BASE_FOOTPRINT, hsr::HAND_PALM).unwrap();
+    let arm_chain =
+        KinematicChain::new(&hsr_model, frames::BASE_FOOTPRINT, frames::HAND_PALM).unwrap();
     let mut arm_only = IkSolver::new(arm_chain, IkOptions::default()).unwrap();
     run_ik(
         "IK HSR arm only (base_footprint→hand_palm_link, 5 DoF)",

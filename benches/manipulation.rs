@@ -14,6 +14,7 @@ use jamb::manipulation::{
     CollisionCheckParams, CollisionWorld, ProjectionOptions, Projector, Tsr,
 };
 use jamb::robot::ik::PoseTarget;
+use jamb::robot::interface::frames;
 use jamb::robot::{hsr, KinematicChain, RobotModel};
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
 use rand::{Rng, SeedableRng};
@@ -152,7 +153,7 @@ fn palm_forward() -> UnitQuaternion<f64> {
 /// CBiRRT from the folded arm to the hand under a shelf board, base held, 20 seeds; then
 /// the same under a path constraint.
 fn reach_around(model: &RobotModel) {
-    let chain = KinematicChain::new(model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let chain = KinematicChain::new(model, frames::ODOM, frames::HAND_PALM).unwrap();
     let q_rest = hsr::folded_configuration(model).unwrap();
     let mut q_start = vec![0.0; chain.dof()];
     chain.extract(&q_rest, &mut q_start).unwrap();

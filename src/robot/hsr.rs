@@ -1,15 +1,11 @@
-//! Names the Toyota HSR-B uses for its frames and its whole-body chain.
+//! Names the Toyota HSR-B uses for its joints and its whole-body chain; its frame names are
+//! in [`crate::robot::interface::frames`].
 
-/// Root of `urdf/hsrb.urdf`: the odometry frame in front of the virtual base joints.
-pub const ODOM_FRAME: &str = "odom";
-/// The robot's footprint frame on the floor.
-pub const BASE_FOOTPRINT: &str = "base_footprint";
-/// The palm frame grasps are expressed in.
-pub const HAND_PALM: &str = "hand_palm_link";
-/// The head RGB-D camera's optical frame.
-pub const HEAD_RGBD_SENSOR: &str = "head_rgbd_sensor_link";
-/// The wrist force/torque sensor frame.
-pub const WRIST_FT_SENSOR: &str = "wrist_ft_sensor_frame";
+use crate::robot::interface::frames;
+
+/// Old names of [`frames::ODOM`] and [`frames::HAND_PALM`], kept only while
+/// `src/skills/services.rs` still names them so; not a second list.
+pub use frames::{HAND_PALM, ODOM as ODOM_FRAME};
 
 /// Virtual planar base joints (x, y, yaw) as the omni-base controller names them.
 pub const BASE_JOINTS: [&str; 3] = ["odom_x", "odom_y", "odom_t"];
@@ -84,7 +80,7 @@ pub const ARM_ONLY_ATTEMPTS: usize = 4;
 /// The whole-body IK solver `odom → hand_palm_link`: the base moves only when the arm alone
 /// cannot reach, and then with [`BASE_WEIGHT`].
 pub fn whole_body_ik(model: &super::RobotModel) -> Result<super::ik::IkSolver, WholeBodyError> {
-    let chain = super::KinematicChain::new(model, ODOM_FRAME, HAND_PALM)?;
+    let chain = super::KinematicChain::new(model, frames::ODOM, frames::HAND_PALM)?;
     let options =
         super::ik::IkOptions::whole_body(&chain, &BASE_JOINTS, BASE_WEIGHT, ARM_ONLY_ATTEMPTS);
     Ok(super::ik::IkSolver::new(chain, options)?)

@@ -10,6 +10,7 @@ use jamb::manipulation::{
     SteppingError, SteppingParams, SteppingPlanner, Tsr,
 };
 use jamb::robot::ik::PoseTarget;
+use jamb::robot::interface::frames;
 use jamb::robot::{hsr, KinematicChain, RobotModel};
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
 use std::f64::consts::PI;
@@ -51,7 +52,7 @@ impl Scene {
     /// The HSR with the arm folded, planning over its whole-body chain.
     fn new() -> Self {
         let model = RobotModel::from_urdf_file(HSR).unwrap();
-        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+        let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
         let q_rest = hsr::folded_configuration(&model).unwrap();
         let mut q_start = vec![0.0; chain.dof()];
         chain.extract(&q_rest, &mut q_start).unwrap();
@@ -479,7 +480,7 @@ fn stepping_rejects_a_step_into_an_obstacle() {
         other => panic!("{other:?}"),
     }
     // A checker over another chain is refused.
-    let arm = KinematicChain::new(&scene.model, hsr::BASE_FOOTPRINT, hsr::HAND_PALM).unwrap();
+    let arm = KinematicChain::new(&scene.model, frames::BASE_FOOTPRINT, frames::HAND_PALM).unwrap();
     let other = ChainCollisionChecker::new(
         &scene.model,
         hsr::collision_model(&scene.model).unwrap(),

@@ -2,6 +2,7 @@
 //! shortcuts only skip pairs that cannot touch), honours ignored links, and checks segments.
 
 use jamb::manipulation::{ChainCollisionChecker, CollisionCheckParams, CollisionWorld};
+use jamb::robot::interface::frames;
 use jamb::robot::{hsr, KinematicChain, RobotModel};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
@@ -39,7 +40,7 @@ fn world() -> CollisionWorld {
 #[test]
 fn checker_agrees_with_the_collision_model_on_random_configurations() {
     let model = RobotModel::from_urdf_file(HSR).unwrap();
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
     let q_rest = hsr::folded_configuration(&model).unwrap();
     let mut reference = hsr::collision_model(&model).unwrap();
     let mut checker = ChainCollisionChecker::new(
@@ -80,7 +81,7 @@ fn checker_agrees_with_the_collision_model_on_random_configurations() {
 #[test]
 fn ignored_links_and_segments() {
     let model = RobotModel::from_urdf_file(HSR).unwrap();
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
     let q_rest = hsr::folded_configuration(&model).unwrap();
     let mut q = vec![0.0; chain.dof()];
     chain.extract(&q_rest, &mut q).unwrap();

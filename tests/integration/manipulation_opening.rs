@@ -11,6 +11,7 @@ use jamb::manipulation::{
     opening_step, OpeningStepParams, ProjectionOptions, Projector, StepRecord, SteppingParams,
     SteppingPlanner, Tare,
 };
+use jamb::robot::interface::frames;
 use jamb::robot::{hsr, KinematicChain};
 use nalgebra::Vector3;
 
@@ -19,7 +20,7 @@ const SLIP_LIMIT: f64 = 24.0;
 
 fn planner() -> SteppingPlanner {
     let model = SimRobotModel::hsr().unwrap().model;
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
     let base = hsr::BASE_JOINTS
         .iter()
         .map(|n| chain.variable_index(n).unwrap())

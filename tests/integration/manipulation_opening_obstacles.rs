@@ -11,6 +11,7 @@ use jamb::manipulation::{
     OpeningStepParams, ProjectionOptions, Projector, SteppingError, SteppingParams,
     SteppingPlanner, Tare,
 };
+use jamb::robot::interface::frames;
 use jamb::robot::{hsr, KinematicChain};
 use nalgebra::{Isometry3, Vector3};
 
@@ -20,7 +21,7 @@ fn an_opening_step_into_a_wall_is_refused_before_moving() {
     let truth = sim.ground_truth();
     let robot = sim.robot();
     let model = SimRobotModel::hsr().unwrap().model;
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
     let mut mover = HandMover::new();
     block_on(async {
         let target = grasp_pose(&truth.door("door").unwrap(), 0.05);

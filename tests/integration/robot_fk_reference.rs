@@ -2,6 +2,7 @@
 //! the hand palm, head RGB-D sensor and wrist F/T frames agree to 1e-9 m (and 1e-9 rad)
 //! over 1,000 random in-limit configurations.
 
+use jamb::robot::interface::frames;
 use jamb::robot::kinematics::{forward_kinematics, relative_pose};
 use jamb::robot::{hsr, RobotModel};
 use rand::SeedableRng;
@@ -56,13 +57,17 @@ fn hsrb_matches_reference_forward_kinematics() {
         ours.variable_id(name).expect("virtual base joint");
     }
 
-    let frames = [hsr::HAND_PALM, hsr::HEAD_RGBD_SENSOR, hsr::WRIST_FT_SENSOR];
-    let ref_ids: Vec<usize> = frames
+    let links = [
+        frames::HAND_PALM,
+        frames::HEAD_RGBD_SENSOR_LINK,
+        frames::WRIST_FT_SENSOR,
+    ];
+    let ref_ids: Vec<usize> = links
         .iter()
         .map(|f| reference.link_id(f).unwrap())
         .collect();
-    let our_ids: Vec<usize> = frames.iter().map(|f| ours.link_id(f).unwrap()).collect();
-    let our_footprint = ours.link_id(hsr::BASE_FOOTPRINT).unwrap();
+    let our_ids: Vec<usize> = links.iter().map(|f| ours.link_id(f).unwrap()).collect();
+    let our_footprint = ours.link_id(frames::BASE_FOOTPRINT).unwrap();
     // Reference variable i lives at ours.variables[map[i]].
     let map: Vec<usize> = reference
         .variables
@@ -88,7 +93,7 @@ fn hsrb_matches_reference_forward_kinematics() {
             assert!(
                 dp < 1e-9 && dr < 1e-9,
                 "{}: {dp:e} m, {dr:e} rad at {q_ours:?}",
-                frames[k]
+                links[k]
             );
         }
     }
@@ -103,7 +108,7 @@ fn virtual_base_joints_move_the_footprint() {
     q[ours.variable_id("odom_y").unwrap()] = -2.0;
     q[ours.variable_id("odom_t").unwrap()] = std::f64::consts::FRAC_PI_2;
     let poses = forward_kinematics(&ours, &q).unwrap();
-    let fp = poses[ours.link_id(hsr::BASE_FOOTPRINT).unwrap()];
+    let fp = poses[ours.link_id(frames::BASE_FOOTPRINT).unwrap()];
     assert!((fp.translation.vector - nalgebra::Vector3::new(1.0, -2.0, 0.0)).norm() < 1e-12);
     let x_axis = fp.rotation * nalgebra::Vector3::x();
     assert!((x_axis - nalgebra::Vector3::y()).norm() < 1e-12);

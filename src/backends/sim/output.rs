@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::robot::interface::CameraFrame;
+use crate::robot::interface::{frames, CameraFrame};
 
 /// Writes the frame's colours as an 8-bit RGB PNG.
 pub fn write_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
@@ -93,7 +93,7 @@ pub fn write_camera_json(frame: &CameraFrame, world: &str, path: &Path) -> anyho
         "world": world,
         "stamp": frame.stamp,
         "frame_id": frame.frame_id,
-        "parent_frame": "odom",
+        "parent_frame": frames::ODOM,
         "intrinsics": c.intrinsics,
         "pose": {
             "translation": [t.x, t.y, t.z],

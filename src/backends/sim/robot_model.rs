@@ -49,10 +49,10 @@ impl SimRobotModel {
         let link = |name: &str| model.link_id(name).map_err(|e| e.to_string());
         let var = |name: &str| model.variable_id(name).map_err(|e| e.to_string());
         Ok(SimRobotModel {
-            hand_link: link(hsr::HAND_PALM)?,
-            wrist_sensor_link: link(hsr::WRIST_FT_SENSOR)?,
-            camera_link: link(hsr::HEAD_RGBD_SENSOR)?,
-            base_link: link(hsr::BASE_FOOTPRINT)?,
+            hand_link: link(frames::HAND_PALM)?,
+            wrist_sensor_link: link(frames::WRIST_FT_SENSOR)?,
+            camera_link: link(frames::HEAD_RGBD_SENSOR_LINK)?,
+            base_link: link(frames::BASE_FOOTPRINT)?,
             base_variables: [
                 var(hsr::BASE_JOINTS[0])?,
                 var(hsr::BASE_JOINTS[1])?,
@@ -69,7 +69,7 @@ impl SimRobotModel {
     /// is the model's `head_rgbd_sensor_link`; every model link name is accepted as is).
     pub fn link_for_frame(&self, frame: &str) -> Option<usize> {
         let name = if frame == frames::HEAD_RGBD_SENSOR_RGB {
-            hsr::HEAD_RGBD_SENSOR
+            frames::HEAD_RGBD_SENSOR_LINK
         } else {
             frame
         };

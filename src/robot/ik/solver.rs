@@ -577,14 +577,15 @@ fn split_norms(e: &Vector6<f64>) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::robot::{hsr, RobotModel};
+    use crate::robot::interface::frames;
+    use crate::robot::RobotModel;
     use rand::SeedableRng;
 
     #[test]
     fn primary_reach_bounds_every_reachable_tip() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/hsrb.urdf");
         let model = RobotModel::from_urdf_file(path).unwrap();
-        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+        let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
         let secondary: Vec<bool> = chain.names.iter().map(|n| n.starts_with("odom_")).collect();
         let (start, reach) = primary_reach(&chain, &secondary).unwrap();
         assert_eq!(chain.names[chain.joints[start].variable], "arm_lift_joint");
