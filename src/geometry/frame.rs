@@ -1,8 +1,11 @@
 //! Named coordinate frames in a tree, TF-style: each frame has a parent and its pose in the
 //! parent; [`FrameTree::lookup`] composes the path between any two frames.
 //!
-//! `lookup(target, source)` returns `T_target←source`, the pose of `source` in `target`, so a
-//! point `p` in `source` coordinates is `lookup(target, source) * p` in `target` coordinates.
+//! `lookup(frame, reference)` returns `T_reference_frame`, the pose of `frame` in `reference`,
+//! so a point `p` in `frame` coordinates is `lookup(frame, reference) * p` in `reference`
+//! coordinates. The argument order is that of every frame lookup in the crate
+//! ([`FrameLookup::pose_of`](crate::robot::interface::FrameLookup::pose_of), the ROS 2 TF
+//! buffer, the simulator): the frame asked about first, the frame it is expressed in second.
 
 use std::collections::HashMap;
 
@@ -102,18 +105,19 @@ impl FrameTree {
         self.names.iter().map(String::as_str)
     }
 
-    /// `T_target←source`: the pose of `source` expressed in `target`.
-    pub fn lookup(&self, target: &str, source: &str) -> Result<Isometry3<f64>, FrameError> {
-        let (t, s) = (self.id(target)?, self.id(source)?);
-        let (root_t, in_root_t) = self.to_root(t);
-        let (root_s, in_root_s) = self.to_root(s);
-        if root_t != root_s {
+    /// `T_reference_frame`: the pose of `frame` expressed in `reference` (frame first, in the
+    /// order of [`FrameLookup::pose_of`](crate::robot::interface::FrameLookup::pose_of)).
+    pub fn lookup(&self, frame: &str, reference: &str) -> Result<Isometry3<f64>, FrameError> {
+        let (f, r) = (self.id(frame)?, self.id(reference)?);
+        let (root_f, in_root_f) = self.to_root(f);
+        let (root_r, in_root_r) = self.to_root(r);
+        if root_f != root_r {
             return Err(FrameError::NotConnected(
-                target.to_owned(),
-                source.to_owned(),
+                frame.to_owned(),
+                reference.to_owned(),
             ));
         }
-        Ok(in_root_t.inverse() * in_root_s)
+        Ok(in_root_r.inverse() * in_root_f)
     }
 
     fn id(&self, name: &str) -> Result<usize, FrameError> {
@@ -159,7 +163,7 @@ mod tests {
         tree.set("map", "base", base).unwrap();
         tree.set("base", "camera", cam).unwrap();
         tree.set("map", "door", door).unwrap();
-        let t = tree.lookup("camera", "door").unwrap();
+        let t = tree.lookup("door", "camera").unwrap();
         let expected = (base * cam).inverse() * door;
         assert!((t.to_homogeneous() - expected.to_homogeneous()).abs().max() < 1e-12);
         let p = Point3::new(0.1, 0.2, 0.3);
@@ -181,11 +185,11 @@ mod tests {
         tree.add_root("b");
         tree.set("a", "c", Isometry3::identity()).unwrap();
         assert!(matches!(
-            tree.lookup("a", "zz"),
+            tree.lookup("zz", "a"),
             Err(FrameError::Unknown(_))
         ));
         assert!(matches!(
-            tree.lookup("c", "b"),
+            tree.lookup("b", "c"),
             Err(FrameError::NotConnected(..))
         ));
         assert!(matches!(

@@ -56,14 +56,15 @@ pub fn link_pose(model: &RobotModel, q: &[f64], link: usize) -> Result<Isometry3
     Ok(pose)
 }
 
-/// The pose of link `tip` in the frame of link `base`: `T_base⁻¹ · T_tip`.
+/// The pose of link `link` in the frame of link `reference`: `T_reference⁻¹ · T_link`
+/// (link first, in the order of every frame lookup, e.g. [`FrameTree::lookup`]).
 pub fn relative_pose(
     model: &RobotModel,
     q: &[f64],
-    base: usize,
-    tip: usize,
+    link: usize,
+    reference: usize,
 ) -> Result<Isometry3<f64>, ModelError> {
-    Ok(link_pose(model, q, base)?.inverse() * link_pose(model, q, tip)?)
+    Ok(link_pose(model, q, reference)?.inverse() * link_pose(model, q, link)?)
 }
 
 /// A [`FrameTree`] with every link of the model at configuration `q`, rooted at the model's

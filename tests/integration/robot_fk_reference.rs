@@ -86,7 +86,7 @@ fn hsrb_matches_reference_forward_kinematics() {
         let ref_poses = forward_kinematics(&reference, &q_ref).unwrap();
         for (k, (&ri, &oi)) in ref_ids.iter().zip(&our_ids).enumerate() {
             let expected = ref_poses[ri];
-            let got = relative_pose(&ours, &q_ours, our_footprint, oi).unwrap();
+            let got = relative_pose(&ours, &q_ours, oi, our_footprint).unwrap();
             let dp = (expected.translation.vector - got.translation.vector).norm();
             let dr = expected.rotation.angle_to(&got.rotation);
             worst = worst.max(dp);

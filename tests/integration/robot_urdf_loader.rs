@@ -169,7 +169,7 @@ fn frame_tree_lookups_match_forward_kinematics() {
     );
     let expected = poses[cam].inverse() * poses[palm];
     let got = tree
-        .lookup("head_rgbd_sensor_link", "hand_palm_link")
+        .lookup("hand_palm_link", "head_rgbd_sensor_link")
         .unwrap();
     assert!(
         (expected.to_homogeneous() - got.to_homogeneous())

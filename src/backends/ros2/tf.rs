@@ -102,7 +102,8 @@ impl TfBuffer {
     }
 
     /// `T_reference_frame`, the pose of `frame` in `reference`, chained through their
-    /// nearest common ancestor (only the edges on that path must be fresh).
+    /// nearest common ancestor (only the edges on that path must be fresh). Frame first, in
+    /// the order of [`FrameLookup::pose_of`](crate::robot::interface::FrameLookup::pose_of).
     pub fn lookup(
         &self,
         frame: &str,
