@@ -17,4 +17,4 @@ pub use pose::{
     isometry_from_row_major, isometry_to_row_major, pose_error, rotation_distance,
     translation_distance,
 };
-pub use rpy::{isometry_from_xyz_rpy, rotation_from_rpy, rpy_from_rotation};
+pub use rpy::{isometry_from_xyz_rpy, rotation_from_rpy};
