@@ -180,7 +180,8 @@ impl ArticulationModel {
     }
 
     /// The same mechanism expressed in another frame: `T` maps this model's frame into
-    /// the new one (points `p ↦ T p`, directions `v ↦ R v`).
+    /// the new one (points `p ↦ T p`, directions `v ↦ R v`). The one model transform of the
+    /// crate (synthetic mechanisms, models moved into and out of a door's frame).
     pub fn transformed(&self, t: &nalgebra::Isometry3<f64>) -> Self {
         let point = |p: &Vector3<f64>| t.transform_point(&nalgebra::Point3::from(*p)).coords;
         let vector = |v: &Vector3<f64>| t.transform_vector(v);

@@ -37,33 +37,7 @@ impl Mechanism {
                 direction: Vector3::x(),
             },
         };
-        transform_model(&local, pose)
-    }
-}
-
-/// A model's parameters expressed in another frame.
-pub fn transform_model(model: &ArticulationModel, pose: &Isometry3<f64>) -> ArticulationModel {
-    let p = |v: &Vector3<f64>| pose.transform_point(&(*v).into()).coords;
-    let r = |v: &Vector3<f64>| pose.rotation * v;
-    match model {
-        ArticulationModel::Rigid { position } => ArticulationModel::Rigid {
-            position: p(position),
-        },
-        ArticulationModel::Prismatic { origin, direction } => ArticulationModel::Prismatic {
-            origin: p(origin),
-            direction: r(direction),
-        },
-        ArticulationModel::Revolute {
-            center,
-            axis,
-            radius,
-            reference,
-        } => ArticulationModel::Revolute {
-            center: p(center),
-            axis: r(axis),
-            radius: *radius,
-            reference: r(reference),
-        },
+        local.transformed(pose)
     }
 }
 
