@@ -8,6 +8,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::geometry::wrap_angle;
+
 /// Which of the candidate models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -178,7 +180,8 @@ impl ArticulationModel {
     }
 
     /// The same mechanism expressed in another frame: `T` maps this model's frame into
-    /// the new one (points `p ↦ T p`, directions `v ↦ R v`).
+    /// the new one (points `p ↦ T p`, directions `v ↦ R v`). The one model transform of the
+    /// crate (synthetic mechanisms, models moved into and out of a door's frame).
     pub fn transformed(&self, t: &nalgebra::Isometry3<f64>) -> Self {
         let point = |p: &Vector3<f64>| t.transform_point(&nalgebra::Point3::from(*p)).coords;
         let vector = |v: &Vector3<f64>| t.transform_vector(v);
@@ -245,12 +248,6 @@ impl ArticulationModel {
             (d - end).norm()
         }
     }
-}
-
-/// `a` brought into `(-π, π]`.
-pub fn wrap_angle(a: f64) -> f64 {
-    let two_pi = std::f64::consts::TAU;
-    a - two_pi * ((a + std::f64::consts::PI) / two_pi).ceil() + two_pi
 }
 
 /// Brings angle `a` to the branch closest to `previous` (adds multiples of 2π),
@@ -322,14 +319,6 @@ mod tests {
         let before = model.point_at(-1.0);
         let expected = (before - model.point_at(0.0)).norm();
         assert!((model.residual_in_range(&before, &range) - expected).abs() < 1e-12);
-        for a in [-7.0, -3.2, -0.1, 0.0, 3.1, 3.2, 9.0] {
-            let w = wrap_angle(a);
-            assert!(w > -std::f64::consts::PI - 1e-12 && w <= std::f64::consts::PI + 1e-12);
-            assert!(
-                ((a - w) / std::f64::consts::TAU).fract().abs() < 1e-9
-                    || ((a - w) / std::f64::consts::TAU).fract().abs() > 1.0 - 1e-9
-            );
-        }
     }
 
     #[test]

@@ -25,6 +25,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::objective::IkObjective;
+use crate::geometry::wrap_angle;
 use crate::robot::chain::{joint_motion, KinematicChain};
 use crate::robot::jacobian::chain_jacobian_unchecked;
 
@@ -573,23 +574,18 @@ fn split_norms(e: &Vector6<f64>) -> (f64, f64) {
     (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm())
 }
 
-/// Wraps an angle into `[-π, π)`.
-fn wrap_angle(v: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    v - TAU * ((v + PI) / TAU).floor()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::robot::{hsr, RobotModel};
+    use crate::robot::interface::frames;
+    use crate::robot::RobotModel;
     use rand::SeedableRng;
 
     #[test]
     fn primary_reach_bounds_every_reachable_tip() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/hsrb.urdf");
         let model = RobotModel::from_urdf_file(path).unwrap();
-        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+        let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
         let secondary: Vec<bool> = chain.names.iter().map(|n| n.starts_with("odom_")).collect();
         let (start, reach) = primary_reach(&chain, &secondary).unwrap();
         assert_eq!(chain.names[chain.joints[start].variable], "arm_lift_joint");
