@@ -3,10 +3,6 @@
 
 use crate::robot::interface::frames;
 
-/// Old names of [`frames::ODOM`] and [`frames::HAND_PALM`], kept only while
-/// `src/skills/services.rs` still names them so; not a second list.
-pub use frames::{HAND_PALM, ODOM as ODOM_FRAME};
-
 /// Virtual planar base joints (x, y, yaw) as the omni-base controller names them.
 pub const BASE_JOINTS: [&str; 3] = ["odom_x", "odom_y", "odom_t"];
 /// The arm joints of the whole-body chain (torso_lift_joint follows arm_lift_joint).

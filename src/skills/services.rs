@@ -7,7 +7,7 @@ use crate::learning::FitParams;
 use crate::manipulation::{ProjectionOptions, Projector, SteppingParams, SteppingPlanner};
 use crate::perception::PipelineParams;
 use crate::robot::ik::IkSolver;
-use crate::robot::interface::Robot;
+use crate::robot::interface::{frames, Robot};
 use crate::robot::{hsr, KinematicChain, RobotModel};
 use crate::semantic_map::SemanticMap;
 
@@ -53,7 +53,7 @@ impl Services {
         fit: FitParams,
     ) -> Result<Arc<Self>, ServicesError> {
         let ik = hsr::whole_body_ik(&model).map_err(|e| ServicesError::Model(e.to_string()))?;
-        let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM)
+        let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM)
             .map_err(|e| ServicesError::Model(e.to_string()))?;
         let base_joints = hsr::BASE_JOINTS
             .iter()

@@ -12,7 +12,7 @@ use jamb::manipulation::{
     opening_step, unlatch, OpeningStepParams, ProjectionOptions, Projector, SteppingParams,
     SteppingPlanner, Tare, UnlatchError, UnlatchParams,
 };
-use jamb::robot::interface::{Compliance, MotionGuard, Robot};
+use jamb::robot::interface::{frames, Compliance, MotionGuard, Robot};
 use jamb::robot::{hsr, KinematicChain};
 use nalgebra::Vector3;
 
@@ -47,7 +47,7 @@ fn assert_safe(sim: &SimBackend, what: &str) {
 
 fn planner() -> SteppingPlanner {
     let model = SimRobotModel::hsr().unwrap().model;
-    let chain = KinematicChain::new(&model, hsr::ODOM_FRAME, hsr::HAND_PALM).unwrap();
+    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
     let base = hsr::BASE_JOINTS
         .iter()
         .map(|n| chain.variable_index(n).unwrap())
