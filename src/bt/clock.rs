@@ -1,8 +1,12 @@
-//! The tree's clock. Time-based nodes (`Sleep`, `Timeout`, `Delay`) read it,
-//! so tests can run trees on virtual time.
+//! The tree's clock. Time-based nodes (`Sleep`, `Timeout`, `Delay`) read it and
+//! [`crate::bt::Tree::run`] waits on it between ticks, so a tree runs on whatever time its
+//! owner gives it: wall time, a robot's (or a simulator's) time, or virtual time in tests.
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
+
+use futures::future::BoxFuture;
+use futures::FutureExt;
 
 /// Elapsed time since the clock started.
 pub trait Clock: Send + Sync {
@@ -10,6 +14,11 @@ pub trait Clock: Send + Sync {
     /// True when time only moves when someone advances it.
     fn is_virtual(&self) -> bool {
         false
+    }
+    /// Resolves once `duration` of this clock's time has passed (the run loop's wait
+    /// between ticks). The default waits wall time.
+    fn sleep(&self, duration: Duration) -> BoxFuture<'static, ()> {
+        tokio::time::sleep(duration).boxed()
     }
 }
 

@@ -169,7 +169,10 @@ impl Tree {
         if let Some(at) = self.wake_at {
             wait = wait.min(at.saturating_sub(now));
         }
-        let _ = tokio::time::timeout(wait, self.waker_state.notify.notified()).await;
+        let notified = self.waker_state.notify.notified();
+        let timer = self.clock.sleep(wait);
+        futures::pin_mut!(notified);
+        let _ = futures::future::select(notified, timer).await;
     }
 
     /// Every node with its parent, depth first (for drawing the tree).

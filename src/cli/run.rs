@@ -57,6 +57,10 @@ pub struct RunArgs {
     /// Port of the live view (0 picks a free one).
     #[arg(long, default_value_t = 8471)]
     pub live_port: u16,
+    /// Pace the simulator at wall-clock speed (for watching the live view); without it the
+    /// simulated robot runs as fast as the machine allows, on the same simulated time.
+    #[arg(long)]
+    pub realtime: bool,
     /// With --live: seconds to keep serving after the run ends (default: until Ctrl-C).
     #[arg(long)]
     pub live_linger: Option<f64>,
@@ -124,6 +128,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         config.skills = skills.clone();
     }
     let sim = simulator_for(&config)?;
+    if args.realtime {
+        sim.pace_at_wall_speed();
+    }
     let detector = Arc::new(load_detector(&config)?);
     let executive = Executive::with_robot(config, sim.robot(), detector)?;
 

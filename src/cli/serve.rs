@@ -1,5 +1,5 @@
 //! `jamb serve`: serve missions to a mission layer. With `--http ADDR`, the HTTP mission
-//! API (see `jamb::http`); without, the ROS 2 node with the `/jamb/run_tree` action
+//! API (see `jamb::frontends::http`); without, the ROS 2 node with the `/jamb/run_tree` action
 //! server driving the HSR (see `serve_ros2`).
 
 use std::net::SocketAddr;
@@ -13,7 +13,8 @@ use super::run::mission_config;
 use super::serve_ros2;
 use crate::frontends::http::auth::check_bind;
 use crate::frontends::http::{HttpServer, Settings, Token};
-use crate::mission::Executive;
+use crate::mission::executive::load_detector;
+use crate::mission::{simulator_for, Executive};
 
 /// Serve missions to a mission layer: the HTTP API with --http, else the ROS 2 node.
 #[derive(Debug, clap::Args)]
@@ -29,6 +30,10 @@ pub struct ServeArgs {
     /// Read the bearer token from this file (overrides http.token_file / http.token_env).
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
+    /// With the built-in simulator (HTTP only): pace it at wall-clock speed, for people
+    /// watching. The ROS 2 simulator node paces itself (`jamb sim-node --rate`).
+    #[arg(long)]
+    pub realtime: bool,
 }
 
 /// Resolves on Ctrl-C or, on Unix, SIGTERM (a service manager stopping the server): either
@@ -54,6 +59,11 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         if args.token_file.is_some() {
             anyhow::bail!("--token-file belongs to the HTTP API: add --http ADDR");
         }
+        if args.realtime {
+            anyhow::bail!(
+                "--realtime paces the built-in simulator behind --http; the ROS 2 robot runs on its own time (`jamb sim-node --rate 1` paces the simulator node)"
+            );
+        }
         return serve_ros2::run(args.config);
     };
     let config = mission_config(args.config.as_deref())?;
@@ -67,7 +77,12 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
     if settings.token.is_none() {
         eprintln!("no token configured: serving loopback only, without authentication");
     }
-    let executive = Arc::new(Executive::from_mission_config(config)?);
+    let sim = simulator_for(&config)?;
+    if args.realtime {
+        sim.pace_at_wall_speed();
+    }
+    let detector = Arc::new(load_detector(&config)?);
+    let executive = Arc::new(Executive::with_robot(config, sim.robot(), detector)?);
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()?;

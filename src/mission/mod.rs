@@ -19,6 +19,7 @@ pub mod episodes;
 pub mod executive;
 pub mod progress;
 pub mod report;
+pub mod robot_time;
 pub mod run;
 pub mod scoring;
 pub mod slot;

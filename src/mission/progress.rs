@@ -40,7 +40,7 @@ pub struct Fault {
     pub kind: String,
     pub reason: String,
     pub message: String,
-    /// Robot-independent tree time of the fault (s).
+    /// Tree time of the fault (s): the robot's time since the run started.
     pub time_s: f64,
 }
 

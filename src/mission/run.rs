@@ -16,6 +16,7 @@ use super::cancel::CancelToken;
 use super::executive::Executive;
 use super::progress::{EventSink, MissionObserver, Progress};
 use super::report::{LearnedModel, MissionReport, Outcome};
+use super::robot_time::RobotTime;
 use super::scoring::Scorer;
 use super::slot::SlotClaim;
 use crate::bt::loader::LeafOverride;
@@ -201,11 +202,12 @@ impl Mission {
             .map(|(name, outcomes)| (name, MockScript::new(outcomes)))
             .collect();
         let override_fn = mock_override(scripts);
+        let robot = executive.services().robot.clone();
         let built = set.instantiate(
             &set.main,
             BuildOptions {
                 blackboard: Some(blackboard),
-                clock: None,
+                clock: Some(Arc::new(RobotTime::new(robot.clock.clone()))),
                 leaf_override: Some(&override_fn as &LeafOverride),
             },
         );
@@ -235,7 +237,6 @@ impl Mission {
             tree.add_observer(o);
         }
 
-        let robot = executive.services().robot.clone();
         let guard = MotionGuard::new(&robot);
         let robot_start = robot.clock.now();
         let started = Instant::now();

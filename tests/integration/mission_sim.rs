@@ -327,3 +327,114 @@ fn one_executive_runs_one_mission_at_a_time() {
     assert_eq!(truth.compliance(), None);
     assert!(!truth.motion_commanded());
 }
+
+/// Collects every trace event as its JSON line.
+struct Recorder(std::sync::Arc<std::sync::Mutex<Vec<String>>>);
+
+impl jamb::bt::Observer for Recorder {
+    fn on_event(&mut self, e: &jamb::bt::TraceEvent) {
+        let line = serde_json::to_string(&jamb::bt::visual::TraceLine::from_event(e)).unwrap();
+        self.0.lock().unwrap().push(line);
+    }
+}
+
+/// Runs `tree` on a fresh simulator of `world` (a world file's text) with the shipped
+/// detector, as the mission bench does; the report and the trace as JSON lines.
+fn run_world(
+    world: &str,
+    tree: &str,
+    params: Params,
+) -> (jamb::mission::MissionReport, Vec<String>) {
+    let data = tempdir("mission-world");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut config = MissionConfig::defaults_in(root);
+    config.data_dir = Some(data);
+    let detector = Arc::new(jamb::mission::executive::load_detector(&config).unwrap());
+    let sim = SimBackend::new(jamb::backends::sim::WorldSpec::from_yaml(world, "episode").unwrap())
+        .unwrap();
+    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
+    let trace = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+    let options = RunOptions {
+        observers: vec![Box::new(Recorder(trace.clone()))],
+        allow_paths: true,
+        ..RunOptions::default()
+    };
+    let report = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(exec.run_with(tree, params, options))
+        .unwrap();
+    let trace = trace.lock().unwrap().clone();
+    (report, trace)
+}
+
+/// The tree runs on the simulator's time, which moves only as the tree and skills wait: one
+/// episode gives one trace however busy the machine is.
+#[test]
+fn one_episode_gives_one_trace_on_an_idle_and_a_busy_machine() {
+    let episode = jamb::mission::episodes::episode(7);
+    let mut params = Params::new();
+    params.insert("door_class".into(), episode.class.into());
+    params.insert("target".into(), episode.target.into());
+    let (idle, idle_trace) = run_world(&episode.world, "open_door", params.clone());
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let burners: Vec<_> = (0..2)
+        .map(|_| {
+            let stop = stop.clone();
+            std::thread::spawn(move || {
+                let mut x = 0u64;
+                while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    x = x.wrapping_mul(6364136223846793005).wrapping_add(1);
+                }
+                x
+            })
+        })
+        .collect();
+    let (busy, busy_trace) = run_world(&episode.world, "open_door", params);
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    for b in burners {
+        b.join().unwrap();
+    }
+    eprintln!(
+        "idle: {} events, {:.2} s wall; busy: {} events, {:.2} s wall",
+        idle_trace.len(),
+        idle.duration_s,
+        busy_trace.len(),
+        busy.duration_s
+    );
+    assert_eq!(idle.outcome, busy.outcome);
+    assert_eq!(idle.ticks, busy.ticks);
+    assert_eq!(idle.robot_time_s, busy.robot_time_s);
+    assert!(idle_trace == busy_trace, "the traces differ");
+}
+
+/// A `Timeout` around the door tree fails in simulated time exactly when it would on the
+/// robot: after 5 s of the robot's time, not of the host's.
+#[test]
+fn a_timeout_around_the_door_tree_fails_after_its_robot_time() {
+    let dir = tempdir("mission-bounded");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let tree = dir.join("bounded.yaml");
+    std::fs::write(
+        &tree,
+        format!(
+            "include: [{}]\nmain: Bounded\ntrees:\n  Bounded:\n    root:\n      Timeout: {{ msec: 5000, child: {{ OpenDoor: {{}} }} }}\n",
+            root.join("trees/open_door.yaml").display()
+        ),
+    )
+    .unwrap();
+    let world = std::fs::read_to_string(root.join("config/worlds/single_door.yaml")).unwrap();
+    let (report, trace) = run_world(&world, tree.to_str().unwrap(), Params::new());
+    eprintln!("{}", report.summary());
+    assert_eq!(report.outcome, Outcome::Failure, "{}", report.summary());
+    assert_eq!(report.failure_reason.as_deref(), Some("Timeout"));
+    assert!(
+        (5.0..5.05).contains(&report.robot_time_s),
+        "failed after {:.3} s of robot time",
+        report.robot_time_s
+    );
+    let last: serde_json::Value = serde_json::from_str(trace.last().unwrap()).unwrap();
+    let at = last["time_ms"].as_f64().unwrap();
+    assert!((5000.0..5050.0).contains(&at), "the trace ends at {at} ms");
+}

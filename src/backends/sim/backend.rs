@@ -95,6 +95,18 @@ impl SimBackend {
         Robot::from_backend(Arc::new(self.clone()))
     }
 
+    /// Paces simulated time at wall-clock speed from now on (`jamb run --realtime`, for
+    /// people watching the live view). Without it the simulator runs as fast as the code
+    /// awaiting it allows; either way one seed gives one run. Needs a tokio runtime with
+    /// its timer.
+    pub fn pace_at_wall_speed(&self) {
+        let mut s = lock(&self.shared);
+        s.pace = Some(super::clock::Pace {
+            wall_origin: std::time::Instant::now(),
+            sim_origin_us: s.time_us,
+        });
+    }
+
     /// Ground truth for scoring and tests (true door states, handle poses, slips).
     pub fn ground_truth(&self) -> GroundTruth {
         GroundTruth::new(self.shared.clone(), self.intrinsics, self.noise)

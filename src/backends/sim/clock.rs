@@ -33,6 +33,25 @@ pub struct WaitUntil {
     deadline_us: u64,
     id: u64,
     yielded: bool,
+    /// With pacing on: the wall-clock wait before this waiter may advance time.
+    pacing: Option<Pin<Box<tokio::time::Sleep>>>,
+}
+
+/// Paces simulated time at wall-clock speed (for people watching a live view): a waiter
+/// advances time to its deadline no earlier than that much wall time after the origin.
+#[derive(Debug, Clone, Copy)]
+pub struct Pace {
+    pub wall_origin: std::time::Instant,
+    pub sim_origin_us: u64,
+}
+
+impl Pace {
+    /// The wall instant simulated time `us` is due, if it is still ahead.
+    fn due(&self, us: u64) -> Option<std::time::Instant> {
+        let at = self.wall_origin
+            + std::time::Duration::from_micros(us.saturating_sub(self.sim_origin_us));
+        (at > std::time::Instant::now()).then_some(at)
+    }
 }
 
 impl WaitUntil {
@@ -43,6 +62,7 @@ impl WaitUntil {
             deadline_us,
             id,
             yielded: false,
+            pacing: None,
         }
     }
 }
@@ -76,6 +96,20 @@ impl Future for WaitUntil {
             .next()
             .expect("this waiter is registered");
         if first == key {
+            if let Some(due) = state.pace.and_then(|p| p.due(self.deadline_us)) {
+                drop(state);
+                let pacing = self
+                    .pacing
+                    .get_or_insert_with(|| Box::pin(tokio::time::sleep_until(due.into())));
+                if pacing.as_mut().poll(cx).is_pending() {
+                    return Poll::Pending;
+                }
+                self.pacing = None;
+                // Time is due; whoever is first now advances it.
+                let state = lock(&shared);
+                wake_first(&state);
+                return Poll::Pending;
+            }
             state.waiters.remove(&key);
             state.advance_to(self.deadline_us);
             wake_first(&state);

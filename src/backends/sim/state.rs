@@ -127,6 +127,8 @@ pub struct SimState {
     next_id: u64,
     /// Pending clock waiters: `(deadline µs, id)` → waker.
     pub waiters: BTreeMap<(u64, u64), Waker>,
+    /// Pacing at wall-clock speed, when asked for (`None`: as fast as the code awaits).
+    pub pace: Option<super::clock::Pace>,
 }
 
 impl SimState {
@@ -190,6 +192,7 @@ impl SimState {
             frames_rendered: 0,
             next_id: 1,
             waiters: BTreeMap::new(),
+            pace: None,
         };
         state.update_kinematics();
         Ok(state)
