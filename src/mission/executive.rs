@@ -300,16 +300,16 @@ impl Executive {
             mocks: options.mocks,
             scorers: options.scorers,
         };
-        Ok(Mission::new(
+        Ok(Mission {
             handle,
-            self.clone(),
+            executive: self.clone(),
             set,
-            checked,
+            params: checked,
             registry,
             scope,
             parts,
             claim,
-        ))
+        })
     }
 
     /// [`Executive::start`] under a busy policy: with [`BusyPolicy::Preempt`] a running

@@ -137,40 +137,17 @@ pub(super) struct RunParts {
 
 /// One checked run, holding the executive's mission slot until it ends.
 pub struct Mission {
-    handle: MissionHandle,
-    executive: Executive,
-    set: TreeSet,
-    params: Vec<(String, Value)>,
-    registry: Registry,
-    scope: Arc<RunScope>,
-    parts: RunParts,
-    claim: SlotClaim,
+    pub(super) handle: MissionHandle,
+    pub(super) executive: Executive,
+    pub(super) set: TreeSet,
+    pub(super) params: Vec<(String, Value)>,
+    pub(super) registry: Registry,
+    pub(super) scope: Arc<RunScope>,
+    pub(super) parts: RunParts,
+    pub(super) claim: SlotClaim,
 }
 
 impl Mission {
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn new(
-        handle: MissionHandle,
-        executive: Executive,
-        set: TreeSet,
-        params: Vec<(String, Value)>,
-        registry: Registry,
-        scope: Arc<RunScope>,
-        parts: RunParts,
-        claim: SlotClaim,
-    ) -> Self {
-        Mission {
-            handle,
-            executive,
-            set,
-            params,
-            registry,
-            scope,
-            parts,
-            claim,
-        }
-    }
-
     /// A handle to watch, cancel and await this mission from elsewhere.
     pub fn handle(&self) -> MissionHandle {
         self.handle.clone()

@@ -3,39 +3,17 @@
 //! constraint force as the door turns away from it.
 //! Ground truth supplies the "true model" hypothesis and scores the result.
 
-use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
+use crate::sim_support::{
+    backed_off, grasp_pose, hsr_stepping_planner, lever_door_world, sim, HandMover,
+};
 use futures::executor::block_on;
-use jamb::backends::sim::robot_model::SimRobotModel;
 use jamb::backends::sim::SimBackend;
 use jamb::learning::ArticulationModel;
-use jamb::manipulation::{
-    opening_step, OpeningStepParams, ProjectionOptions, Projector, StepRecord, SteppingParams,
-    SteppingPlanner, Tare,
-};
-use jamb::robot::interface::frames;
-use jamb::robot::{hsr, KinematicChain};
+use jamb::manipulation::{opening_step, OpeningStepParams, StepRecord, Tare};
 use nalgebra::Vector3;
 
 /// The grip holds 0.8 × 30 N.
 const SLIP_LIMIT: f64 = 24.0;
-
-fn planner() -> SteppingPlanner {
-    let model = SimRobotModel::hsr().unwrap().model;
-    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
-    let base = hsr::BASE_JOINTS
-        .iter()
-        .map(|n| chain.variable_index(n).unwrap())
-        .collect();
-    let projector = Projector::new(chain, ProjectionOptions::default()).unwrap();
-    SteppingPlanner::new(
-        projector,
-        SteppingParams {
-            base_joints: base,
-            ..SteppingParams::default()
-        },
-    )
-    .unwrap()
-}
 
 /// Grasps `door`, then runs `steps` opening steps with `hypothesis` (from ground truth when
 /// given); returns every step's record.
@@ -48,7 +26,7 @@ fn open(
     let truth = sim.ground_truth();
     let robot = sim.robot();
     let mut mover = HandMover::new();
-    let mut planner = planner();
+    let mut planner = hsr_stepping_planner();
     block_on(async {
         let d = truth.door(door).unwrap();
         let target = grasp_pose(&d, 0.05);

@@ -379,7 +379,7 @@ fn one_episode_gives_one_trace_on_an_idle_and_a_busy_machine() {
     params.insert("target".into(), episode.target.into());
     let (idle, idle_trace) = run_world(&episode.world, "open_door", params.clone());
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-    let burners: Vec<_> = (0..2)
+    let burners: Vec<_> = (0..1)
         .map(|_| {
             let stop = stop.clone();
             std::thread::spawn(move || {

@@ -3,29 +3,22 @@
 
 use std::future::Future;
 
-use crate::sim_support::{backed_off, grasp_pose, lever_door_world, sim, HandMover};
+use crate::sim_support::{
+    grasp_door_handle, hsr_stepping_planner, lever_door_world, sim, HandMover,
+};
 use futures::executor::block_on;
 use futures::future::{select, Either};
 use jamb::backends::sim::robot_model::SimRobotModel;
 use jamb::backends::sim::SimBackend;
 use jamb::manipulation::{
-    opening_step, unlatch, OpeningStepParams, ProjectionOptions, Projector, SteppingParams,
-    SteppingPlanner, Tare, UnlatchError, UnlatchParams,
+    opening_step, unlatch, OpeningStepParams, Tare, UnlatchError, UnlatchParams,
 };
-use jamb::robot::interface::{frames, Compliance, MotionGuard, Robot};
-use jamb::robot::{hsr, KinematicChain};
+use jamb::robot::hsr;
+use jamb::robot::interface::{Compliance, MotionGuard, Robot};
 use nalgebra::Vector3;
 
-/// Moves the hand onto the door's handle and closes the gripper.
 async fn grasp_handle(sim: &SimBackend, robot: &Robot, mover: &mut HandMover) {
-    let door = sim.ground_truth().door("door").unwrap();
-    let target = grasp_pose(&door, 0.05);
-    mover
-        .move_hand(robot, &backed_off(&target, 0.12), 3.0)
-        .await
-        .unwrap();
-    mover.move_hand(robot, &target, 2.0).await.unwrap();
-    assert!(robot.gripper.grasp(30.0).await.unwrap());
+    grasp_door_handle(sim, robot, mover, "door").await;
 }
 
 /// Runs `work` for at most `seconds` of robot time; whether it finished first.
@@ -43,24 +36,6 @@ fn assert_safe(sim: &SimBackend, what: &str) {
         truth.slips().is_empty(),
         "{what}: turning stiff jerked the handle out of the grip"
     );
-}
-
-fn planner() -> SteppingPlanner {
-    let model = SimRobotModel::hsr().unwrap().model;
-    let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
-    let base = hsr::BASE_JOINTS
-        .iter()
-        .map(|n| chain.variable_index(n).unwrap())
-        .collect();
-    let projector = Projector::new(chain, ProjectionOptions::default()).unwrap();
-    SteppingPlanner::new(
-        projector,
-        SteppingParams {
-            base_joints: base,
-            ..SteppingParams::default()
-        },
-    )
-    .unwrap()
 }
 
 #[test]
@@ -129,7 +104,7 @@ fn an_opening_step_ends_stiff_when_it_succeeds_and_when_it_is_halted() {
         reference: Vector3::x(),
     };
     let mut mover = HandMover::new();
-    let mut planner = planner();
+    let mut planner = hsr_stepping_planner();
     block_on(async {
         grasp_handle(&sim, &robot, &mut mover).await;
         let tare = Tare::take(&robot).await.unwrap();

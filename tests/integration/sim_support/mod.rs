@@ -103,3 +103,37 @@ pub fn grasp_pose(door: &DoorTruth, grasp_depth: f64) -> Isometry3<f64> {
 pub fn backed_off(pose: &Isometry3<f64>, distance: f64) -> Isometry3<f64> {
     pose * Translation3::new(0.0, 0.0, -distance)
 }
+
+/// The greedy opening planner on the HSR's whole-body chain from `odom` to the palm, the
+/// base joints secondary, as the skills build it.
+pub fn hsr_stepping_planner() -> jamb::manipulation::SteppingPlanner {
+    use jamb::manipulation::{ProjectionOptions, Projector, SteppingParams, SteppingPlanner};
+    use jamb::robot::interface::frames;
+    let model = SimRobotModel::hsr().unwrap().model;
+    let chain = jamb::robot::KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
+    let base = hsr::BASE_JOINTS
+        .iter()
+        .map(|n| chain.variable_index(n).unwrap())
+        .collect();
+    let projector = Projector::new(chain, ProjectionOptions::default()).unwrap();
+    SteppingPlanner::new(
+        projector,
+        SteppingParams {
+            base_joints: base,
+            ..SteppingParams::default()
+        },
+    )
+    .unwrap()
+}
+
+/// Moves the hand in front of `door`'s handle, onto it, and closes the gripper with 30 N.
+pub async fn grasp_door_handle(sim: &SimBackend, robot: &Robot, mover: &mut HandMover, door: &str) {
+    let d = sim.ground_truth().door(door).unwrap();
+    let target = grasp_pose(&d, 0.05);
+    mover
+        .move_hand(robot, &backed_off(&target, 0.12), 3.0)
+        .await
+        .unwrap();
+    mover.move_hand(robot, &target, 2.0).await.unwrap();
+    assert!(robot.gripper.grasp(30.0).await.unwrap());
+}
