@@ -11,6 +11,7 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use jamb::perception::cloud::colour_image;
 use jamb::perception::clustering::{euclidean_clusters, ClusterParams};
 use jamb::perception::detection::{BoundingBox, Detection, DEFAULT_CLASSES};
 use jamb::perception::letterbox::letterbox_into;
@@ -123,7 +124,7 @@ fn main() {
     if let Some(dir) = std::env::var_os("JAMB_BENCH_EXPORT").map(PathBuf::from) {
         std::fs::create_dir_all(&dir).unwrap();
         write_pcd(cloud, &dir.join("frame.pcd"), PcdEncoding::Binary).unwrap();
-        let roi_cloud = OrganizedCloud::unorganized(door_roi.clone(), Isometry3::identity());
+        let roi_cloud = OrganizedCloud::unorganized(&door_roi, Isometry3::identity());
         write_pcd(&roi_cloud, &dir.join("door_roi.pcd"), PcdEncoding::Binary).unwrap();
         std::fs::write(
             dir.join("boxes.json"),
@@ -207,10 +208,7 @@ fn main() {
     println!("   stage split of one run (ms): {stage_ms:?}");
 
     println!("\n-- detector runtime --");
-    let mut image = image::RgbImage::new(camera.width as u32, camera.height as u32);
-    for (px, c) in image.pixels_mut().zip(cloud.colors().unwrap()) {
-        *px = image::Rgb(*c);
-    }
+    let image = colour_image(cloud).unwrap();
     let mut tensor = Vec::new();
     time("letterbox 640x480 -> 320x320 + normalise", 100, || {
         letterbox_into(&image, 320, 320, &mut tensor)

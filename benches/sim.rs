@@ -27,7 +27,7 @@ fn bench_render(name: &str, world: WorldSpec, frames: usize) {
         let start = Instant::now();
         let frame = block_on(robot.camera.capture()).unwrap();
         times.push(start.elapsed().as_secs_f64());
-        valid = frame.cloud.valid_count();
+        valid = frame.cloud.finite_count();
     }
     times.sort_by(f64::total_cmp);
     let median = percentile(&times, 0.5);

@@ -10,12 +10,13 @@ use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion};
 use serde_json::{json, Map, Value};
 
 use crate::perception::boxes_file::read_boxes_file;
+use crate::perception::cloud::colour_image;
 use crate::perception::detection::{Detection, DEFAULT_CLASSES};
 use crate::perception::grasp::HandleOrientation;
 use crate::perception::model_card::ModelCard;
 use crate::perception::pcd::read_pcd;
 use crate::perception::pipeline::{estimate_grasps, FrameEstimate, PipelineParams};
-use crate::perception::{Detector, OrganizedCloud};
+use crate::perception::Detector;
 
 /// Estimate door planes, handle positions and grasp poses from a recorded frame.
 #[derive(Debug, clap::Args)]
@@ -68,7 +69,7 @@ pub fn run(args: PerceiveArgs) -> anyhow::Result<ExitCode> {
                 Some(p) => image::open(p)
                     .with_context(|| format!("reading {}", p.display()))?
                     .to_rgb8(),
-                None => cloud_image(&cloud).context("the cloud has no colours; pass --image")?,
+                None => colour_image(&cloud).context("the cloud has no colours; pass --image")?,
             };
             let t0 = Instant::now();
             let found = detector.detect(&image)?;
@@ -180,13 +181,4 @@ fn parse_pose(text: &str) -> anyhow::Result<Isometry3<f64>> {
         Translation3::new(v[0], v[1], v[2]),
         UnitQuaternion::from_quaternion(q),
     ))
-}
-
-fn cloud_image(cloud: &OrganizedCloud) -> Option<image::RgbImage> {
-    let colors = cloud.colors()?;
-    let mut img = image::RgbImage::new(cloud.width() as u32, cloud.height() as u32);
-    for (px, c) in img.pixels_mut().zip(colors) {
-        *px = image::Rgb(*c);
-    }
-    Some(img)
 }

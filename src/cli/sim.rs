@@ -99,7 +99,7 @@ fn render(args: RenderArgs) -> anyhow::Result<ExitCode> {
             output::write_camera_json(&frame, &name, &args.out.join("camera.json"))?;
         }
         if args.labels {
-            let (w, h) = (frame.cloud.width, frame.cloud.height);
+            let (w, h) = (frame.cloud.width() as u32, frame.cloud.height() as u32);
             let rendered = truth.render_labelled(false, 0);
             let mut text = String::new();
             for b in label_boxes(&rendered.labels, w, h, &panel_classes) {
@@ -112,9 +112,9 @@ fn render(args: RenderArgs) -> anyhow::Result<ExitCode> {
         }
         println!(
             "world `{name}`: {}x{} frame, {} points with a return, written to {}",
-            frame.cloud.width,
-            frame.cloud.height,
-            frame.cloud.valid_count(),
+            frame.cloud.width(),
+            frame.cloud.height(),
+            frame.cloud.finite_count(),
             args.out.display()
         );
         anyhow::Ok(())

@@ -84,3 +84,9 @@ pub enum PerceptionError {
 
 /// Shorthand for results of this module.
 pub type Result<T, E = PerceptionError> = std::result::Result<T, E>;
+
+impl From<crate::robot::interface::cloud::CloudShapeError> for PerceptionError {
+    fn from(e: crate::robot::interface::cloud::CloudShapeError) -> Self {
+        PerceptionError::Shape(e.0)
+    }
+}

@@ -9,7 +9,7 @@
 
 use nalgebra::{Point3, Vector3};
 
-use super::cloud::{is_finite, OrganizedCloud};
+use super::cloud::OrganizedCloud;
 use super::clustering::{euclidean_clusters, ClusterParams};
 use super::detection::{BoundingBox, Detection, DEFAULT_CLASSES, HANDLE_CLASS};
 use super::error::{PerceptionError, Result};
@@ -141,7 +141,7 @@ fn sample(cloud: &OrganizedCloud, stride: usize) -> Vec<Sample> {
     let mut samples = Vec::new();
     for v in (0..cloud.height()).step_by(stride) {
         for u in (0..cloud.width()).step_by(stride) {
-            if let Some(p) = cloud.at(u, v).filter(|p| is_finite(p)) {
+            if let Some(p) = cloud.point(u, v) {
                 samples.push(Sample {
                     u,
                     v,

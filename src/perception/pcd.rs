@@ -1,13 +1,13 @@
 //! PCD files (PCL's point cloud format) in and out, so frames recorded on a real robot or with
 //! PCL can be replayed. Parsing and encoding are done by the `pcd-rs` crate (ASCII, binary and
 //! binary_compressed); this file maps its records to an [`OrganizedCloud`]: `x y z` as `F32`
-//! or `F64`, colour from a packed `rgb`/`rgba` field (`F32` or `U32`), `WIDTH × HEIGHT` as the
+//! or `F64` (rounded to the cloud's `f32`), colour from a packed `rgb`/`rgba` field (`F32` or `U32`), `WIDTH × HEIGHT` as the
 //! grid, and `VIEWPOINT` as the sensor pose.
 
 use std::io::{BufRead, Seek, Write};
 use std::path::Path;
 
-use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use pcd_rs::{DataKind, DynReader, DynRecord, Field, Schema, ValueKind, ViewPoint, WriterInit};
 
 use super::cloud::{OrganizedCloud, Rgb};
@@ -65,7 +65,7 @@ pub fn read_pcd_from<R: BufRead>(reader: R, name: &str) -> Result<OrganizedCloud
         let coord = |i: usize| {
             scalar(&record.0[i]).ok_or_else(|| err(format!("point {n}: field {i} is empty")))
         };
-        points.push(Point3::new(coord(ix)?, coord(iy)?, coord(iz)?));
+        points.push([coord(ix)? as f32, coord(iy)? as f32, coord(iz)? as f32]);
         if let (Some(ic), Some(c)) = (icolor, colors.as_mut()) {
             c.push(unpack_rgb(&record.0[ic]));
         }
@@ -76,13 +76,13 @@ pub fn read_pcd_from<R: BufRead>(reader: R, name: &str) -> Result<OrganizedCloud
             points.len()
         )));
     }
-    OrganizedCloud::new(
+    Ok(OrganizedCloud::new(
         width,
         height,
         points,
         colors,
         viewpoint_to_pose(&meta.viewpoint),
-    )
+    )?)
 }
 
 /// Writes a cloud as PCD with fields `x y z` (F32) and, when the cloud has colours, `rgb`
@@ -116,7 +116,7 @@ pub fn write_pcd_to<W: Write + Seek>(
         ("y", ValueKind::F32, 1),
         ("z", ValueKind::F32, 1),
     ];
-    if cloud.colors().is_some() {
+    if cloud.colours().is_some() {
         fields.push(("rgb", ValueKind::F32, 1));
     }
     let mut out = WriterInit {
@@ -135,11 +135,11 @@ pub fn write_pcd_to<W: Write + Seek>(
     .map_err(err)?;
     for (i, p) in cloud.points().iter().enumerate() {
         let mut record = vec![
-            Field::F32(vec![p.x as f32]),
-            Field::F32(vec![p.y as f32]),
-            Field::F32(vec![p.z as f32]),
+            Field::F32(vec![p[0]]),
+            Field::F32(vec![p[1]]),
+            Field::F32(vec![p[2]]),
         ];
-        if let Some(colors) = cloud.colors() {
+        if let Some(colors) = cloud.colours() {
             let [r, g, b] = colors[i];
             record.push(Field::F32(vec![pcd_rs::rgb_to_float(r, g, b)]));
         }

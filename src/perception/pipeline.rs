@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 
-use super::cloud::{centroid, is_finite, OrganizedCloud};
+use super::cloud::{centroid, OrganizedCloud};
 use super::clustering::{euclidean_clusters, ClusterParams};
 use super::detection::Detection;
 use super::error::{PerceptionError, Result};
@@ -194,7 +194,7 @@ pub fn estimate_grasps(
     params: &PipelineParams,
 ) -> Result<FrameEstimate> {
     let start = Instant::now();
-    if !cloud.points().iter().any(is_finite) {
+    if cloud.finite_points().next().is_none() {
         return Err(PerceptionError::TooFewPoints {
             stage: "cloud",
             got: 0,

@@ -5,7 +5,7 @@
 
 use nalgebra::Point3;
 
-use super::cloud::{is_finite, OrganizedCloud};
+use super::cloud::{finite_point, OrganizedCloud};
 use super::error::{PerceptionError, Result};
 
 /// A box of pixels, corners inclusive, in the cloud's image grid.
@@ -92,11 +92,12 @@ pub fn extract_roi_into(
     let width = cloud.width();
     for y in (y0 as usize..=y1 as usize).step_by(stride) {
         let row = &points[y * width..(y + 1) * width];
-        for p in row[x0 as usize..=x1 as usize].iter().step_by(stride) {
-            if is_finite(p) {
-                out.push(*p);
-            }
-        }
+        out.extend(
+            row[x0 as usize..=x1 as usize]
+                .iter()
+                .step_by(stride)
+                .filter_map(finite_point),
+        );
     }
     if out.is_empty() {
         return Err(PerceptionError::TooFewPoints {

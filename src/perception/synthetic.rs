@@ -208,10 +208,10 @@ pub fn render(
             points[i] = Point3::from(dir * z);
         }
     }
-    let cloud = OrganizedCloud::new(
+    let cloud = OrganizedCloud::from_points(
         camera.width,
         camera.height,
-        points,
+        &points,
         Some(colors),
         sensor_pose,
     )

@@ -12,7 +12,6 @@ use crate::learning::DoorClass;
 use crate::perception::pipeline::estimate_grasps;
 
 use super::detect_door::class_matches;
-use super::detector::perception_cloud;
 use super::failures::fail;
 use super::run_scope::RunScope;
 use super::values::{DetectionsValue, PoseValue};
@@ -32,8 +31,8 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             return Err(fail("PortType", "standoff_m must be positive"));
         }
         let frame = services.memory().frame_of(&detections)?;
-        let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
-        let estimate = estimate_grasps(&cloud, &detections.boxes, &services.perception)
+        let cloud = &frame.cloud;
+        let estimate = estimate_grasps(cloud, &detections.boxes, &services.perception)
             .map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         // The wanted class first; among drawers and cabinet doors (one detector class) a
         // drawer front is wider than tall and a cabinet door is not; then the best plane.

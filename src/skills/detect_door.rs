@@ -7,7 +7,6 @@ use std::sync::Arc;
 use nalgebra::Point3;
 
 use crate::bt::{LeafContext, LeafFuture, Value};
-use crate::perception::cloud::is_finite;
 use crate::perception::Detection;
 
 use super::failures::{fail, robot_failure};
@@ -37,10 +36,7 @@ fn geometric_handles(
     doors: &[Detection],
 ) -> Vec<Detection> {
     use crate::perception::geometric_detector::{detect_geometric, GeometricDetectorParams};
-    let Ok(cloud) = super::detector::perception_cloud(frame) else {
-        return Vec::new();
-    };
-    let Ok(found) = detect_geometric(&cloud, &GeometricDetectorParams::default()) else {
+    let Ok(found) = detect_geometric(&frame.cloud, &GeometricDetectorParams::default()) else {
         return Vec::new();
     };
     found
@@ -63,14 +59,17 @@ fn door_point(frame: &crate::robot::interface::CameraFrame, door: &Detection) ->
     let cloud = &frame.cloud;
     let (cx, cy) = door.bbox.center();
     let (hw, hh) = (door.bbox.width() / 4.0, door.bbox.height() / 4.0);
-    let clamp = |v: f64, n: u32| (v.max(0.0) as u32).min(n.saturating_sub(1));
-    let (x1, x2) = (clamp(cx - hw, cloud.width), clamp(cx + hw, cloud.width));
-    let (y1, y2) = (clamp(cy - hh, cloud.height), clamp(cy + hh, cloud.height));
-    let stride = ((x2 - x1).max(y2 - y1) / 40).max(1) as usize;
+    let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n.saturating_sub(1));
+    let (x1, x2) = (clamp(cx - hw, cloud.width()), clamp(cx + hw, cloud.width()));
+    let (y1, y2) = (
+        clamp(cy - hh, cloud.height()),
+        clamp(cy + hh, cloud.height()),
+    );
+    let stride = ((x2 - x1).max(y2 - y1) / 40).max(1);
     let mut axes: [Vec<f64>; 3] = Default::default();
     for y in (y1..=y2).step_by(stride) {
         for x in (x1..=x2).step_by(stride) {
-            if let Some(p) = cloud.point(x, y).filter(is_finite) {
+            if let Some(p) = cloud.point(x, y) {
                 for (axis, v) in axes.iter_mut().zip([p.x, p.y, p.z]) {
                     axis.push(v);
                 }
@@ -83,7 +82,7 @@ fn door_point(frame: &crate::robot::interface::CameraFrame, door: &Detection) ->
     };
     let [mx, my, mz] = &mut axes;
     let centre = Point3::new(median(mx)?, median(my)?, median(mz)?);
-    let odom = cloud.camera_pose * centre;
+    let odom = cloud.sensor_pose * centre;
     Some([odom.x, odom.y, odom.z])
 }
 
@@ -181,7 +180,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             return Err(no_handle(doors, &door_class));
         }
         let door = best_door(&boxes);
-        let cut = door.is_some_and(|d| door_cut(d, frame.cloud.width as f64));
+        let cut = door.is_some_and(|d| door_cut(d, frame.cloud.width() as f64));
         ctx.set_output("door_cut", cut)?;
         match door.and_then(|d| door_point(&frame, d)) {
             Some(p) => ctx.set_output("door_point", p)?,

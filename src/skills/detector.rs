@@ -1,11 +1,11 @@
 //! The door detector a robot is configured with: a trained ONNX model, or the model-free
-//! geometric detector. Both read one camera frame of the robot interface.
+//! geometric detector. Both read one camera frame of the robot interface as it is.
 
 use image::RgbImage;
-use nalgebra::Point3;
 
+use crate::perception::cloud::colour_image;
 use crate::perception::geometric_detector::{detect_geometric, GeometricDetectorParams};
-use crate::perception::{Detection, Detector, OrganizedCloud, PerceptionError};
+use crate::perception::{Detection, Detector, PerceptionError};
 use crate::robot::interface::CameraFrame;
 
 /// Which detector finds doors and handles.
@@ -34,39 +34,13 @@ impl DoorDetector {
     pub fn detect(&self, frame: &CameraFrame) -> Result<Vec<Detection>, PerceptionError> {
         match self {
             DoorDetector::Onnx(detector) => detector.detect(&rgb_image(frame)?),
-            DoorDetector::Geometric(params) => detect_geometric(&perception_cloud(frame)?, params),
+            DoorDetector::Geometric(params) => detect_geometric(&frame.cloud, params),
         }
     }
 }
 
 /// The frame's colours as an image.
 pub fn rgb_image(frame: &CameraFrame) -> Result<RgbImage, PerceptionError> {
-    let c = &frame.cloud;
-    let data: Vec<u8> = c.colours.iter().flatten().copied().collect();
-    RgbImage::from_raw(c.width, c.height, data).ok_or_else(|| {
-        PerceptionError::Shape(format!(
-            "{}x{} image with {} colours",
-            c.width,
-            c.height,
-            c.colours.len()
-        ))
-    })
-}
-
-/// The frame's cloud as the perception pipeline's organized cloud (same pixels, camera
-/// pose as the sensor pose).
-pub fn perception_cloud(frame: &CameraFrame) -> Result<OrganizedCloud, PerceptionError> {
-    let c = &frame.cloud;
-    let points = c
-        .points
-        .iter()
-        .map(|p| Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
-        .collect();
-    OrganizedCloud::new(
-        c.width as usize,
-        c.height as usize,
-        points,
-        Some(c.colours.clone()),
-        c.camera_pose,
-    )
+    colour_image(&frame.cloud)
+        .ok_or_else(|| PerceptionError::Shape("the camera frame has no colours".into()))
 }

@@ -12,7 +12,6 @@ use crate::perception::pipeline::{estimate_grasps, HandleEstimate, PipelineParam
 use crate::perception::Detection;
 
 use super::detect_door::no_handle;
-use super::detector::perception_cloud;
 use super::failures::fail;
 use super::run_scope::RunScope;
 use super::values::{DetectionsValue, HandleValue, PoseValue};
@@ -62,14 +61,14 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             return Err(no_handle(detections.boxes.len(), &detections.door_class));
         }
         let frame = services.memory().frame_of(&detections)?;
-        let cloud = perception_cloud(&frame).map_err(|e| fail("DegenerateCloud", e.to_string()))?;
+        let cloud = &frame.cloud;
         let margin: f64 = ctx.input("handle_box_margin")?;
         let boxes: Vec<Detection> = detections
             .boxes
             .iter()
             .map(|d| grown_handle_box(d, margin, cloud.width() as f64, cloud.height() as f64))
             .collect();
-        let estimate = estimate_grasps(&cloud, &boxes, &params)
+        let estimate = estimate_grasps(cloud, &boxes, &params)
             .map_err(|e| fail("DegenerateCloud", e.to_string()))?;
         let camera = Point3::from(frame.camera_pose().translation.vector);
         let handle =

@@ -209,8 +209,8 @@ fn shipped_model_finds_the_room_door_and_its_handle_in_the_sim() {
         robot.camera.point_head(0.0, -0.2).await.unwrap();
         robot.camera.capture().await.unwrap()
     });
-    let (w, h) = (frame.cloud.width, frame.cloud.height);
-    let image = RgbImage::from_fn(w, h, |x, y| Rgb(frame.cloud.colours[(y * w + x) as usize]));
+    let image = jamb::perception::cloud::colour_image(&frame.cloud).unwrap();
+    let (w, h) = image.dimensions();
 
     let spec = WorldSpec::default_world();
     let classes: Vec<usize> = spec.doors.iter().map(panel_class).collect();

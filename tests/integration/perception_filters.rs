@@ -28,7 +28,7 @@ fn roi_takes_the_box_and_drops_non_finite_points() {
         .map(|i| Point3::new((i % w) as f64, (i / w) as f64, 1.0))
         .collect();
     pts[3 * w + 4] = Point3::new(f64::NAN, 0.0, 0.0);
-    let cloud = OrganizedCloud::new(w, h, pts, None, Isometry3::identity()).unwrap();
+    let cloud = OrganizedCloud::from_points(w, h, &pts, None, Isometry3::identity()).unwrap();
     let b = PixelBox {
         x_min: 2,
         y_min: 1,

@@ -286,8 +286,8 @@ fn empty_and_all_nan_clouds_are_errors() {
         estimate_grasps(&empty, &det, &params),
         Err(PerceptionError::TooFewPoints { .. })
     ));
-    let nan = Point3::new(f64::NAN, f64::NAN, f64::NAN);
-    let all_nan = OrganizedCloud::new(8, 8, vec![nan; 64], None, Isometry3::identity()).unwrap();
+    let all_nan =
+        OrganizedCloud::new(8, 8, vec![[f32::NAN; 3]; 64], None, Isometry3::identity()).unwrap();
     assert!(matches!(
         estimate_grasps(&all_nan, &det, &params),
         Err(PerceptionError::TooFewPoints { .. })
@@ -303,7 +303,7 @@ fn collinear_and_empty_boxes_are_skipped_with_reasons() {
     for x in 0..w {
         pts[10 * w + x] = Point3::new(x as f64 * 0.01, 0.0, 1.5);
     }
-    let cloud = OrganizedCloud::new(w, h, pts, None, level_camera_pose(1.0)).unwrap();
+    let cloud = OrganizedCloud::from_points(w, h, &pts, None, level_camera_pose(1.0)).unwrap();
     let dets = [
         detection(
             0,

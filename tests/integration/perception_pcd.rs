@@ -15,25 +15,25 @@ fn sample(width: usize, height: usize, colors: bool) -> OrganizedCloud {
                 Point3::new(i as f64 * 0.25, -(i as f64) * 0.5, 1.0 + i as f64 * 0.125)
             }
         })
-        .collect();
+        .collect::<Vec<_>>();
     let colors = colors.then(|| (0..n).map(|i| [i as u8, 255 - i as u8, 7]).collect());
     let pose = Isometry3::from_parts(
         Translation3::new(0.5, -0.25, 1.0),
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.5),
     );
-    OrganizedCloud::new(width, height, points, colors, pose).unwrap()
+    OrganizedCloud::from_points(width, height, &points, colors, pose).unwrap()
 }
 
 fn same(a: &OrganizedCloud, b: &OrganizedCloud) {
     assert_eq!((a.width(), a.height()), (b.width(), b.height()));
     for (p, q) in a.points().iter().zip(b.points()) {
-        if p.x.is_nan() {
-            assert!(q.x.is_nan() && q.y.is_nan() && q.z.is_nan());
+        if p[0].is_nan() {
+            assert!(q.iter().all(|v| v.is_nan()));
         } else {
-            assert!((p - q).norm() < 1e-6, "{p} vs {q}");
+            assert_eq!(p, q, "F32 fields keep the stored points exactly");
         }
     }
-    assert_eq!(a.colors(), b.colors());
+    assert_eq!(a.colours(), b.colours());
     let d = a.sensor_pose.inverse() * b.sensor_pose;
     assert!(d.translation.vector.norm() < 1e-9 && d.rotation.angle() < 1e-9);
 }
@@ -78,9 +78,10 @@ fn reads_pcl_ascii_with_packed_rgb_and_nan() {
     );
     let cloud = read_pcd_from(std::io::Cursor::new(text.into_bytes()), "pcl.pcd").unwrap();
     assert_eq!((cloud.width(), cloud.height()), (2, 2));
-    assert!(cloud.at(1, 0).unwrap().x.is_nan());
-    assert!((cloud.at(0, 1).unwrap() - Point3::new(-0.1, 0.25, 1.25)).norm() < 1e-6);
-    assert_eq!(cloud.colors().unwrap()[0], [255, 128, 0]);
+    assert!(cloud.points()[1][0].is_nan());
+    assert!(cloud.point(1, 0).is_none());
+    assert!((cloud.point(0, 1).unwrap() - Point3::new(-0.1, 0.25, 1.25)).norm() < 1e-6);
+    assert_eq!(cloud.colours().unwrap()[0], [255, 128, 0]);
     assert_eq!(cloud.finite_count(), 3);
     assert!((cloud.sensor_pose.translation.vector - Vector3::new(1.0, 2.0, 3.0)).norm() < 1e-12);
 }

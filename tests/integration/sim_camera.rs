@@ -4,6 +4,7 @@
 use crate::sim_support::sim;
 use futures::executor::block_on;
 use jamb::backends::sim::Label;
+use jamb::robot::interface::cloud::finite_point;
 use nalgebra::{Matrix3, Point3, SymmetricEigen, Vector3};
 
 const WORLD: &str = include_str!("../../config/worlds/single_door.yaml");
@@ -30,12 +31,12 @@ fn the_door_plane_fitted_from_the_cloud_matches_the_truth() {
     let frame = block_on(robot.camera.capture()).unwrap();
     let labels = truth.render_labelled(false, 0).labels;
     let cloud = &frame.cloud;
-    assert_eq!((cloud.width, cloud.height), (640, 480));
-    assert_eq!(cloud.points.len(), 640 * 480);
+    assert_eq!((cloud.width(), cloud.height()), (640, 480));
+    assert_eq!(cloud.points().len(), 640 * 480);
 
     let door = truth.door("door").unwrap();
     let true_plane = door.front_plane;
-    let camera = cloud.camera_pose;
+    let camera = cloud.sensor_pose;
     let distance = true_plane.signed_distance(&Point3::from(camera.translation.vector));
     assert!(
         (distance - 1.2).abs() < 0.05,
@@ -44,11 +45,11 @@ fn the_door_plane_fitted_from_the_cloud_matches_the_truth() {
 
     // Points on the panel (by the ground-truth mask), in odom.
     let panel: Vec<Point3<f64>> = cloud
-        .points
+        .points()
         .iter()
         .zip(&labels)
-        .filter(|(p, l)| **l == Label::Panel(0) && p[0].is_finite())
-        .map(|(p, _)| camera * Point3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+        .filter(|(_, l)| **l == Label::Panel(0))
+        .filter_map(|(p, _)| finite_point(p).map(|p| camera * p))
         .collect();
     let panel_pixels = labels.iter().filter(|l| **l == Label::Panel(0)).count();
     assert!(panel.len() > 50_000, "{} panel points", panel.len());
@@ -117,7 +118,8 @@ fn colours_are_shaded_per_surface() {
     let mean = |label: Label| {
         let (sum, n) = frame
             .cloud
-            .colours
+            .colours()
+            .unwrap()
             .iter()
             .zip(&labels)
             .filter(|(_, l)| **l == label)
@@ -144,11 +146,13 @@ fn frames_differ_by_noise_but_not_by_geometry() {
     let a = block_on(robot.camera.capture()).unwrap();
     let b = block_on(robot.camera.capture()).unwrap();
     assert_ne!(
-        a.cloud.points, b.cloud.points,
+        a.cloud.points(),
+        b.cloud.points(),
         "each frame draws fresh noise"
     );
     assert_eq!(
-        a.cloud.colours, b.cloud.colours,
+        a.cloud.colours(),
+        b.cloud.colours(),
         "the RGB image of a still scene is the same"
     );
 }

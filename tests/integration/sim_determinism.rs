@@ -55,7 +55,7 @@ fn run(seed: u64) -> Vec<u64> {
         log.extend(
             frame
                 .cloud
-                .points
+                .points()
                 .iter()
                 .step_by(97)
                 .flatten()

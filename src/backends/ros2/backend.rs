@@ -513,17 +513,19 @@ fn camera_frame(
                 .and_then(|i| colours_from_image(&i, decoded.width, decoded.height))
         })
         .unwrap_or_else(|| vec![[128; 3]; n]);
+    let cloud = OrganizedCloud::new(
+        decoded.width as usize,
+        decoded.height as usize,
+        decoded.points,
+        Some(colours),
+        camera_pose,
+    )
+    .and_then(|c| c.with_intrinsics(intrinsics))
+    .map_err(|e| unavailable(format!("PointCloud2: {e}")))?;
     Ok(Arc::new(CameraFrame {
         stamp,
         frame_id,
-        cloud: OrganizedCloud {
-            width: decoded.width,
-            height: decoded.height,
-            points: decoded.points,
-            colours,
-            intrinsics,
-            camera_pose,
-        },
+        cloud,
     }))
 }
 

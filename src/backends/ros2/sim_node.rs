@@ -331,21 +331,23 @@ impl StatePublishers {
     }
 }
 
-/// The camera's messages of one frame.
-fn camera_messages(frame: &CameraFrame) -> (PointCloud2, Image, CameraInfo) {
+/// The camera's messages of one frame; `None` for a frame without intrinsics or colours
+/// (the simulator's frames have both).
+fn camera_messages(frame: &CameraFrame) -> Option<(PointCloud2, Image, CameraInfo)> {
     let c = &frame.cloud;
+    let (k, colours) = (c.intrinsics()?, c.colours()?);
+    let (width, height) = (c.width() as u32, c.height() as u32);
     let header = Header::new(frame.stamp, frame.frame_id.clone());
-    let cloud = encode_cloud(header.clone(), c.width, c.height, &c.points, &c.colours);
+    let cloud = encode_cloud(header.clone(), width, height, c.points(), colours);
     let image = Image {
         header: header.clone(),
-        height: c.height,
-        width: c.width,
+        height,
+        width,
         encoding: "rgb8".into(),
         is_bigendian: 0,
-        step: 3 * c.width,
-        data: c.colours.iter().flatten().copied().collect(),
+        step: 3 * width,
+        data: colours.iter().flatten().copied().collect(),
     };
-    let k = &c.intrinsics;
     let info = CameraInfo {
         header,
         height: k.height,
@@ -359,7 +361,7 @@ fn camera_messages(frame: &CameraFrame) -> (PointCloud2, Image, CameraInfo) {
         ],
         ..Default::default()
     };
-    (cloud, image, info)
+    Some((cloud, image, info))
 }
 
 /// A summary of what the camera would see change: joint positions and door openings.
@@ -413,8 +415,8 @@ async fn camera_loop(
         let due = now - last_publish >= 1.0 / hz;
         let render = !unchanged && (still || now - last_render >= 1.0 / hz);
         if render {
-            if let Ok(frame) = sim.capture().await {
-                last = Some((signature, camera_messages(&frame)));
+            if let Some(messages) = sim.capture().await.ok().and_then(|f| camera_messages(&f)) {
+                last = Some((signature, messages));
                 last_render = now;
             }
         }

@@ -14,7 +14,7 @@
 //! futures::executor::block_on(async {
 //!     robot.camera.point_head(0.0, -0.3).await.unwrap();
 //!     let frame = robot.camera.capture().await.unwrap();
-//!     assert_eq!(frame.cloud.points.len(), 640 * 480);
+//!     assert_eq!(frame.cloud.points().len(), 640 * 480);
 //! });
 //! let door = sim.ground_truth().door("room_door").unwrap();
 //! assert!(door.latched && !door.open);

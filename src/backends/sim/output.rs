@@ -10,11 +10,17 @@ use crate::robot::interface::{frames, CameraFrame};
 pub fn write_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
     let c = &frame.cloud;
     let file = std::io::BufWriter::new(std::fs::File::create(path)?);
-    let mut encoder = png::Encoder::new(file, c.width, c.height);
+    let mut encoder = png::Encoder::new(file, c.width() as u32, c.height() as u32);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
     let mut writer = encoder.write_header()?;
-    let data: Vec<u8> = c.colours.iter().flatten().copied().collect();
+    let data: Vec<u8> = c
+        .colours()
+        .unwrap_or_default()
+        .iter()
+        .flatten()
+        .copied()
+        .collect();
     writer.write_image_data(&data)?;
     Ok(())
 }
@@ -23,17 +29,17 @@ pub fn write_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
 /// far dark, no return black).
 pub fn write_depth_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
     let c = &frame.cloud;
-    let finite = || c.points.iter().map(|p| p[2]).filter(|z| z.is_finite());
+    let finite = || c.points().iter().map(|p| p[2]).filter(|z| z.is_finite());
     let near = finite().fold(f32::INFINITY, f32::min);
     let far = finite().fold(0.0f32, f32::max);
     let span = (far - near).max(1e-3);
     let file = std::io::BufWriter::new(std::fs::File::create(path)?);
-    let mut encoder = png::Encoder::new(file, c.width, c.height);
+    let mut encoder = png::Encoder::new(file, c.width() as u32, c.height() as u32);
     encoder.set_color(png::ColorType::Grayscale);
     encoder.set_depth(png::BitDepth::Eight);
     let mut writer = encoder.write_header()?;
     let data: Vec<u8> = c
-        .points
+        .points()
         .iter()
         .map(|p| {
             if p[2].is_finite() {
@@ -50,16 +56,16 @@ pub fn write_depth_png(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
 /// Writes the organized cloud as binary PCD v0.7 (points in the optical frame).
 pub fn write_pcd(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
     let c = &frame.cloud;
-    let t = c.camera_pose.translation.vector;
-    let q = c.camera_pose.rotation;
+    let t = c.sensor_pose.translation.vector;
+    let q = c.sensor_pose.rotation;
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
     write!(
         out,
         "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\n\
          TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH {}\nHEIGHT {}\nVIEWPOINT {} {} {} {} {} {} {}\n\
          POINTS {}\nDATA binary\n",
-        c.width,
-        c.height,
+        c.width(),
+        c.height(),
         t.x,
         t.y,
         t.z,
@@ -67,9 +73,10 @@ pub fn write_pcd(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
         q.i,
         q.j,
         q.k,
-        c.points.len()
+        c.len()
     )?;
-    for (p, col) in c.points.iter().zip(&c.colours) {
+    for (i, p) in c.points().iter().enumerate() {
+        let col = c.colours().map_or([0; 3], |cs| cs[i]);
         let rgb = ((col[0] as u32) << 16) | ((col[1] as u32) << 8) | col[2] as u32;
         for v in p {
             out.write_all(&v.to_le_bytes())?;
@@ -83,9 +90,9 @@ pub fn write_pcd(frame: &CameraFrame, path: &Path) -> anyhow::Result<()> {
 /// Writes the camera's intrinsics, pose and frame metadata as JSON.
 pub fn write_camera_json(frame: &CameraFrame, world: &str, path: &Path) -> anyhow::Result<()> {
     let c = &frame.cloud;
-    let t = c.camera_pose.translation.vector;
-    let q = c.camera_pose.rotation;
-    let m = c.camera_pose.to_homogeneous();
+    let t = c.sensor_pose.translation.vector;
+    let q = c.sensor_pose.rotation;
+    let m = c.sensor_pose.to_homogeneous();
     let rows: Vec<Vec<f64>> = (0..4)
         .map(|r| (0..4).map(|k| m[(r, k)]).collect())
         .collect();
@@ -94,13 +101,13 @@ pub fn write_camera_json(frame: &CameraFrame, world: &str, path: &Path) -> anyho
         "stamp": frame.stamp,
         "frame_id": frame.frame_id,
         "parent_frame": frames::ODOM,
-        "intrinsics": c.intrinsics,
+        "intrinsics": c.intrinsics(),
         "pose": {
             "translation": [t.x, t.y, t.z],
             "quaternion_xyzw": [q.i, q.j, q.k, q.w],
             "matrix_row_major": rows,
         },
-        "valid_points": c.valid_count(),
+        "valid_points": c.finite_count(),
     });
     std::fs::write(path, serde_json::to_string_pretty(&json)? + "\n")?;
     Ok(())

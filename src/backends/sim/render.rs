@@ -359,14 +359,15 @@ pub fn render(
         }
     }
     Rendered {
-        cloud: OrganizedCloud {
-            width: k.width,
-            height: k.height,
+        cloud: OrganizedCloud::new(
+            k.width as usize,
+            k.height as usize,
             points,
-            colours,
-            intrinsics: *k,
-            camera_pose: *camera_pose,
-        },
+            Some(colours),
+            *camera_pose,
+        )
+        .and_then(|c| c.with_intrinsics(*k))
+        .expect("buffers are sized by the intrinsics"),
         labels,
     }
 }
@@ -424,8 +425,8 @@ mod tests {
             &noise(),
             1,
         );
-        assert_eq!(r.cloud.valid_count(), 64 * 48);
-        for p in &r.cloud.points {
+        assert_eq!(r.cloud.finite_count(), 64 * 48);
+        for p in r.cloud.points() {
             assert!((p[2] - 1.49).abs() < 1e-5, "front face at 1.49 m: {p:?}");
         }
         assert!(r.labels.iter().all(|l| *l == Label::Wall));
@@ -444,11 +445,17 @@ mod tests {
         assert!(hits > 0);
         // Only pixels whose rays meet the surface within 80° of its normal keep their depth.
         assert!(
-            r.cloud.valid_count() < hits / 2,
+            r.cloud.finite_count() < hits / 2,
             "{} of {hits}",
-            r.cloud.valid_count()
+            r.cloud.finite_count()
         );
-        let seen: usize = r.cloud.colours.iter().filter(|c| c[0] > 0).count();
+        let seen: usize = r
+            .cloud
+            .colours()
+            .unwrap()
+            .iter()
+            .filter(|c| c[0] > 0)
+            .count();
         assert_eq!(seen, hits);
         let r = render(
             &wall_scene(40.0),
@@ -459,7 +466,7 @@ mod tests {
         );
         let hits = r.labels.iter().filter(|l| **l == Label::Wall).count();
         assert_eq!(
-            r.cloud.valid_count(),
+            r.cloud.finite_count(),
             hits,
             "at most 40° + 31° incidence every return stays"
         );
@@ -491,7 +498,7 @@ mod tests {
             &n,
             1,
         );
-        assert_eq!(r.cloud.valid_count(), 0);
+        assert_eq!(r.cloud.finite_count(), 0);
     }
 
     #[test]
@@ -524,7 +531,7 @@ mod tests {
         );
         let bits = |r: &Rendered| {
             r.cloud
-                .points
+                .points()
                 .iter()
                 .flatten()
                 .map(|v| v.to_bits())

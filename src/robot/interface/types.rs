@@ -181,7 +181,7 @@ pub struct CameraFrame {
 impl CameraFrame {
     /// The camera pose in `odom`.
     pub fn camera_pose(&self) -> Isometry3<f64> {
-        self.cloud.camera_pose
+        self.cloud.sensor_pose
     }
 }
 
