@@ -24,7 +24,8 @@ use crate::backends::ros2::context::ros_name;
 use crate::backends::ros2::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResult};
 use crate::backends::ros2::qos;
 use crate::backends::ros2::Ros2Error;
-use crate::bt::Value;
+use crate::bt::{Clock as _, Value};
+use crate::mission::robot_time::RobotTime;
 use crate::mission::{
     Executive, Mission, MissionError, MissionHandle, MissionReport, Outcome, Params, Progress,
     RunOptions,
@@ -199,9 +200,10 @@ pub async fn serve_run_tree(
     config: RunTreeConfig,
 ) {
     let mut current: Option<Running> = None;
+    // Feedback is paced on the robot's clock, the tree's own (`/clock` under use_sim_time).
     let period = Duration::from_secs_f64(1.0 / config.feedback_hz);
-    let mut feedback_timer = tokio::time::interval(period);
-    feedback_timer.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    let robot_time = RobotTime::new(executive.services().robot.clock.clone());
+    let mut feedback_due = robot_time.sleep(period).fuse();
     let mut last_sent: Option<Progress> = None;
     loop {
         let event = {
@@ -215,7 +217,7 @@ pub async fn serve_run_tree(
                 done = work.fuse() => Event::Done(done),
                 new = server.receive_new_goal().fuse() => Event::New(new),
                 cancel = server.receive_cancel_request().fuse() => Event::Cancel(cancel),
-                _ = feedback_timer.tick().fuse() => Event::Feedback,
+                _ = feedback_due => Event::Feedback,
             }
         };
         match event {
@@ -226,6 +228,7 @@ pub async fn serve_run_tree(
                 last_sent = None;
             }
             Event::Feedback => {
+                feedback_due = robot_time.sleep(period).fuse();
                 let Some(r) = current.as_ref() else { continue };
                 let p = r.mission.progress();
                 if p != Progress::default() && last_sent.as_ref() != Some(&p) {
