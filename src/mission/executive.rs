@@ -10,7 +10,7 @@ use super::cancel::CancelToken;
 use super::config::{BackendChoice, DetectorChoice, MissionConfig};
 use super::progress::EventSink;
 use super::report::MissionReport;
-use super::run::{Mission, MissionHandle, RunParts};
+use super::run::{BuiltRun, Mission, MissionHandle, RunParts};
 use super::scoring::Scorer;
 use super::slot::{BusyPolicy, MissionSlot};
 use crate::backends::sim::SimBackend;
@@ -278,38 +278,9 @@ impl Executive {
         params: Params,
         options: RunOptions,
     ) -> Result<Mission, MissionError> {
-        let scope = RunScope::new(self.inner.services.clone())
-            .map_err(|e| MissionError::Setup(e.to_string()))?;
-        let mut registry = Registry::with_builtins();
-        skills::register(&mut registry, self.inner.manifests.clone(), &scope);
-        let (set, checked, registry) = self.prepare_in(tree, &params, &options, registry)?;
-        set.instantiate(&set.main, BuildOptions::default())
-            .map_err(|e| MissionError::Tree(e.to_string()))?;
-        let id = options
-            .id
-            .unwrap_or_else(|| uuid::Uuid::new_v4().to_string());
-        let handle = MissionHandle::new(id, tree, options.cancel.unwrap_or_default());
-        let claim = self
-            .inner
-            .slot
-            .claim(&handle)
-            .map_err(|running| MissionError::busy(&running))?;
-        let parts = RunParts {
-            on_event: options.on_event,
-            observers: options.observers,
-            mocks: options.mocks,
-            scorers: options.scorers,
-        };
-        Ok(Mission {
-            handle,
-            executive: self.clone(),
-            set,
-            params: checked,
-            registry,
-            scope,
-            parts,
-            claim,
-        })
+        let run = self.build(tree, params, options)?;
+        self.claim(run)
+            .map_err(|(_, running)| MissionError::busy(&running))
     }
 
     /// [`Executive::start`] under a busy policy: with [`BusyPolicy::Preempt`] a running
@@ -325,16 +296,57 @@ impl Executive {
         policy: BusyPolicy,
         wait: Duration,
     ) -> Result<Mission, MissionError> {
-        self.prepare(tree, &params, &options)?;
-        let running = match (self.running(), policy) {
-            (None, _) | (Some(_), BusyPolicy::Refuse) => return self.start(tree, params, options),
-            (Some(running), BusyPolicy::Preempt) => running,
+        let run = self.build(tree, params, options)?;
+        let (run, running) = match (self.claim(run), policy) {
+            (Ok(mission), _) => return Ok(mission),
+            (Err((_, running)), BusyPolicy::Refuse) => return Err(MissionError::busy(&running)),
+            (Err(busy), BusyPolicy::Preempt) => busy,
         };
         if !running.stop(wait).await {
             // Still holding the robot: the new mission cannot have it.
             return Err(MissionError::busy(&running));
         }
-        self.start(tree, params, options)
+        self.claim(*run)
+            .map_err(|(_, running)| MissionError::busy(&running))
+    }
+
+    /// Checks a request and builds its tree for a run of its own; nothing moves.
+    fn build(
+        &self,
+        tree: &str,
+        params: Params,
+        options: RunOptions,
+    ) -> Result<BuiltRun, MissionError> {
+        let scope = RunScope::new(self.inner.services.clone())
+            .map_err(|e| MissionError::Setup(e.to_string()))?;
+        let mut registry = Registry::with_builtins();
+        skills::register(&mut registry, self.inner.manifests.clone(), &scope);
+        let (set, checked, registry) = self.prepare_in(tree, &params, &options, registry)?;
+        let id = options
+            .id
+            .unwrap_or_else(|| uuid::Uuid::new_v4().to_string());
+        let handle = MissionHandle::new(id, tree, options.cancel.unwrap_or_default());
+        let parts = RunParts {
+            on_event: options.on_event,
+            observers: options.observers,
+            mocks: options.mocks,
+            scorers: options.scorers,
+        };
+        BuiltRun::build(self, handle, &set, checked, &registry, scope, parts)
+            .map_err(|e| MissionError::Tree(e.to_string()))
+    }
+
+    /// Takes the mission slot for a built run, or hands it back with the mission that
+    /// holds the slot.
+    fn claim(&self, run: BuiltRun) -> Result<Mission, (Box<BuiltRun>, MissionHandle)> {
+        match self.inner.slot.claim(run.handle()) {
+            Ok(claim) => Ok(Mission {
+                executive: self.clone(),
+                run,
+                claim,
+            }),
+            Err(running) => Err((Box::new(run), running)),
+        }
     }
 }
 

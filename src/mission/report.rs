@@ -82,28 +82,6 @@ pub struct MissionReport {
 }
 
 impl MissionReport {
-    /// The report of a run whose tree could not be built.
-    pub fn not_started(tree: &str, why: String) -> Self {
-        MissionReport {
-            tree: tree.to_string(),
-            outcome: Outcome::Failure,
-            failure_reason: Some("TreeBuild".into()),
-            failure_message: Some(why),
-            failed_at: None,
-            duration_s: 0.0,
-            robot_time_s: 0.0,
-            ticks: 0,
-            skills: BTreeMap::new(),
-            recoveries: Vec::new(),
-            recoveries_by_reason: BTreeMap::new(),
-            opening: None,
-            model: None,
-            door: None,
-            safe_stop_error: None,
-            simulator: None,
-        }
-    }
-
     /// A few human-readable lines.
     pub fn summary(&self) -> String {
         let mut s = String::new();

@@ -4,7 +4,7 @@
 //! loop's re-check period and every trace time then mean on the simulator what they mean on
 //! the robot.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use futures::future::BoxFuture;
@@ -12,22 +12,27 @@ use futures::FutureExt;
 
 use crate::robot::interface::Clock as RobotClock;
 
-/// The robot's clock as a tree clock, counting from when the run started.
+/// The robot's clock as a tree clock, counting from the first time it is read (the run's
+/// first tick, however long after the tree was built).
 pub struct RobotTime {
     robot: Arc<dyn RobotClock>,
-    start: f64,
+    start: OnceLock<f64>,
 }
 
 impl RobotTime {
     pub fn new(robot: Arc<dyn RobotClock>) -> Self {
-        let start = robot.now();
-        RobotTime { robot, start }
+        RobotTime {
+            robot,
+            start: OnceLock::new(),
+        }
     }
 }
 
 impl crate::bt::Clock for RobotTime {
     fn now(&self) -> Duration {
-        Duration::from_secs_f64((self.robot.now() - self.start).max(0.0))
+        let now = self.robot.now();
+        let start = *self.start.get_or_init(|| now);
+        Duration::from_secs_f64((now - start).max(0.0))
     }
 
     /// A robot clock that cannot wait (a ROS 2 `/clock` that stands still) is no reason

@@ -135,40 +135,28 @@ pub(super) struct RunParts {
     pub scorers: Vec<Box<dyn Scorer>>,
 }
 
-/// One checked run, holding the executive's mission slot until it ends.
-pub struct Mission {
-    pub(super) handle: MissionHandle,
-    pub(super) executive: Executive,
-    pub(super) set: TreeSet,
-    pub(super) params: Vec<(String, Value)>,
-    pub(super) registry: Registry,
-    pub(super) scope: Arc<RunScope>,
-    pub(super) parts: RunParts,
-    pub(super) claim: SlotClaim,
+/// A checked run, its tree built and watched, not yet holding the mission slot.
+pub(super) struct BuiltRun {
+    handle: MissionHandle,
+    main: String,
+    tree: Tree,
+    observer: Arc<Mutex<MissionObserver>>,
+    scope: Arc<RunScope>,
+    scorers: Vec<Box<dyn Scorer>>,
 }
 
-impl Mission {
-    /// A handle to watch, cancel and await this mission from elsewhere.
-    pub fn handle(&self) -> MissionHandle {
-        self.handle.clone()
-    }
-
-    pub fn id(&self) -> &str {
-        self.handle.id()
-    }
-
-    /// Runs the tree to its end and returns the report (also published to the handles).
-    pub async fn run(self) -> MissionReport {
-        let Mission {
-            handle,
-            executive,
-            set,
-            params,
-            registry,
-            scope,
-            parts,
-            claim,
-        } = self;
+impl BuiltRun {
+    /// Builds the main tree of `set` with the checked `params` on the robot's clock, with
+    /// the mocks in place and the mission's observers attached.
+    pub(super) fn build(
+        executive: &Executive,
+        handle: MissionHandle,
+        set: &TreeSet,
+        params: Vec<(String, Value)>,
+        registry: &Registry,
+        scope: Arc<RunScope>,
+        parts: RunParts,
+    ) -> Result<Self, crate::bt::loader::BuildError> {
         let blackboard = Blackboard::new();
         for (k, v) in params {
             blackboard.set(&k, v);
@@ -179,24 +167,15 @@ impl Mission {
             .map(|(name, outcomes)| (name, MockScript::new(outcomes)))
             .collect();
         let override_fn = mock_override(scripts);
-        let robot = executive.services().robot.clone();
-        let built = set.instantiate(
+        let robot = &executive.services().robot;
+        let mut tree = set.instantiate(
             &set.main,
             BuildOptions {
                 blackboard: Some(blackboard),
                 clock: Some(Arc::new(RobotTime::new(robot.clock.clone()))),
                 leaf_override: Some(&override_fn as &LeafOverride),
             },
-        );
-        let mut tree = match built {
-            Ok(tree) => tree,
-            // `start` built the same tree already; this cannot fail, but must not panic.
-            Err(e) => {
-                let report = MissionReport::not_started(&set.main, e.to_string());
-                claim.finish(report.clone());
-                return report;
-            }
-        };
+        )?;
         let watcher = handle.clone();
         let mut user_sink = parts.on_event;
         let sink: EventSink = Box::new(move |progress, event| {
@@ -206,14 +185,61 @@ impl Mission {
             }
         });
         let observer = Arc::new(Mutex::new(MissionObserver::new(
-            action_kinds(&registry),
+            action_kinds(registry),
             Some(sink),
         )));
         tree.add_observer(Box::new(observer.clone()));
         for o in parts.observers {
             tree.add_observer(o);
         }
+        Ok(BuiltRun {
+            handle,
+            main: set.main.clone(),
+            tree,
+            observer,
+            scope,
+            scorers: parts.scorers,
+        })
+    }
 
+    pub(super) fn handle(&self) -> &MissionHandle {
+        &self.handle
+    }
+}
+
+/// One checked run, holding the executive's mission slot until it ends.
+pub struct Mission {
+    pub(super) executive: Executive,
+    pub(super) run: BuiltRun,
+    pub(super) claim: SlotClaim,
+}
+
+impl Mission {
+    /// A handle to watch, cancel and await this mission from elsewhere.
+    pub fn handle(&self) -> MissionHandle {
+        self.run.handle.clone()
+    }
+
+    pub fn id(&self) -> &str {
+        self.run.handle.id()
+    }
+
+    /// Runs the tree to its end and returns the report (also published to the handles).
+    pub async fn run(self) -> MissionReport {
+        let Mission {
+            executive,
+            run,
+            claim,
+        } = self;
+        let BuiltRun {
+            handle,
+            main,
+            mut tree,
+            observer,
+            scope,
+            scorers,
+        } = run;
+        let robot = executive.services().robot.clone();
         let guard = MotionGuard::new(&robot);
         let robot_start = robot.clock.now();
         let started = Instant::now();
@@ -240,7 +266,7 @@ impl Mission {
 
         let mut report = build_report(
             &executive,
-            &set.main,
+            &main,
             &tree,
             &observer,
             &scope,
@@ -249,7 +275,7 @@ impl Mission {
             robot_time_s,
         );
         report.safe_stop_error = safe_stop;
-        for scorer in &parts.scorers {
+        for scorer in &scorers {
             scorer.score(&mut report);
         }
         claim.finish(report.clone());

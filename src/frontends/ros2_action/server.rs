@@ -284,12 +284,8 @@ pub async fn serve_run_tree(
                     main: (!goal.main.is_empty()).then(|| goal.main.clone()),
                     ..RunOptions::default()
                 };
-                // A goal that does not check out never preempts the running one.
-                if let Err(e) = executive.prepare(&goal.tree, &params, &options()) {
-                    let why = refusal_reason(e, config.busy);
-                    finish(&server, handle, GoalEndStatus::Aborted, refusal(why)).await;
-                    continue;
-                }
+                // `start` checks the goal before the slot, so a goal that does not check
+                // out is refused as such and never preempts the running one.
                 let mut started = executive.start(&goal.tree, params.clone(), options());
                 if let (Err(MissionError::Busy { .. }), BusyPolicy::Preempt) =
                     (&started, config.busy)
