@@ -7,7 +7,7 @@
 use jamb::manipulation::{
     drawer_regions, waypoint_regions, Cbirrt, CbirrtError, CbirrtParams, ChainCollisionChecker,
     CollisionCheckParams, CollisionWorld, ManipulationError, ProjectionOptions, Projector,
-    SteppingError, SteppingParams, SteppingPlanner, Tsr,
+    SteppingError, SteppingPlanner, Tsr,
 };
 use jamb::robot::ik::PoseTarget;
 use jamb::robot::interface::frames;
@@ -418,19 +418,7 @@ fn drawer_problem(scene: &Scene) -> (Vec<f64>, Vec<Tsr>) {
 }
 
 fn stepping_planner(scene: &Scene) -> SteppingPlanner {
-    let base = hsr::BASE_JOINTS
-        .iter()
-        .map(|n| scene.chain.variable_index(n).unwrap())
-        .collect();
-    let projector = Projector::new(scene.chain.clone(), ProjectionOptions::default()).unwrap();
-    SteppingPlanner::new(
-        projector,
-        SteppingParams {
-            base_joints: base,
-            ..SteppingParams::default()
-        },
-    )
-    .unwrap()
+    crate::sim_support::stepping_planner_on(scene.chain.clone())
 }
 
 #[test]

@@ -258,8 +258,26 @@ fn cancelling_while_unlatching_or_stepping_leaves_the_robot_stopped_and_stiff() 
 fn one_executive_runs_one_mission_at_a_time() {
     let data = tempdir("mission-two");
     let exec = executive(&data);
+    // The first pauses when it first starts reaching, until it is cancelled: the preempt
+    // then finds it at one point of its run, however fast either thread goes.
+    let cancel = CancelToken::new();
+    let paused = cancel.clone();
     let first = exec
-        .start("open_door", Params::new(), RunOptions::default())
+        .start(
+            "open_door",
+            Params::new(),
+            RunOptions {
+                cancel: Some(cancel),
+                on_event: Some(Box::new(move |_, e| {
+                    if e.node.kind == "ReachIK" && e.to == jamb::bt::Status::Running {
+                        while !paused.is_cancelled() {
+                            std::thread::sleep(std::time::Duration::from_millis(1));
+                        }
+                    }
+                })),
+                ..RunOptions::default()
+            },
+        )
         .unwrap();
     let first_handle = first.handle();
     let refused = exec.start("open_door", Params::new(), RunOptions::default());
@@ -281,10 +299,8 @@ fn one_executive_runs_one_mission_at_a_time() {
         .build()
         .unwrap();
     let second_report = rt.block_on(async {
-        // Preempt once the first is grasping (it has moved and learned nothing yet).
-        while first_handle.progress().active_path.is_empty()
-            || !first_handle.progress().active_path.contains("ReachIK")
-        {
+        // Preempt once the first is reaching (it has moved and learned nothing yet).
+        while !first_handle.progress().active_path.contains("ReachIK") {
             tokio::time::sleep(std::time::Duration::from_millis(2)).await;
         }
         let second = exec

@@ -20,14 +20,7 @@ fn compliance() -> Compliance {
 }
 
 async fn grasp_handle(sim: &SimBackend, robot: &Robot, mover: &mut HandMover) -> Isometry3<f64> {
-    let door = sim.ground_truth().door("door").unwrap();
-    let target = grasp_pose(&door, 0.05);
-    mover
-        .move_hand(robot, &backed_off(&target, 0.12), 3.0)
-        .await
-        .unwrap();
-    mover.move_hand(robot, &target, 2.0).await.unwrap();
-    assert!(robot.gripper.grasp(GRIP_FORCE).await.unwrap());
+    let target = crate::sim_support::grasp_door_handle(sim, robot, mover, "door").await;
     robot.arm.set_compliance(Some(compliance())).await.unwrap();
     target
 }

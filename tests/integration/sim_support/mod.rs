@@ -107,10 +107,17 @@ pub fn backed_off(pose: &Isometry3<f64>, distance: f64) -> Isometry3<f64> {
 /// The greedy opening planner on the HSR's whole-body chain from `odom` to the palm, the
 /// base joints secondary, as the skills build it.
 pub fn hsr_stepping_planner() -> jamb::manipulation::SteppingPlanner {
-    use jamb::manipulation::{ProjectionOptions, Projector, SteppingParams, SteppingPlanner};
     use jamb::robot::interface::frames;
     let model = SimRobotModel::hsr().unwrap().model;
     let chain = jamb::robot::KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM).unwrap();
+    stepping_planner_on(chain)
+}
+
+/// The greedy opening planner on `chain`, its HSR base joints secondary.
+pub fn stepping_planner_on(
+    chain: jamb::robot::KinematicChain,
+) -> jamb::manipulation::SteppingPlanner {
+    use jamb::manipulation::{ProjectionOptions, Projector, SteppingParams, SteppingPlanner};
     let base = hsr::BASE_JOINTS
         .iter()
         .map(|n| chain.variable_index(n).unwrap())
@@ -126,8 +133,14 @@ pub fn hsr_stepping_planner() -> jamb::manipulation::SteppingPlanner {
     .unwrap()
 }
 
-/// Moves the hand in front of `door`'s handle, onto it, and closes the gripper with 30 N.
-pub async fn grasp_door_handle(sim: &SimBackend, robot: &Robot, mover: &mut HandMover, door: &str) {
+/// Moves the hand in front of `door`'s handle, onto it, and closes the gripper with 30 N;
+/// the grasp pose.
+pub async fn grasp_door_handle(
+    sim: &SimBackend,
+    robot: &Robot,
+    mover: &mut HandMover,
+    door: &str,
+) -> Isometry3<f64> {
     let d = sim.ground_truth().door(door).unwrap();
     let target = grasp_pose(&d, 0.05);
     mover
@@ -136,4 +149,5 @@ pub async fn grasp_door_handle(sim: &SimBackend, robot: &Robot, mover: &mut Hand
         .unwrap();
     mover.move_hand(robot, &target, 2.0).await.unwrap();
     assert!(robot.gripper.grasp(30.0).await.unwrap());
+    target
 }
