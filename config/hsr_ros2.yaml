@@ -78,6 +78,9 @@ gripper:
   effort_per_newton: -0.01
   # Seconds the opening motion takes.
   open_seconds: 1.0
+  # Fingertip opening (m) at or below which the fingers hold nothing: a grasp reads as lost
+  # once a slipped handle lets them close this far.
+  empty_width: 0.005
 
 motion:
   # Speeds that time base and head goals (m/s, rad/s).

@@ -37,9 +37,10 @@ fn open_door_through_the_action_opens_the_simulated_door() {
     let r = &outcome.result;
     assert!(
         r.success,
-        "{:?}: {}\nserve:\n{}\nsim-node:\n{}",
+        "{:?}: {}\nreport:\n{}\nserve:\n{}\nsim-node:\n{}",
         outcome.status,
         r.failure_reason,
+        r.report_yaml,
         server.stderr_text(),
         sim.stderr_text()
     );

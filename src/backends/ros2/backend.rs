@@ -829,10 +829,18 @@ impl Gripper for Ros2Backend {
         .boxed()
     }
 
+    /// Holding is the grasp's stalled result, kept until the fingers close on nothing: a
+    /// handle can slip out between motions, or at the end of one, without any controller
+    /// reporting it, and only the hand's own joint then tells.
     fn state(&self) -> RobotFuture<'_, GripperState> {
-        let result = self.hand_position().map(|q| GripperState {
-            width: self.config.gripper.width_at(q),
-            holding: self.holding.load(Ordering::SeqCst),
+        let result = self.hand_position().map(|q| {
+            if self.config.gripper.empty_at(q) {
+                self.holding.store(false, Ordering::SeqCst);
+            }
+            GripperState {
+                width: self.config.gripper.width_at(q),
+                holding: self.holding.load(Ordering::SeqCst),
+            }
         });
         async move { result }.boxed()
     }

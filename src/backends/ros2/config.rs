@@ -167,6 +167,10 @@ pub struct GripperConfig {
     pub effort_per_newton: f64,
     /// Seconds the opening motion takes.
     pub open_seconds: f64,
+    /// Fingertip opening (m) at or below which the fingers have closed on nothing: a
+    /// handle that slips out lets them close fully, so a grasp reads as lost once the
+    /// opening falls this low, whichever motion (or none) was running when it slipped.
+    pub empty_width: f64,
 }
 
 impl Default for GripperConfig {
@@ -177,11 +181,17 @@ impl Default for GripperConfig {
             open_width: 0.132,
             effort_per_newton: -0.01,
             open_seconds: 1.0,
+            empty_width: 0.005,
         }
     }
 }
 
 impl GripperConfig {
+    /// Whether the fingers at hand motor angle `q` have closed on nothing.
+    pub fn empty_at(&self, q: f64) -> bool {
+        self.width_at(q) <= self.empty_width
+    }
+
     /// Fingertip opening (m) at hand motor angle `q`, linear between closed and open.
     pub fn width_at(&self, q: f64) -> f64 {
         let span = self.open_position - self.closed_position;
@@ -367,6 +377,7 @@ impl Ros2Config {
             ("timeouts.capture", self.timeouts.capture),
             ("run_tree.feedback_hz", self.run_tree.feedback_hz),
             ("gripper.open_seconds", self.gripper.open_seconds),
+            ("gripper.empty_width", self.gripper.empty_width),
             ("motion.base_linear_speed", self.motion.base_linear_speed),
             ("motion.base_angular_speed", self.motion.base_angular_speed),
             ("motion.head_speed", self.motion.head_speed),
@@ -407,6 +418,19 @@ mod tests {
         let config: Ros2Config = serde_saphyr::from_str(&text).unwrap();
         assert_eq!(config, Ros2Config::default());
         config.validate().unwrap();
+    }
+
+    #[test]
+    fn fingers_closed_past_the_empty_width_hold_nothing() {
+        let g = GripperConfig::default();
+        assert!(g.empty_at(g.closed_position));
+        assert!(g.empty_at(g.closed_position - 0.1), "past the stop");
+        // Fingers stalled on a 3 cm handle hold it.
+        let on_handle =
+            g.closed_position + 0.03 / g.open_width * (g.open_position - g.closed_position);
+        assert!(!g.empty_at(on_handle));
+        assert!(!g.empty_at(g.open_position));
+        assert!(g.empty_at(f64::NAN), "an unreadable hand holds nothing");
     }
 
     #[test]
