@@ -13,10 +13,12 @@ trees:
       door_class: { type: string, default: door, description: "door, cabinet door, refrigerator door or drawer" }
       target: { type: float, default: 1.4, description: "opening to reach: rad for hinged doors, m for drawers" }
       open_attempts: { type: int, default: 5, description: "attempts at the opening loop; each after the first starts by re-grasping (4 slips recovered)" }
+      keep_open: { type: bool, default: true, description: "hold a door that closes by itself open at the end, the hand stiff on its handle (false: let it go and fail with DoorClosesByItself, as it shuts)" }
     root:
       Sequence:
-        # No failure yet: the recovery conditions below read `last_failure`.
-        - Script: { code: "last_failure := 'None'" }
+        # No failure yet: the recovery conditions below read `last_failure`; the door is not
+        # known to close by itself until the wrist feels it.
+        - Script: { code: "last_failure := 'None'; self_closing := false; holding_open := false" }
         - Fallback:
             - Sequence:
                 - RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
@@ -58,8 +60,17 @@ trees:
                     opening: "{opening}"
                     handle_at: "{handle_at}"
                     hold: "{hold}"
-        - Release: {}
-        - Retreat: {}
+        # A door that pulls itself shut is held open at the end (until a mission such as
+        # `release_door` lets go); any other door is let go here.
+        - FeelCloser: { hold: "{hold}", model: "{model}", self_closing: "{self_closing}" }
+        - Fallback:
+            name: hold_or_let_go
+            children:
+              - Script: { code: "holding_open := true", _skipIf: "!self_closing || !keep_open" }
+              - Sequence:
+                  - Script: { code: "holding_open := false" }
+                  - Release: {}
+                  - Retreat: {}
         - RecordSemanticMap:
             door_class: "{door_class}"
             door: "{known_door}"
@@ -67,4 +78,9 @@ trees:
             model: "{model}"
             trajectory: "{trajectory}"
             opening: "{opening}"
+            self_closing: "{self_closing}"
             door_id: "{door_id}"
+        - Fail:
+            _skipIf: "!self_closing || holding_open"
+            reason: DoorClosesByItself
+            message: "the door closes by itself and was let go (keep_open: false)"

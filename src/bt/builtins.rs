@@ -12,13 +12,15 @@ use super::decorator::{
     RetryUntilSuccessful, RunOnce, Timeout,
 };
 use super::leaf::{
-    AlwaysFailure, AlwaysSuccess, PortBindings, ScriptCondition, ScriptLeaf, SetBlackboard, Sleep,
+    AlwaysFailure, AlwaysSuccess, Fail, PortBindings, ScriptCondition, ScriptLeaf, SetBlackboard,
+    Sleep,
 };
 use super::node::{Behavior, TreeNode};
 use super::param::Param;
 use super::ports::{entry_reference, PortSpec, PortType, PortValue, Value};
 use super::registry::{BuildArgs, Builder, Category, NodeSpec, Registry};
 use super::script::Script;
+use super::status::Failure;
 
 fn param<T: serde::de::DeserializeOwned + Clone>(
     ports: &PortBindings,
@@ -295,6 +297,35 @@ pub fn register(r: &mut Registry) {
         "Fails with reason AlwaysFailure.",
         vec![],
         |_| boxed(AlwaysFailure),
+    );
+    leaf(
+        r,
+        "Fail",
+        "Fails with the reason `reason` (a code such as DoorClosesByItself) and `message`.",
+        vec![
+            PortSpec::input("reason", PortType::String).describe("the failure reason code"),
+            PortSpec::input("message", PortType::String)
+                .describe("what happened, for people (default: the reason)")
+                .with_default(Value::String(String::new())),
+        ],
+        |a| {
+            let literal = |name: &str| match a.ports.values.get(name) {
+                Some(PortValue::Literal(Value::String(s))) => Ok(s.clone()),
+                None => Ok(String::new()),
+                Some(_) => Err(format!("{name} must be a literal string")),
+            };
+            let reason = literal("reason")?;
+            let message = literal("message")?;
+            if reason.is_empty() || reason.chars().any(char::is_whitespace) {
+                return Err("reason must be one word, a code such as DoorClosesByItself".into());
+            }
+            let failure = if message.is_empty() {
+                Failure::code(reason)
+            } else {
+                Failure::new(reason, message)
+            };
+            boxed(Fail { failure })
+        },
     );
     leaf(
         r,

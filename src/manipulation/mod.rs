@@ -13,8 +13,10 @@
 //!   boxes and itself (parry3d), the validity check of both planners.
 //! - [`opening_step::opening_step`]: one compliant step along a hypothesis (thesis Fig. 6.4).
 //! - [`unlatch::unlatch`]: releasing a grasped handle by wrist torque (thesis 5.2.2).
+//! - [`closer::feel_closer`]: whether a held door pulls back towards shut by itself.
 
 pub mod cbirrt;
+pub mod closer;
 pub mod collision_world;
 pub mod constrained_extend;
 pub mod door_regions;
@@ -31,6 +33,7 @@ pub mod unlatch;
 pub mod wrench;
 
 pub use cbirrt::{Cbirrt, CbirrtError, CbirrtParams, CbirrtPlan, CbirrtStats};
+pub use closer::{feel_closer, CloserParams, CloserReading, FeelCloserError};
 pub use collision_world::{
     ChainCollisionChecker, CollisionCheckParams, CollisionWorld, ObstacleBox,
 };

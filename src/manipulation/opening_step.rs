@@ -104,7 +104,7 @@ fn compliance_for(tangent_palm: &Vector3<f64>, p: &OpeningStepParams) -> Complia
 }
 
 /// The unit direction the hand moves in along `model` at `p`, signed towards `pull`.
-fn motion_tangent(
+pub(super) fn motion_tangent(
     model: &ArticulationModel,
     p: &Vector3<f64>,
     pull: &Vector3<f64>,

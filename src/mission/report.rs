@@ -70,6 +70,13 @@ pub struct MissionReport {
     /// The opening reached (rad or m), from the tree's `opening` entry.
     pub opening: Option<f64>,
     pub model: Option<LearnedModel>,
+    /// Whether the door pulls itself shut, as the wrist felt it (`FeelCloser`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub self_closing: Option<bool>,
+    /// Whether the hand still holds a handle at the end, as the gripper reports it: a
+    /// self-closing door held open until a mission (`release_door`) lets it go.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub holding_at_end: Option<bool>,
     /// The door's entry in the semantic map afterwards.
     pub door: Option<DoorRecord>,
     /// Why the robot could not be confirmed stopped and stiff at the end (a lost backend).
@@ -112,6 +119,21 @@ impl MissionReport {
                 "  opening reached: {o:.3} ({:.1} deg if hinged)",
                 o.to_degrees()
             );
+        }
+        match (self.self_closing, self.holding_at_end) {
+            (Some(true), Some(true)) => {
+                let _ = writeln!(
+                    s,
+                    "  door closes by itself: held open by the hand (run `release_door` to let go)"
+                );
+            }
+            (Some(true), _) => {
+                let _ = writeln!(s, "  door closes by itself: let go, it shuts");
+            }
+            (_, Some(true)) => {
+                let _ = writeln!(s, "  the hand still holds the handle");
+            }
+            _ => {}
         }
         if self.recoveries.is_empty() {
             let _ = writeln!(s, "  recoveries: none");

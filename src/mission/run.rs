@@ -261,6 +261,9 @@ impl Mission {
             }
         };
         let safe_stop = guard.finish().await.err().map(|e| e.to_string());
+        // Whether the hand still holds a handle as the run ends (a self-closing door held
+        // open), as the gripper reports it.
+        let holding_at_end = robot.gripper.state().await.ok().map(|g| g.holding);
         let duration_s = started.elapsed().as_secs_f64();
         let robot_time_s = robot.clock.now() - robot_start;
 
@@ -275,6 +278,7 @@ impl Mission {
             robot_time_s,
         );
         report.safe_stop_error = safe_stop;
+        report.holding_at_end = holding_at_end;
         for scorer in &scorers {
             scorer.score(&mut report);
         }
@@ -351,6 +355,7 @@ fn build_report(
         merged_with_experience: memory.prior_used.map(|(i, _)| i),
     });
     let door_id = memory.known_door.clone();
+    let memory_self_closing = memory.self_closing;
     drop(memory);
     let door = door_id.and_then(|id| {
         executive
@@ -382,7 +387,9 @@ fn build_report(
         recoveries,
         opening,
         model,
+        self_closing: memory_self_closing,
         door,
+        holding_at_end: None,
         safe_stop_error: None,
         simulator: None,
     }

@@ -9,7 +9,7 @@ use super::{MapError, SemanticMap};
 use crate::learning::{ArticulationModel, DoorClass};
 
 const COLUMNS: &str =
-    "id, class, x, y, z, orientation, parameters, trajectory, opening, last_opened_unix, failures";
+    "id, class, x, y, z, orientation, parameters, trajectory, opening, last_opened_unix, failures, self_closing";
 
 /// A row as stored, before its JSON columns are decoded.
 struct RawDoor {
@@ -22,6 +22,7 @@ struct RawDoor {
     opening: Option<f64>,
     last_opened_unix: Option<i64>,
     failures: i64,
+    self_closing: Option<bool>,
 }
 
 fn raw_from_row(row: &Row<'_>) -> rusqlite::Result<RawDoor> {
@@ -35,6 +36,7 @@ fn raw_from_row(row: &Row<'_>) -> rusqlite::Result<RawDoor> {
         opening: row.get(8)?,
         last_opened_unix: row.get(9)?,
         failures: row.get(10)?,
+        self_closing: row.get(11)?,
     })
 }
 
@@ -59,6 +61,7 @@ fn decode(raw: RawDoor) -> Result<DoorRecord, MapError> {
         opening: raw.opening,
         last_opened_unix: raw.last_opened_unix,
         failures: u32::try_from(raw.failures).unwrap_or(u32::MAX),
+        self_closing: raw.self_closing,
     })
 }
 
@@ -98,7 +101,7 @@ pub(super) fn upsert_in(tx: &Transaction<'_>, door: &DoorRecord) -> Result<(), M
     let p = door.handle_pose.position;
     tx.execute(
         &format!(
-            "INSERT OR REPLACE INTO doors ({COLUMNS}, model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)"
+            "INSERT OR REPLACE INTO doors ({COLUMNS}, model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)"
         ),
         params![
             door.id,
@@ -112,6 +115,7 @@ pub(super) fn upsert_in(tx: &Transaction<'_>, door: &DoorRecord) -> Result<(), M
             door.opening,
             door.last_opened_unix,
             i64::from(door.failures),
+            door.self_closing,
             door.model.map(|m| m.kind().name()),
         ],
     )?;

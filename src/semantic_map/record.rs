@@ -64,6 +64,9 @@ pub struct DoorRecord {
     /// How many attempts to open it failed.
     #[serde(default)]
     pub failures: u32,
+    /// Whether the door pulls itself shut (a closer beating its friction), as last felt.
+    #[serde(default)]
+    pub self_closing: Option<bool>,
 }
 
 impl DoorRecord {
@@ -78,6 +81,7 @@ impl DoorRecord {
             opening: None,
             last_opened_unix: None,
             failures: 0,
+            self_closing: None,
         }
     }
 }

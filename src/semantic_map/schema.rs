@@ -27,7 +27,8 @@ CREATE TABLE IF NOT EXISTS doors (
     trajectory       TEXT NOT NULL,
     opening          REAL,
     last_opened_unix INTEGER,
-    failures         INTEGER NOT NULL DEFAULT 0
+    failures         INTEGER NOT NULL DEFAULT 0,
+    self_closing     INTEGER
 );
 CREATE INDEX IF NOT EXISTS doors_by_class ON doors(class);
 CREATE TABLE IF NOT EXISTS experiences (
@@ -59,6 +60,14 @@ fn add_missing_columns(conn: &Connection) -> Result<(), MapError> {
     )?;
     if !has_starts {
         conn.execute_batch("ALTER TABLE experiences ADD COLUMN opening_starts TEXT")?;
+    }
+    let has_self_closing: bool = conn.query_row(
+        "SELECT COUNT(*) > 0 FROM pragma_table_info('doors') WHERE name = 'self_closing'",
+        [],
+        |r| r.get(0),
+    )?;
+    if !has_self_closing {
+        conn.execute_batch("ALTER TABLE doors ADD COLUMN self_closing INTEGER")?;
     }
     Ok(())
 }

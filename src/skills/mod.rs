@@ -12,6 +12,7 @@ pub mod detect_door;
 pub mod detector;
 pub mod estimate_grasp;
 pub mod failures;
+pub mod feel_closer;
 pub mod grasp;
 pub mod grasp_offset;
 pub mod is_door_open;
@@ -48,7 +49,7 @@ pub struct SkillDef {
 }
 
 /// Every skill implemented in Rust.
-pub const ALL: [&SkillDef; 16] = [
+pub const ALL: [&SkillDef; 17] = [
     &approach_door::DEF,
     &look_at::DEF,
     &detect_door::DEF,
@@ -60,6 +61,7 @@ pub const ALL: [&SkillDef; 16] = [
     &unlatch::DEF,
     &open_with_tsr::DEF,
     &update_model::DEF,
+    &feel_closer::DEF,
     &is_door_open::DEF,
     &retreat::DEF,
     &move_base::DEF,

@@ -1,6 +1,7 @@
 //! `RecordSemanticMap`: stores the opened door — class, the handle pose when it was first
-//! grasped, the learned model, the trajectory and the opening — and adds the trajectory to
-//! the class's experiences (Algorithm 6.2), so the next opening starts with a prior.
+//! grasped, the learned model, the trajectory, the opening and whether it closes by itself —
+//! and adds the trajectory to the class's experiences (Algorithm 6.2), so the next opening
+//! starts with a prior.
 
 use std::sync::Arc;
 
@@ -23,6 +24,7 @@ pub const DEF: SkillDef = SkillDef {
         "model",
         "trajectory",
         "opening",
+        "self_closing",
         "door_id",
     ],
     run,
@@ -34,6 +36,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         let model: Option<ModelValue> = ctx.input_opt("model")?;
         let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
         let opening: f64 = ctx.input("opening")?;
+        let self_closing: Option<bool> = ctx.input_opt("self_closing")?;
         let class = DoorClass::from_name(&door_class)
             .ok_or_else(|| fail("PortType", format!("unknown door class '{door_class}'")))?;
         let known = ctx.input_opt::<DoorRecord>("door")?.map(|d| d.id);
@@ -64,6 +67,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             record.model = model.map(|m| m.model);
             record.trajectory = points.clone();
             record.opening = Some(opening);
+            if self_closing.is_some() {
+                record.self_closing = self_closing;
+            }
             record.last_opened_unix = Some(now);
             map.upsert_door(&record)?;
             Ok(id)

@@ -76,6 +76,8 @@ pub struct RunMemory {
     /// The raw observations behind the trajectory the skills wrote last, with its
     /// re-grasps: the learner follows the first grasp's point again with each model.
     pub raw_trajectory: Option<RawTrajectory>,
+    /// Whether the door pulled itself shut when last felt (`FeelCloser`), for the report.
+    pub self_closing: Option<bool>,
 }
 
 impl RunMemory {
@@ -94,6 +96,7 @@ impl RunMemory {
             last_model: None,
             grasps: 0,
             raw_trajectory: None,
+            self_closing: None,
         }
     }
 

@@ -15,6 +15,7 @@ mod manipulation_opening;
 mod manipulation_opening_obstacles;
 mod manipulation_projection;
 mod manipulation_unlatch;
+mod mission_closers;
 mod mission_sim;
 mod motion_guard;
 mod perception_cli;

@@ -18,3 +18,15 @@ impl Behavior for AlwaysFailure {
         cx.fail(Failure::code("AlwaysFailure"))
     }
 }
+
+/// Fails at once with a reason the tree names: a tree states why it gives up (a door that
+/// will not stay open, say) instead of `AlwaysFailure`.
+pub struct Fail {
+    pub failure: Failure,
+}
+
+impl Behavior for Fail {
+    fn tick(&mut self, cx: &mut TickContext<'_>) -> Status {
+        cx.fail(self.failure.clone())
+    }
+}

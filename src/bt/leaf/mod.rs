@@ -7,7 +7,7 @@ mod set_blackboard;
 mod skill;
 mod sleep;
 
-pub use always::{AlwaysFailure, AlwaysSuccess};
+pub use always::{AlwaysFailure, AlwaysSuccess, Fail};
 pub use context::{LeafContext, PortBindings};
 pub use script_leaf::{ScriptCondition, ScriptLeaf};
 pub use set_blackboard::SetBlackboard;

@@ -22,6 +22,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   Grasp: [success]
   IsHolding: [success]
   OpenWithTSR: [{ running: 20, then: { script: "opening = opening + 0.5" } }]

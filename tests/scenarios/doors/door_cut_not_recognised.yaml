@@ -15,6 +15,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   Grasp: [success]
   IsHolding: [success]
   OpenWithTSR: [{ script: "opening = opening + 0.5" }]

@@ -14,6 +14,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   Grasp: [{ failure: GraspMissed }, success]
   IsHolding: [success]
   OpenWithTSR: [{ script: "opening = opening + 0.5" }]

@@ -14,6 +14,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   RecallDoor:
     - success: { outputs: { prior: { model: revolute, radius: 0.8 }, handle_position: [3.9, 0.3, 1.0] } }
   Grasp: [success]

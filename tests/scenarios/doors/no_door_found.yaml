@@ -12,6 +12,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   DetectDoor: [{ failure: NoDoorFound }]
   Grasp: [success]
   IsHolding: [success]

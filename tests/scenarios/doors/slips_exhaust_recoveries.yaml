@@ -14,6 +14,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   Grasp: [success, { failure: GraspMissed }]
   IsHolding: [success, success, { failure: NotHolding }]
   OpenWithTSR: [{ failure: GripperSlipped }]

@@ -15,6 +15,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   Grasp: [success]
   IsHolding: [success]
   # The loop's 40 steps all fail to reach: the handle is out of the arm's reach from here.

@@ -13,6 +13,7 @@ mocks:
   IsDoorOpen: [{ script: "opening >= target" }]
   Retreat: [success]
   RecordSemanticMap: [success]
+  FeelCloser: [success]
   Grasp: [success]
   IsHolding: [success]
   Unlatch: [{ failure: GripperSlipped }, { failure: GripperSlipped }, success]

@@ -1,0 +1,86 @@
+//! Doors that close by themselves, on the simulator: `open_door` feels the closer's pull
+//! after the opening and ends holding such a door open, and `release_door` lets it go; a
+//! door held only by its friction is let go at once. The simulator's truth only scores.
+
+use std::sync::Arc;
+
+use jamb::backends::sim::{SimBackend, WorldSpec};
+use jamb::mission::{Executive, MissionConfig, MissionReport, Outcome, Params, RunOptions};
+
+/// The single-door world with a closing spring of `spring` N·m/rad and no random slips.
+fn world(spring: f64) -> String {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("config/worlds/single_door.yaml")).unwrap();
+    assert!(text.contains("spring: 0.5"), "the world file changed");
+    text.replace("spring: 0.5", &format!("spring: {spring}"))
+        .replace(
+            "seed: 7\n",
+            "seed: 7\ngripper: { slip_rate_per_metre: 0.0 }\n",
+        )
+}
+
+/// An executive with the shipped detector on a fresh simulator of `world`.
+fn executive(world: &str, name: &str) -> (Executive, SimBackend) {
+    let data = std::env::temp_dir().join(format!("jamb-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut config = MissionConfig::defaults_in(root);
+    config.data_dir = Some(data);
+    let detector = Arc::new(jamb::mission::executive::load_detector(&config).unwrap());
+    let sim = SimBackend::new(WorldSpec::from_yaml(world, "closer").unwrap()).unwrap();
+    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
+    (exec, sim)
+}
+
+fn run(exec: &Executive, tree: &str) -> MissionReport {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(exec.run_with(tree, Params::new(), RunOptions::default()))
+        .unwrap()
+}
+
+fn door_angle(sim: &SimBackend) -> f64 {
+    sim.ground_truth().door("door").unwrap().position
+}
+
+#[test]
+fn a_self_closing_door_is_held_open_until_it_is_released() {
+    let (exec, sim) = executive(&world(2.5), "closer-held");
+    let opened = run(&exec, "open_door");
+    eprintln!("{}", opened.summary());
+    assert_eq!(opened.outcome, Outcome::Success, "{}", opened.summary());
+    assert_eq!(opened.self_closing, Some(true), "{}", opened.summary());
+    assert_eq!(opened.holding_at_end, Some(true), "{}", opened.summary());
+    let held = door_angle(&sim);
+    assert!(held > 1.2, "held at {:.2} rad", held);
+    assert_eq!(
+        sim.ground_truth().compliance(),
+        None,
+        "the door is held with a stiff hand"
+    );
+    let door = opened.door.as_ref().expect("the door is recorded");
+    assert_eq!(door.self_closing, Some(true));
+
+    let released = run(&exec, "release_door");
+    eprintln!("{}", released.summary());
+    assert_eq!(released.outcome, Outcome::Success, "{}", released.summary());
+    assert_eq!(released.holding_at_end, Some(false));
+    let after = door_angle(&sim);
+    assert!(
+        after < held - 0.2,
+        "the released door swings shut: {held:.2} -> {after:.2} rad"
+    );
+}
+
+#[test]
+fn a_door_held_by_its_friction_is_let_go() {
+    let (exec, sim) = executive(&world(0.5), "closer-friction");
+    let report = run(&exec, "open_door");
+    eprintln!("{}", report.summary());
+    assert_eq!(report.outcome, Outcome::Success, "{}", report.summary());
+    assert_eq!(report.self_closing, Some(false), "{}", report.summary());
+    assert_eq!(report.holding_at_end, Some(false));
+    assert!(door_angle(&sim) > 1.2);
+}
