@@ -1,9 +1,11 @@
-//! Feeling for a door closer. Between opening steps the hand is stiff where the handle is:
-//! the push that drove the door against its friction is gone. A door held only by friction
-//! then rests, and the wrist reads about nothing; a closer that beats the friction pulls the
-//! handle back towards shut with the difference, `(k·θ − f)/r` at the handle, and the wrist
-//! feels that pull. Averaging a few readings at rest tells the two apart above the sensor's
-//! noise.
+//! Feeling for a door closer. Held still, a door rests anywhere within its friction band:
+//! the wrist may read the push that opened it or a little pull, whether or not a closer is
+//! fitted. So the hand eases off: it turns soft where it is, which drops its push on the
+//! handle to about nothing. A door held only by friction then stays and the wrist reads about
+//! zero; a closer that beats the friction swings the door back until the soft hand's
+//! deflection holds it, `(k·θ − f)/r` at the handle, a centimetre or two, and the wrist feels
+//! that pull. Averaged readings tell the two apart well above the sensor's noise; the hand
+//! turns stiff again where the door now is.
 
 use nalgebra::Vector3;
 
@@ -11,7 +13,7 @@ use super::error::ManipulationError;
 use super::opening_step::motion_tangent;
 use super::wrench::Tare;
 use crate::learning::ArticulationModel;
-use crate::robot::interface::{frames, Robot, RobotError};
+use crate::robot::interface::{frames, Compliance, MotionGuard, Robot, RobotError};
 
 /// How the closer is felt for.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +26,12 @@ pub struct CloserParams {
     pub samples: usize,
     /// Robot time between readings (s, default 0.05).
     pub period_s: f64,
+    /// Robot time the door gets to settle against the eased hand before the readings (s,
+    /// default 0.3).
+    pub settle_s: f64,
+    /// Linear stiffness of the eased hand (N/m, default 200: a 4 N closer moves the handle
+    /// 2 cm, a degree or two of the swing).
+    pub eased_stiffness: f64,
 }
 
 impl Default for CloserParams {
@@ -32,6 +40,8 @@ impl Default for CloserParams {
             threshold_n: 1.0,
             samples: 10,
             period_s: 0.05,
+            settle_s: 0.3,
+            eased_stiffness: 200.0,
         }
     }
 }
@@ -53,12 +63,16 @@ pub async fn feel_closer(
     tare: &Tare,
     params: &CloserParams,
 ) -> Result<CloserReading, FeelCloserError> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    let not_negative = |v: f64| v.is_finite() && v >= 0.0;
     if params.samples == 0
-        || !(params.threshold_n.is_finite() && params.threshold_n > 0.0)
-        || !(params.period_s.is_finite() && params.period_s >= 0.0)
+        || !positive(params.threshold_n)
+        || !positive(params.eased_stiffness)
+        || !not_negative(params.period_s)
+        || !not_negative(params.settle_s)
     {
         return Err(ManipulationError::BadParameter(
-            "samples and threshold must be > 0, the period ≥ 0".into(),
+            "samples, threshold and stiffness must be > 0, the times ≥ 0".into(),
         )
         .into());
     }
@@ -66,6 +80,33 @@ pub async fn feel_closer(
     let pull = palm.rotation * -Vector3::z();
     // The direction the handle moves as the door opens.
     let opening = motion_tangent(model, &palm.translation.vector, &pull);
+    let eased = Compliance {
+        linear: Vector3::repeat(params.eased_stiffness),
+        angular: Vector3::repeat(EASED_ANGULAR),
+    };
+    let guard = MotionGuard::compliant(robot, eased).await?;
+    let felt = mean_pull(robot, tare, &palm.rotation, &opening, params).await;
+    let stiff = guard.finish().await;
+    let pull_back_n = felt?;
+    stiff?;
+    Ok(CloserReading {
+        pull_back_n,
+        self_closing: pull_back_n > params.threshold_n,
+    })
+}
+
+/// Rotational stiffness of the eased hand (N·m/rad): the wrist yields, as when opening.
+const EASED_ANGULAR: f64 = 2.0;
+
+/// The mean force (N) pulling the hand against `opening` after the settling time.
+async fn mean_pull(
+    robot: &Robot,
+    tare: &Tare,
+    palm: &nalgebra::UnitQuaternion<f64>,
+    opening: &Vector3<f64>,
+    params: &CloserParams,
+) -> Result<f64, RobotError> {
+    robot.clock.sleep(params.settle_s).await?;
     let mut sum = 0.0;
     for i in 0..params.samples {
         if i > 0 {
@@ -73,13 +114,9 @@ pub async fn feel_closer(
         }
         let f_palm = tare.read(robot).await?.force;
         // Environment on hand: a door pulling shut pulls the hand against its opening.
-        sum += -(palm.rotation * f_palm).dot(&opening);
+        sum += -(palm * f_palm).dot(opening);
     }
-    let pull_back_n = sum / params.samples as f64;
-    Ok(CloserReading {
-        pull_back_n,
-        self_closing: pull_back_n > params.threshold_n,
-    })
+    Ok(sum / params.samples as f64)
 }
 
 /// Why the closer could not be felt for.

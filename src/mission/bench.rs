@@ -21,6 +21,10 @@ pub struct EpisodeResult {
     pub seed: u64,
     pub class: String,
     pub revolute: bool,
+    /// The door has a closer that beats its friction.
+    pub self_closing: bool,
+    /// The pull towards shut the wrist felt after the opening (N), when it was felt for.
+    pub closer_pull_n: Option<f64>,
     /// The tree succeeded and the simulator's door is open to at least 90% of the target.
     pub success: bool,
     /// Why not: the tree's failure reason, or `NotOpenEnough` when the tree reported success
@@ -90,6 +94,8 @@ pub fn run_episode(
         seed: e.seed,
         class: e.class.to_string(),
         revolute: e.revolute,
+        self_closing: e.self_closing,
+        closer_pull_n: report.closer_pull_n,
         success,
         failure,
         opening: truth.position,
@@ -153,6 +159,8 @@ pub struct Summary {
     pub model_accuracy: f64,
     pub mean_wall_s: f64,
     pub by_class: BTreeMap<String, (usize, usize)>,
+    /// Hinged doors with and without a closer: (successes, episodes).
+    pub by_closer: BTreeMap<String, (usize, usize)>,
 }
 
 /// Aggregates episode results.
@@ -160,6 +168,7 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
     let mut failures = BTreeMap::new();
     let mut recoveries = BTreeMap::new();
     let mut by_class: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+    let mut by_closer: BTreeMap<String, (usize, usize)> = BTreeMap::new();
     let mut with_recoveries = 0;
     for r in results {
         if let Some(f) = &r.failure {
@@ -173,8 +182,16 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
         }
         let c = by_class.entry(r.class.clone()).or_default();
         c.1 += 1;
-        if r.success {
-            c.0 += 1;
+        c.0 += usize::from(r.success);
+        if r.revolute {
+            let key = if r.self_closing {
+                "hinged, self-closing"
+            } else {
+                "hinged, stays put"
+            };
+            let c = by_closer.entry(key.to_string()).or_default();
+            c.1 += 1;
+            c.0 += usize::from(r.success);
         }
     }
     let ok: Vec<&EpisodeResult> = results.iter().filter(|r| r.success).collect();
@@ -199,6 +216,7 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
         ),
         mean_wall_s: mean(&mut results.iter().map(|r| r.wall_s), results.len()),
         by_class,
+        by_closer,
     }
 }
 
@@ -208,7 +226,7 @@ impl Summary {
         use std::fmt::Write as _;
         let mut s = String::new();
         let _ = writeln!(s, "== {label}: {} episodes", self.episodes);
-        for (class, (ok, n)) in &self.by_class {
+        for (class, (ok, n)) in self.by_class.iter().chain(&self.by_closer) {
             let _ = writeln!(s, "  {class}: {ok}/{n}");
         }
         let _ = writeln!(s, "  failures: {}", fmt_map(&self.failures));

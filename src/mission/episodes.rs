@@ -1,7 +1,8 @@
 //! Randomised door-world episodes for the mission benchmark: one door in front of the robot
 //! with a random kind and class, hinge side, radius (0.3–1.0 m), handle type and
-//! orientation, latch direction, friction and spring, a perturbed robot start pose, camera
-//! noise and a random slip rate around the thesis's.
+//! orientation, latch direction, friction and spring (a closer on about a fifth of hinged
+//! doors), a perturbed robot start pose, camera noise and a random slip rate around the
+//! thesis's.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -19,9 +20,15 @@ pub struct Episode {
     pub radius: f64,
     /// The opening the tree is asked for (rad or m).
     pub target: f64,
+    /// A hinged door with a closer that beats its friction: it swings shut when let go.
+    pub self_closing: bool,
     /// The world file's text.
     pub world: String,
 }
+
+/// The opening asked of hinged doors (rad) and of drawers (m).
+pub const TARGET_RAD: f64 = 1.4;
+pub const TARGET_M: f64 = 0.3;
 
 /// The name the generated door has in the world.
 pub const DOOR_NAME: &str = "door";
@@ -50,6 +57,7 @@ pub fn episode(seed: u64) -> Episode {
     let outliers = rng.random_range(0.0..0.01);
     let slip_rate = rng.random_range(0.05..0.2);
     let mut radius = 0.0;
+    let mut self_closing = false;
     let door = if revolute {
         radius = rng.random_range(0.3..1.0);
         let margin = rng.random_range(0.05..0.09);
@@ -126,7 +134,15 @@ pub fn episode(seed: u64) -> Episode {
         let friction = rng.random_range(0.1..0.8);
         // A closing spring weaker than friction over the whole swing: the door stays where
         // it is left (self-closing doors would shut after the release).
-        let spring = rng.random_range(0.0..0.9) * friction / limit_deg.to_radians();
+        let mut spring = rng.random_range(0.0..0.9) * friction / limit_deg.to_radians();
+        // About a fifth have a closer: at the target it pulls the handle back towards shut
+        // with 1.5-6 N beyond the friction (a light room-door closer, a fridge's), so the
+        // door swings shut from a few tens of degrees when let go.
+        self_closing = rng.random_bool(0.2);
+        if self_closing {
+            let pull_at_target = rng.random_range(1.5..6.0);
+            spring = (pull_at_target * radius + friction) / TARGET_RAD;
+        }
         format!(
             "  - name: {DOOR_NAME}\n    kind: revolute\n    pose: {{ xyz: [{distance:.3}, {lateral:.3}, {centre_z:.3}], yaw_deg: {yaw:.1} }}\n\
              \x20   panel: {{ width: {width:.3}, height: {height:.3}, thickness: 0.03 }}\n    hinge: {hinge}\n    opens: pull\n\
@@ -159,7 +175,8 @@ pub fn episode(seed: u64) -> Episode {
         class,
         revolute,
         radius,
-        target: if revolute { 1.4 } else { 0.3 },
+        target: if revolute { TARGET_RAD } else { TARGET_M },
+        self_closing,
         world,
     }
 }
@@ -184,5 +201,7 @@ mod tests {
             classes.insert(e.class);
         }
         assert_eq!(classes.len(), 4);
+        let closers = (0..200).filter(|&s| episode(s).self_closing).count();
+        assert!((20..60).contains(&closers), "{closers} of 200 self-closing");
     }
 }

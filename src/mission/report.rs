@@ -73,6 +73,9 @@ pub struct MissionReport {
     /// Whether the door pulls itself shut, as the wrist felt it (`FeelCloser`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub self_closing: Option<bool>,
+    /// The pull towards shut the wrist felt at the end of the opening (N).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closer_pull_n: Option<f64>,
     /// Whether the hand still holds a handle at the end, as the gripper reports it: a
     /// self-closing door held open until a mission (`release_door`) lets it go.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -119,6 +122,9 @@ impl MissionReport {
                 "  opening reached: {o:.3} ({:.1} deg if hinged)",
                 o.to_degrees()
             );
+        }
+        if let Some(pull) = self.closer_pull_n {
+            let _ = writeln!(s, "  pull towards shut at the end: {pull:.1} N");
         }
         match (self.self_closing, self.holding_at_end) {
             (Some(true), Some(true)) => {

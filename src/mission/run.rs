@@ -355,7 +355,7 @@ fn build_report(
         merged_with_experience: memory.prior_used.map(|(i, _)| i),
     });
     let door_id = memory.known_door.clone();
-    let memory_self_closing = memory.self_closing;
+    let closer = memory.closer;
     drop(memory);
     let door = door_id.and_then(|id| {
         executive
@@ -387,7 +387,8 @@ fn build_report(
         recoveries,
         opening,
         model,
-        self_closing: memory_self_closing,
+        self_closing: closer.map(|c| c.self_closing),
+        closer_pull_n: closer.map(|c| c.pull_back_n),
         door,
         holding_at_end: None,
         safe_stop_error: None,

@@ -51,7 +51,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
                 FeelCloserError::Robot(r) => robot_failure(r),
                 FeelCloserError::Input(why) => fail("BadParameter", why.to_string()),
             })?;
-        services.memory().self_closing = Some(reading.self_closing);
+        services.memory().closer = Some(reading);
         ctx.set_output("self_closing", reading.self_closing)?;
         ctx.set_output("pull_back_n", reading.pull_back_n)?;
         Ok(())

@@ -9,6 +9,7 @@ use std::ops::Deref;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use crate::learning::{ExperienceStore, ModelKind, Selection};
+use crate::manipulation::CloserReading;
 use crate::robot::interface::CameraFrame;
 
 use super::grasp_offset::RawTrajectory;
@@ -76,8 +77,8 @@ pub struct RunMemory {
     /// The raw observations behind the trajectory the skills wrote last, with its
     /// re-grasps: the learner follows the first grasp's point again with each model.
     pub raw_trajectory: Option<RawTrajectory>,
-    /// Whether the door pulled itself shut when last felt (`FeelCloser`), for the report.
-    pub self_closing: Option<bool>,
+    /// What `FeelCloser` last felt, for the report.
+    pub closer: Option<CloserReading>,
 }
 
 impl RunMemory {
@@ -96,7 +97,7 @@ impl RunMemory {
             last_model: None,
             grasps: 0,
             raw_trajectory: None,
-            self_closing: None,
+            closer: None,
         }
     }
 
