@@ -188,7 +188,7 @@ impl SemanticMap {
             .query_row(
                 &sql,
                 params![point.x, point.y, point.z, class.map(|c| c.name())],
-                |row| Ok((raw_from_row(row)?, row.get::<_, f64>(11)?)),
+                |row| Ok((raw_from_row(row)?, row.get::<_, f64>(12)?)),
             )
             .optional()?;
         raw.map(|(r, d2)| decode(r).map(|d| (d, d2.sqrt())))

@@ -55,6 +55,8 @@ fn mocked_run(dir: &Path) -> (PathBuf, usize) {
             "Retreat=success",
             "--mock",
             "RecordSemanticMap=success",
+            "--mock",
+            "FeelCloser=success",
         ])
         .status()
         .unwrap();
