@@ -234,6 +234,34 @@ fn an_older_database_gains_the_opening_starts_column() {
 }
 
 #[test]
+fn an_older_database_keeps_its_doors_and_gains_the_self_closing_column() {
+    let dir = scratch("old_doors");
+    let path = dir.join("old.sqlite");
+    {
+        let conn = rusqlite::Connection::open(&path).unwrap();
+        conn.execute_batch(
+            "CREATE TABLE doors (id TEXT PRIMARY KEY, class TEXT NOT NULL, x REAL NOT NULL, \
+             y REAL NOT NULL, z REAL NOT NULL, orientation TEXT NOT NULL, model TEXT, \
+             parameters TEXT, trajectory TEXT NOT NULL, opening REAL, last_opened_unix INTEGER, \
+             failures INTEGER NOT NULL DEFAULT 0);
+             INSERT INTO doors (id, class, x, y, z, orientation, trajectory) \
+             VALUES ('pantry', 'cabinet_door', 1.0, 2.0, 0.5, '[0.0,0.0,0.0,1.0]', '[]');",
+        )
+        .unwrap();
+    }
+    let mut map = SemanticMap::open(&path).unwrap();
+    let mut pantry = map.door("pantry").unwrap().expect("the old door is kept");
+    assert_eq!(pantry.self_closing, None);
+    pantry.self_closing = Some(true);
+    map.upsert_door(&pantry).unwrap();
+    let (near, _) = map
+        .nearest_door(&Vector3::new(1.0, 2.0, 0.5), None)
+        .unwrap()
+        .unwrap();
+    assert_eq!(near.self_closing, Some(true));
+}
+
+#[test]
 fn yaml_export_import_round_trips() {
     let dir = scratch("yaml");
     let mut map = SemanticMap::open(dir.join("a.sqlite")).unwrap();
