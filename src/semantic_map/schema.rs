@@ -51,23 +51,23 @@ CREATE TABLE IF NOT EXISTS missions (
 CREATE INDEX IF NOT EXISTS missions_by_finish ON missions(finished_unix);
 ";
 
-/// Columns added since version 1, for databases created before them.
+/// Columns added since version 1 (table, column, type), for databases created before them.
+const ADDED_COLUMNS: [(&str, &str, &str); 2] = [
+    ("experiences", "opening_starts", "TEXT"),
+    ("doors", "self_closing", "INTEGER"),
+];
+
+/// Adds each of [`ADDED_COLUMNS`] a database lacks.
 fn add_missing_columns(conn: &Connection) -> Result<(), MapError> {
-    let has_starts: bool = conn.query_row(
-        "SELECT COUNT(*) > 0 FROM pragma_table_info('experiences') WHERE name = 'opening_starts'",
-        [],
-        |r| r.get(0),
-    )?;
-    if !has_starts {
-        conn.execute_batch("ALTER TABLE experiences ADD COLUMN opening_starts TEXT")?;
-    }
-    let has_self_closing: bool = conn.query_row(
-        "SELECT COUNT(*) > 0 FROM pragma_table_info('doors') WHERE name = 'self_closing'",
-        [],
-        |r| r.get(0),
-    )?;
-    if !has_self_closing {
-        conn.execute_batch("ALTER TABLE doors ADD COLUMN self_closing INTEGER")?;
+    for (table, column, kind) in ADDED_COLUMNS {
+        let has: bool = conn.query_row(
+            "SELECT COUNT(*) > 0 FROM pragma_table_info(?1) WHERE name = ?2",
+            [table, column],
+            |r| r.get(0),
+        )?;
+        if !has {
+            conn.execute_batch(&format!("ALTER TABLE {table} ADD COLUMN {column} {kind}"))?;
+        }
     }
     Ok(())
 }
