@@ -5,11 +5,11 @@
 use std::sync::Arc;
 
 use crate::bt::{LeafContext, LeafFuture};
-use crate::manipulation::{feel_closer, CloserParams, FeelCloserError, Tare};
+use crate::manipulation::{feel_closer, CloserParams, FeelCloserError};
 
 use super::failures::{fail, robot_failure};
 use super::run_scope::RunScope;
-use super::values::{HoldValue, ModelValue};
+use super::values::{tare_of, HoldValue, ModelValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -41,10 +41,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         };
         let robot = &services.robot;
         let hold: Option<HoldValue> = ctx.input_opt("hold")?;
-        let tare = match hold {
-            Some(h) => h.tare,
-            None => Tare::take(robot).await.map_err(robot_failure)?,
-        };
+        let tare = tare_of(hold.as_ref(), robot).await?;
         let reading = feel_closer(robot, &model.model, &tare, &params)
             .await
             .map_err(|e| match e {

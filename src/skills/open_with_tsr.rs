@@ -10,12 +10,12 @@ use nalgebra::Vector3;
 use crate::bt::{LeafContext, LeafFuture};
 use crate::learning::models::unwrap_angle;
 use crate::learning::ArticulationModel;
-use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams, Tare};
+use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams};
 
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
 use super::run_scope::RunScope;
-use super::values::{trajectory_points, HoldValue, ModelValue, TrajectoryValue};
+use super::values::{tare_of, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -65,10 +65,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         };
         let robot = &services.robot;
         let hold: Option<HoldValue> = ctx.input_opt("hold")?;
-        let tare = match hold {
-            Some(h) => h.tare,
-            None => Tare::take(robot).await.map_err(robot_failure)?,
-        };
+        let tare = tare_of(hold.as_ref(), robot).await?;
         let grasp = hold.map_or(0, |h| h.grasp);
         let hypothesis = model.as_ref().map(|m| m.model);
         let step = {

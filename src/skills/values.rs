@@ -115,6 +115,20 @@ pub struct HoldValue {
     pub anchor: Option<PoseValue>,
 }
 
+/// The wrench zero of `hold`, or one taken now when no grasp was handed over (a step run on
+/// its own, a mocked `Grasp`).
+pub async fn tare_of(
+    hold: Option<&HoldValue>,
+    robot: &crate::robot::interface::Robot,
+) -> Result<crate::manipulation::Tare, Failure> {
+    match hold {
+        Some(h) => Ok(h.tare),
+        None => crate::manipulation::Tare::take(robot)
+            .await
+            .map_err(super::failures::robot_failure),
+    }
+}
+
 /// The trajectory as vectors.
 pub fn trajectory_points(t: &TrajectoryValue) -> Vec<Vector3<f64>> {
     t.iter().map(|p| Vector3::from(*p)).collect()
