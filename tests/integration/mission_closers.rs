@@ -2,10 +2,10 @@
 //! after the opening and ends holding such a door open, and `release_door` lets it go; a
 //! door held only by its friction is let go at once. The simulator's truth only scores.
 
-use std::sync::Arc;
+use jamb::backends::sim::SimBackend;
+use jamb::mission::{Executive, MissionReport, Outcome, Params, RunOptions};
 
-use jamb::backends::sim::{SimBackend, WorldSpec};
-use jamb::mission::{Executive, MissionConfig, MissionReport, Outcome, Params, RunOptions};
+use super::sim_support::world_executive;
 
 /// The single-door world with a closing spring of `spring` N·m/rad and no random slips.
 fn world(spring: f64) -> String {
@@ -17,19 +17,6 @@ fn world(spring: f64) -> String {
             "seed: 7\n",
             "seed: 7\ngripper: { slip_rate_per_metre: 0.0 }\n",
         )
-}
-
-/// An executive with the shipped detector on a fresh simulator of `world`.
-fn executive(world: &str, name: &str) -> (Executive, SimBackend) {
-    let data = std::env::temp_dir().join(format!("jamb-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&data);
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut config = MissionConfig::defaults_in(root);
-    config.data_dir = Some(data);
-    let detector = Arc::new(jamb::mission::executive::load_detector(&config).unwrap());
-    let sim = SimBackend::new(WorldSpec::from_yaml(world, "closer").unwrap()).unwrap();
-    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
-    (exec, sim)
 }
 
 fn run(exec: &Executive, tree: &str) -> MissionReport {
@@ -47,7 +34,7 @@ fn door_angle(sim: &SimBackend) -> f64 {
 
 #[test]
 fn a_self_closing_door_is_held_open_until_it_is_released() {
-    let (exec, sim) = executive(&world(2.5), "closer-held");
+    let (exec, sim) = world_executive(&world(2.5), "closer-held");
     let opened = run(&exec, "open_door");
     eprintln!("{}", opened.summary());
     assert_eq!(opened.outcome, Outcome::Success, "{}", opened.summary());
@@ -76,7 +63,7 @@ fn a_self_closing_door_is_held_open_until_it_is_released() {
 
 #[test]
 fn a_door_held_by_its_friction_is_let_go() {
-    let (exec, sim) = executive(&world(0.5), "closer-friction");
+    let (exec, sim) = world_executive(&world(0.5), "closer-friction");
     let report = run(&exec, "open_door");
     eprintln!("{}", report.summary());
     assert_eq!(report.outcome, Outcome::Success, "{}", report.summary());

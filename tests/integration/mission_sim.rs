@@ -361,14 +361,7 @@ fn run_world(
     tree: &str,
     params: Params,
 ) -> (jamb::mission::MissionReport, Vec<String>) {
-    let data = tempdir("mission-world");
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut config = MissionConfig::defaults_in(root);
-    config.data_dir = Some(data);
-    let detector = Arc::new(jamb::mission::executive::load_detector(&config).unwrap());
-    let sim = SimBackend::new(jamb::backends::sim::WorldSpec::from_yaml(world, "episode").unwrap())
-        .unwrap();
-    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
+    let (exec, _sim) = super::sim_support::world_executive(world, "mission-world");
     let trace = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
     let options = RunOptions {
         observers: vec![Box::new(Recorder(trace.clone()))],

@@ -151,3 +151,19 @@ pub async fn grasp_door_handle(
     assert!(robot.gripper.grasp(30.0).await.unwrap());
     target
 }
+
+/// An executive with the shipped detector on a fresh simulator of `world` (a world file's
+/// text), its semantic map in an empty scratch directory named after `name`; the simulator
+/// beside it, for its truth only.
+pub fn world_executive(world: &str, name: &str) -> (jamb::mission::Executive, SimBackend) {
+    let data = std::env::temp_dir().join(format!("jamb-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    std::fs::create_dir_all(&data).unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut config = jamb::mission::MissionConfig::defaults_in(root);
+    config.data_dir = Some(data);
+    let detector = std::sync::Arc::new(jamb::mission::executive::load_detector(&config).unwrap());
+    let sim = sim(world);
+    let exec = jamb::mission::Executive::with_robot(config, sim.robot(), detector).unwrap();
+    (exec, sim)
+}
