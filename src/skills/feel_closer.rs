@@ -9,7 +9,7 @@ use crate::manipulation::{feel_closer, CloserParams, FeelCloserError};
 
 use super::failures::{fail, robot_failure};
 use super::run_scope::RunScope;
-use super::values::{tare_of, HoldValue, ModelValue};
+use super::values::{tare_or_take, HoldValue, ModelValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -41,7 +41,8 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         };
         let robot = &services.robot;
         let hold: Option<HoldValue> = ctx.input_opt("hold")?;
-        let tare = tare_of(hold.as_ref(), robot).await?;
+        // The zero from before the door was pulled: a closer's pull is all of it.
+        let tare = tare_or_take(hold.map(|h| h.grasped_tare.unwrap_or(h.tare)), robot).await?;
         let reading = feel_closer(robot, &model.model, &tare, &params)
             .await
             .map_err(|e| match e {

@@ -44,6 +44,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             point: [p.x, p.y, p.z],
             grasp: previous.as_ref().map_or(1, |h| h.grasp + 1),
             anchor: previous.and_then(|h| h.anchor).or(handle.map(|h| h.frame)),
+            grasped_tare: Some(tare),
         };
         ctx.set_output("hold", hold)?;
         Ok(())

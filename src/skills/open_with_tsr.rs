@@ -15,7 +15,7 @@ use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams};
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
 use super::run_scope::RunScope;
-use super::values::{tare_of, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
+use super::values::{tare_or_take, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -65,7 +65,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         };
         let robot = &services.robot;
         let hold: Option<HoldValue> = ctx.input_opt("hold")?;
-        let tare = tare_of(hold.as_ref(), robot).await?;
+        let tare = tare_or_take(hold.map(|h| h.tare), robot).await?;
         let grasp = hold.map_or(0, |h| h.grasp);
         let hypothesis = model.as_ref().map(|m| m.model);
         let step = {

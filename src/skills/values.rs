@@ -113,16 +113,22 @@ pub struct HoldValue {
     pub grasp: u32,
     #[serde(default)]
     pub anchor: Option<PoseValue>,
+    /// The zero taken as the fingers closed, before anything pulled on the door. `Unlatch`'s
+    /// re-zero keeps whatever the freed handle still pulled with, which is right for the
+    /// steps' constraint force but hides part of a force the door itself exerts (a closer's
+    /// pull), which is read against this one.
+    #[serde(default)]
+    pub grasped_tare: Option<crate::manipulation::Tare>,
 }
 
-/// The wrench zero of `hold`, or one taken now when no grasp was handed over (a step run on
-/// its own, a mocked `Grasp`).
-pub async fn tare_of(
-    hold: Option<&HoldValue>,
+/// `tare`, or a wrench zero taken now when no grasp handed one over (a step run on its own,
+/// a mocked `Grasp`).
+pub async fn tare_or_take(
+    tare: Option<crate::manipulation::Tare>,
     robot: &crate::robot::interface::Robot,
 ) -> Result<crate::manipulation::Tare, Failure> {
-    match hold {
-        Some(h) => Ok(h.tare),
+    match tare {
+        Some(t) => Ok(t),
         None => crate::manipulation::Tare::take(robot)
             .await
             .map_err(super::failures::robot_failure),
