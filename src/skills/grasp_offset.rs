@@ -1,8 +1,9 @@
 //! A re-grasp after a slip lands elsewhere on the handle (another point of a bar, another
-//! depth on a lever). The handle trajectory keeps following the point of the first grasp:
-//! later observations are moved back by the offset between the two grasp points, turned
-//! with the door since the re-grasp, so the learner sees one point on one circle or line
-//! instead of two paths with a jump between them.
+//! depth on a lever), and the door may have moved while it was let go (a closer swings it
+//! back). The handle trajectory keeps following the point of the first grasp: later
+//! observations are moved back by the offset between the two grasp points, turned with the
+//! door since the re-grasp, so the learner sees one point on one circle or line instead of
+//! two paths with a jump between them, and the opening is where the door now is.
 //!
 //! How the offset turns depends on the model, so the raw observations are kept
 //! ([`RawTrajectory`]) and the whole trajectory is followed again with each new model:
@@ -24,11 +25,35 @@ pub struct GraspOffset {
 
 impl GraspOffset {
     /// The offset of a re-grasp at `regrasped` from the followed point, last seen at
-    /// `followed` (the door stays where it was while the hand lets go and grasps again).
-    pub fn between(followed: &Vector3<f64>, regrasped: &Vector3<f64>) -> Self {
+    /// `followed` before the hand let go. A handle is grasped again across the door's motion
+    /// (along a bar, at another height), not along it, so both grasp points share the
+    /// door's configuration along `model`: the followed point is first carried along the
+    /// model to the re-grasp's configuration, which is where a door that moved while it was
+    /// let go now stands. Without a model the door is taken to have stayed.
+    pub fn between(
+        followed: &Vector3<f64>,
+        regrasped: &Vector3<f64>,
+        model: Option<&ArticulationModel>,
+    ) -> Self {
+        let followed_now = match model {
+            Some(m @ ArticulationModel::Revolute { center, axis, .. }) => {
+                let from = m.configuration(followed);
+                let to = unwrap_angle(m.configuration(regrasped), from);
+                match Unit::try_new(*axis, 1e-9) {
+                    Some(axis) => {
+                        center + Rotation3::from_axis_angle(&axis, to - from) * (followed - center)
+                    }
+                    None => *followed,
+                }
+            }
+            Some(ArticulationModel::Prismatic { direction, .. }) => {
+                followed + direction * (regrasped - followed).dot(direction)
+            }
+            _ => *followed,
+        };
         GraspOffset {
             regrasped: *regrasped,
-            offset: regrasped - followed,
+            offset: regrasped - followed_now,
         }
     }
 
@@ -106,7 +131,9 @@ impl RawTrajectory {
         let mut regrasps = self.regrasps.iter().peekable();
         for (i, p) in self.points.iter().enumerate() {
             while let Some((_, at)) = regrasps.next_if(|(start, _)| *start == i) {
-                offset = followed.last().map(|last| GraspOffset::between(last, at));
+                offset = followed
+                    .last()
+                    .map(|last| GraspOffset::between(last, at, model));
             }
             followed.push(match &offset {
                 Some(o) => o.followed_point(p, model),
@@ -163,7 +190,7 @@ mod tests {
         // Hinge on the z axis at the origin; first grasp 0.6 m out, re-grasp 0.5 m out and
         // 3 cm higher (another point of a bar), both at 0.4 rad when the hand re-grasps.
         let door = hinged_at_origin(0.6);
-        let g = GraspOffset::between(&at(0.6, 0.0, 0.4), &at(0.5, 0.03, 0.4));
+        let g = GraspOffset::between(&at(0.6, 0.0, 0.4), &at(0.5, 0.03, 0.4), Some(&door));
         for a in [0.4, 0.7, 1.2] {
             let followed = g.followed_point(&at(0.5, 0.03, a), Some(&door));
             assert!((followed - at(0.6, 0.0, a)).norm() < 1e-12, "at {a} rad");
@@ -171,8 +198,43 @@ mod tests {
     }
 
     #[test]
+    fn a_door_that_swung_back_while_let_go_is_followed_from_where_it_now_is() {
+        // A closer swings the door from 0.8 back to 0.3 rad between the slip and the
+        // re-grasp, which lands 0.1 m nearer the hinge.
+        let door = hinged_at_origin(0.6);
+        let mut raw = RawTrajectory::starting(vec![at(0.6, 0.0, 0.0), at(0.6, 0.0, 0.8)], 1);
+        raw.extend(
+            2,
+            &[at(0.5, 0.0, 0.3), at(0.5, 0.0, 0.6), at(0.5, 0.0, 1.0)],
+        );
+        // The re-grasp's own first observation marks where it began; the steps go on from it.
+        let followed = raw.followed(Some(&door));
+        assert_eq!(followed.len(), 4);
+        for (p, a) in followed.iter().zip([0.0, 0.8, 0.6, 1.0]) {
+            assert!((p - at(0.6, 0.0, a)).norm() < 1e-12, "at {a} rad: {p:?}");
+        }
+        // A drawer pushed back 5 cm while let go, re-grasped 2 cm to the side.
+        let drawer = ArticulationModel::Prismatic {
+            origin: Vector3::zeros(),
+            direction: Vector3::x(),
+        };
+        let mut raw = RawTrajectory::starting(vec![Vector3::zeros(), Vector3::x() * 0.2], 1);
+        raw.extend(
+            2,
+            &[Vector3::new(0.15, 0.02, 0.0), Vector3::new(0.3, 0.02, 0.0)],
+        );
+        let followed = raw.followed(Some(&drawer));
+        assert_eq!(followed.len(), 3);
+        assert!((followed[2] - Vector3::new(0.3, 0.0, 0.0)).norm() < 1e-12);
+    }
+
+    #[test]
     fn along_a_line_the_offset_stays() {
-        let g = GraspOffset::between(&Vector3::new(0.2, 0.0, 0.0), &Vector3::new(0.2, 0.05, 0.0));
+        let g = GraspOffset::between(
+            &Vector3::new(0.2, 0.0, 0.0),
+            &Vector3::new(0.2, 0.05, 0.0),
+            None,
+        );
         let p = g.followed_point(&Vector3::new(0.3, 0.05, 0.0), None);
         assert!((p - Vector3::new(0.3, 0.0, 0.0)).norm() < 1e-12);
     }
