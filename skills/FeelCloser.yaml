@@ -3,6 +3,7 @@ description: With the opening reached and the handle held by a stiff hand, avera
 ports:
   hold: { type: Hold, default: null, description: "the grasp (Grasp, Unlatch): the wrench zero taken as the fingers closed, before the door was pulled; without one the wrench is zeroed now, which hides a pull already there" }
   model: { type: KinematicModel, description: the learned model the door moves along }
+  opens: { type: string, default: null, description: "which way the door opens from the grasp, pull or push (Unlatch); null: pull" }
   self_closing: { direction: output, type: bool, description: the door pulls itself shut }
   pull_back_n: { direction: output, type: float, description: "mean force pulling the handle towards shut (N; negative leans open)" }
 parameters:

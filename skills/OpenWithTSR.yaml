@@ -2,7 +2,8 @@ name: OpenWithTSR
 description: One opening step - moves the handle by an increment along the current kinematic-model hypothesis inside its Task Space Region, with the hand compliant across the motion; records the handle trajectory and the wrench.
 ports:
   hold: { type: Hold, default: null, description: "the grasp (Grasp, Unlatch): its wrench zero shows the force built up over the steps; without one the wrench is zeroed now" }
-  model: { type: KinematicModel, default: null, description: "the hypothesis to follow; null assumes a prismatic pull along the door normal (thesis)" }
+  model: { type: KinematicModel, default: null, description: "the hypothesis to follow; null assumes a straight pull (or push) along the door normal (thesis)" }
+  opens: { type: string, default: null, description: "which way the door opens from the grasp, pull or push (Unlatch); null: pull" }
   trajectory: { direction: inout, type: Trajectory, description: "observed handle positions, extended by this step" }
   opening: { direction: output, type: float, description: "opening reached so far (rad or m)" }
   handle_at: { direction: output, type: Point, description: "where the handle is now (odom): where to look after a slip" }

@@ -8,6 +8,7 @@ ports:
   trajectory: { type: Trajectory, default: null }
   opening: { type: float, default: 0.0 }
   self_closing: { type: bool, default: null, description: "whether the door pulls itself shut (FeelCloser); null keeps what is stored" }
+  opens: { type: string, default: null, description: "which way the door opens, pull or push (Unlatch); null keeps what is stored" }
   door_id: { direction: output, type: string, description: the id the door is stored under }
 failures:
   StoreFailed: the semantic map could not be written

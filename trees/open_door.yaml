@@ -1,5 +1,6 @@
 # Open a door of any class (thesis ch. 5 and 6): recall the door if it is known, grasp the
-# handle, unlatch, open in steps while learning the model, release, retreat and remember
+# handle, unlatch (which finds whether it is pulled or pushed; a known door is moved the
+# stored way first), open in steps while learning the model, release, retreat and remember
 # the door. Recovery is in the tree: a missed grasp re-estimates the pose (GraspHandle), a
 # slip while unlatching re-grasps and unlatches again (recover_unlatch_slip), a
 # model mismatch switches hypothesis (StepUntilOpen), a slip re-grasps where the door now
@@ -17,11 +18,12 @@ trees:
     root:
       Sequence:
         # No failure yet: the recovery conditions below read `last_failure`; the door is not
-        # known to close by itself until the wrist feels it.
-        - Script: { code: "last_failure := 'None'; self_closing := false; holding_open := false" }
+        # known to close by itself until the wrist feels it, nor which way it opens until
+        # the map or the wrist says.
+        - Script: { code: "last_failure := 'None'; self_closing := false; holding_open := false; opens := ''" }
         - Fallback:
             - Sequence:
-                - RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
+                - RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}", opens: "{opens}" }
                 - Script: { code: "known := true; unknown := false" }
             - Script: { code: "known := false; unknown := true" }
         # A known door's stored model is the first hypothesis.
@@ -35,12 +37,12 @@ trees:
         - Fallback:
             name: recover_unlatch_slip
             children:
-              - Unlatch: { hold: "{hold}", turn: "{turn}", trajectory: "{trajectory}" }
+              - Unlatch: { hold: "{hold}", opens: "{opens}", turn: "{turn}", trajectory: "{trajectory}" }
               - Sequence:
                   _skipIf: "last_failure != GripperSlipped"
                   children:
                     - Regrasp: { door_class: "{door_class}", near: "{handle_point}", handle: "{handle}", hold: "{hold}" }
-                    - Unlatch: { hold: "{hold}", turn: "{turn}", trajectory: "{trajectory}" }
+                    - Unlatch: { hold: "{hold}", opens: "{opens}", turn: "{turn}", trajectory: "{trajectory}" }
         - RetryUntilSuccessful:
             name: recover_slips
             num_attempts: "{open_attempts}"
@@ -56,13 +58,14 @@ trees:
                     target: "{target}"
                     prior: "{prior}"
                     model: "{model}"
+                    opens: "{opens}"
                     trajectory: "{trajectory}"
                     opening: "{opening}"
                     handle_at: "{handle_at}"
                     hold: "{hold}"
         # A door that pulls itself shut is held open at the end (until a mission such as
         # `release_door` lets go); any other door is let go here.
-        - FeelCloser: { hold: "{hold}", model: "{model}", self_closing: "{self_closing}" }
+        - FeelCloser: { hold: "{hold}", model: "{model}", opens: "{opens}", self_closing: "{self_closing}" }
         - Fallback:
             name: hold_or_let_go
             children:
@@ -79,6 +82,7 @@ trees:
             trajectory: "{trajectory}"
             opening: "{opening}"
             self_closing: "{self_closing}"
+            opens: "{opens}"
             door_id: "{door_id}"
         - Fail:
             _skipIf: "!self_closing || holding_open"

@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 use anyhow::anyhow;
 
 use crate::bt::{BuildOptions, Registry, Tree, TreeSet};
+use crate::mission::episodes::DoorSet;
 
 use super::palette;
 
@@ -54,6 +55,10 @@ pub enum BenchWhat {
         /// Print the world file of episode SEED and exit (to replay it with `jamb run --world`).
         #[arg(long, value_name = "SEED")]
         print_world: Option<u64>,
+        /// Which doors to draw: `homes` (push doors and closers among them) or `thesis`
+        /// (the same episodes, every door pulled and none self-closing).
+        #[arg(long, value_enum, default_value_t = DoorSet::Homes)]
+        doors: DoorSet,
     },
     /// ROS 2: PointCloud2 640x480 decode time, discovery time and action round trips over
     /// 127.0.0.1 (two nodes in this process).
@@ -177,9 +182,10 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             config,
             verbose,
             print_world,
+            doors,
         } => {
             if let Some(s) = print_world {
-                let e = crate::mission::episodes::episode(s);
+                let e = crate::mission::episodes::episode(s, doors);
                 println!("# class: {}, target: {}\n{}", e.class, e.target, e.world);
                 return Ok(ExitCode::SUCCESS);
             }
@@ -190,9 +196,13 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             let mut trees: Vec<PathBuf> = compare.into_iter().collect();
             trees.push(tree);
             for t in &trees {
+                let range = crate::mission::bench::EpisodeRange {
+                    count: episodes,
+                    first_seed: seed,
+                    set: doors,
+                };
                 let results = crate::mission::bench::run_episodes(
-                    episodes,
-                    seed,
+                    range,
                     jobs,
                     &config,
                     &detector,

@@ -5,6 +5,7 @@
 
 pub mod config;
 pub mod demonstrations;
+mod direction;
 mod error;
 pub mod hypotheses;
 pub mod incremental;
@@ -19,6 +20,7 @@ pub mod selection;
 pub mod synthetic;
 pub mod trajectory;
 
+pub use direction::OpenDirection;
 pub use error::LearningError;
 pub use incremental::IncrementalLearner;
 pub use mlesac::{fit_model, fit_model_to_poses, ModelFit};

@@ -12,7 +12,7 @@ use nalgebra::Vector3;
 use super::error::ManipulationError;
 use super::opening_step::motion_tangent;
 use super::wrench::Tare;
-use crate::learning::ArticulationModel;
+use crate::learning::{ArticulationModel, OpenDirection};
 use crate::robot::interface::{frames, Compliance, MotionGuard, Robot, RobotError};
 
 /// How the closer is felt for.
@@ -56,10 +56,12 @@ pub struct CloserReading {
 }
 
 /// Reads the wrist with the hand at rest on the handle and tells whether the door pulls back
-/// along `model`. `tare` is the grasp's wrench zero.
+/// along `model` against `opens` (a pushed door's closer pushes the hand back).
+/// `tare` is the grasp's wrench zero.
 pub async fn feel_closer(
     robot: &Robot,
     model: &ArticulationModel,
+    opens: OpenDirection,
     tare: &Tare,
     params: &CloserParams,
 ) -> Result<CloserReading, FeelCloserError> {
@@ -77,9 +79,12 @@ pub async fn feel_closer(
         .into());
     }
     let palm = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
-    let pull = palm.rotation * -Vector3::z();
     // The direction the handle moves as the door opens.
-    let opening = motion_tangent(model, &palm.translation.vector, &pull);
+    let opening = motion_tangent(
+        model,
+        &palm.translation.vector,
+        &(palm.rotation * opens.in_palm()),
+    );
     let eased = Compliance {
         linear: Vector3::repeat(params.eased_stiffness),
         angular: Vector3::repeat(EASED_ANGULAR),

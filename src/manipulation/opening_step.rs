@@ -18,7 +18,7 @@ use super::error::ManipulationError;
 use super::from_model::regions_from_model;
 use super::stepping::{waypoint_regions, SteppingError, SteppingPlanner};
 use super::wrench::{held_point as deflected, Tare};
-use crate::learning::ArticulationModel;
+use crate::learning::{ArticulationModel, OpenDirection};
 use crate::robot::interface::{
     frames, Compliance, JointTrajectory, MotionGuard, Robot, RobotError, TrajectoryPoint,
 };
@@ -45,6 +45,9 @@ pub struct OpeningStepParams {
     pub stiffness_across: f64,
     /// Rotational stiffness (N·m/rad, default 2: the wrist yields).
     pub stiffness_angular: f64,
+    /// Which way the door opens from the grasp (default pull: the hand moves back along
+    /// the palm's −z; push: ahead along +z).
+    pub direction: OpenDirection,
 }
 
 impl Default for OpeningStepParams {
@@ -58,6 +61,7 @@ impl Default for OpeningStepParams {
             stiffness_along: 600.0,
             stiffness_across: 300.0,
             stiffness_angular: 2.0,
+            direction: OpenDirection::Pull,
         }
     }
 }
@@ -103,26 +107,28 @@ fn compliance_for(tangent_palm: &Vector3<f64>, p: &OpeningStepParams) -> Complia
     }
 }
 
-/// The unit direction the hand moves in along `model` at `p`, signed towards `pull`.
+/// The unit direction the hand moves in along `model` at `p`, signed towards `opening`
+/// (the way the door opens from the hand, e.g. the palm's −z for a pull).
 pub(super) fn motion_tangent(
     model: &ArticulationModel,
     p: &Vector3<f64>,
-    pull: &Vector3<f64>,
+    opening: &Vector3<f64>,
 ) -> Vector3<f64> {
     let t = match model {
         ArticulationModel::Revolute { center, axis, .. } => axis.cross(&(p - center)),
         ArticulationModel::Prismatic { direction, .. } => *direction,
-        ArticulationModel::Rigid { .. } => *pull,
+        ArticulationModel::Rigid { .. } => *opening,
     };
-    let t = t.try_normalize(1e-9).unwrap_or(*pull);
-    if t.dot(pull) < 0.0 {
+    let t = t.try_normalize(1e-9).unwrap_or(*opening);
+    if t.dot(opening) < 0.0 {
         -t
     } else {
         t
     }
 }
 
-/// Runs one opening step from the current grasp along `hypothesis` (`None`: straight pull).
+/// Runs one opening step from the current grasp along `hypothesis` (`None`: straight along
+/// the palm's z, back for a pull and ahead for a push).
 /// `tare` is the wrench zero taken once after grasping, before the first step, so that the
 /// constraint force built up over earlier steps is seen.
 pub async fn opening_step(
@@ -181,7 +187,7 @@ async fn step_along(
     relaxed: Compliance,
 ) -> Result<StepRecord, OpeningStepError> {
     let f_rest = tare.read(robot).await?.force;
-    let pull = palm.rotation * -Vector3::z();
+    let pull = palm.rotation * params.direction.in_palm();
     let straight = ArticulationModel::Prismatic {
         origin: palm.translation.vector,
         direction: pull,

@@ -2,13 +2,16 @@
 //! (thesis 5.2.2): turn the wrist one way by a target angle in small position steps while
 //! watching the torque about the palm's z axis; past the threshold, turn back and try the
 //! other way. Success if a direction turns the full angle under the threshold, or if neither
-//! turns (a fixed handle, which is simply pulled). Then a short compliant pull confirms the
-//! door is free: the handle must move at least a minimum; a door that resists the pull with
-//! a large force before moving that far opens by pushing.
+//! turns (a fixed handle, which is simply moved). Then a short compliant move confirms the
+//! door is free and finds which way it opens: the handle is moved the expected way (pulled,
+//! unless the door is known to be pushed) and must move at least a minimum; a door that
+//! resists with a large force before moving that far is moved back and tried the other way.
+//! A door that resists both ways is blocked (locked).
 
 use nalgebra::Vector3;
 
 use super::wrench::Tare;
+use crate::learning::OpenDirection;
 use crate::robot::ik::{IkSolver, PoseTarget};
 use crate::robot::interface::{
     frames, Compliance, JointTrajectory, MotionGuard, Robot, RobotError, TrajectoryPoint,
@@ -37,16 +40,18 @@ pub struct UnlatchParams {
     /// turns with a door that starts to swing instead of twisting out of the grip
     /// (default 100 N/m, 2 N·m/rad about x and y).
     pub pull_compliance: Compliance,
-    /// Length of the confirming pull along the palm's −z (m, default 0.08; a blocked door
+    /// Length of the confirming move along the palm's z (m, default 0.08; a blocked door
     /// then builds `k_z · 0.08` = 8 N with the default compliance).
     pub pull_distance: f64,
     /// Increments of the pull (default 5).
     pub pull_steps: usize,
-    /// Resisting force along the pull above which the door is taken to open by pushing
+    /// Resisting force along the move above which the door is taken not to open that way
     /// (N, default 5).
     pub pull_force_limit: f64,
-    /// Hand displacement along the pull that confirms the door is free (m, default 0.02).
+    /// Hand displacement along the move that confirms the door is free (m, default 0.02).
     pub min_displacement: f64,
+    /// The way tried first (default pull; push for a door known to open away).
+    pub first_direction: OpenDirection,
 }
 
 impl Default for UnlatchParams {
@@ -68,6 +73,7 @@ impl Default for UnlatchParams {
             pull_steps: 5,
             pull_force_limit: 5.0,
             min_displacement: 0.02,
+            first_direction: OpenDirection::Pull,
         }
     }
 }
@@ -87,21 +93,25 @@ pub struct UnlatchReport {
     pub release: Release,
     /// Largest torque about the palm z axis in the positive and negative turns (N·m).
     pub peak_torque: [f64; 2],
-    /// Handle displacement along the pull (m): the palm's displacement less the compliant
+    /// The way the door moved under the confirming move.
+    pub opens: OpenDirection,
+    /// Handle displacement along that move (m): the palm's displacement less the compliant
     /// deflection `f_z / k_z` the resisting force causes.
     pub pull_displacement: f64,
-    /// Largest resisting force along the pull (N).
+    /// Largest resisting force along that move (N).
     pub pull_force: f64,
+    /// The force the first way met, when it was blocked and the other way was tried (N).
+    pub blocked_force: Option<f64>,
 }
 
 /// Why the door was not freed.
 #[derive(Debug, thiserror::Error)]
 pub enum UnlatchError {
-    /// The pull met a large resistance: the door opens by pushing (or is locked).
-    #[error("PushDoor: pulling met {force:.1} N after {displacement:.3} m")]
-    PushDoor {
-        force: f64,
-        displacement: f64,
+    /// The door resisted both ways: locked, or held by something else.
+    #[error("Blocked: the door resisted {first:.1} N the first way and {second:.1} N the other")]
+    Blocked {
+        first: f64,
+        second: f64,
         report: UnlatchReport,
     },
     /// The hand barely moved although the force stayed low.
@@ -191,6 +201,69 @@ async fn try_turn(
     Ok((true, peak))
 }
 
+/// What a confirming move saw.
+struct ConfirmMove {
+    /// Handle displacement along the move (m): the palm's less the compliant deflection.
+    displacement: f64,
+    /// Largest resisting force along the move (N).
+    force: f64,
+    /// The door resisted with more than the limit before moving the minimum.
+    blocked: bool,
+}
+
+/// Moves the palm by `pull_distance` along `direction` (palm −z to pull, +z to push) in
+/// steps, and stops early once the door either gave way against a stiff hinge or resists.
+async fn confirm_move(
+    robot: &Robot,
+    ik: &mut IkSolver,
+    tare: &Tare,
+    params: &UnlatchParams,
+    direction: OpenDirection,
+) -> Result<ConfirmMove, UnlatchError> {
+    let k = params.pull_compliance.linear.z.max(1e-9);
+    let hand0 = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
+    let along = hand0.rotation * direction.in_palm();
+    let names = ik.chain().names.clone();
+    let mut moved = ConfirmMove {
+        displacement: 0.0,
+        force: 0.0,
+        blocked: false,
+    };
+    for step in 1..=params.pull_steps {
+        let state = robot.arm.joint_state().await?;
+        let seed = state.positions_of(&names)?;
+        let s = params.pull_distance * step as f64 / params.pull_steps as f64;
+        let mut target = hand0;
+        target.translation.vector += along * s;
+        let q = ik
+            .solve(&PoseTarget { target }, Some(&seed))
+            .map_err(|e| UnlatchError::Ik(e.to_string()))?
+            .q;
+        robot
+            .arm
+            .follow_trajectory(JointTrajectory {
+                joint_names: names.clone(),
+                points: vec![TrajectoryPoint {
+                    positions: q,
+                    time_from_start: params.step_seconds * 2.0,
+                }],
+            })
+            .await?;
+        let wrench = tare.read(robot).await?;
+        let force = wrench.force.z.abs();
+        moved.force = moved.force.max(force);
+        let hand = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
+        let palm = (hand.translation.vector - hand0.translation.vector).dot(&along);
+        moved.displacement = palm - force / k;
+        // A door that already gave way is free, however stiff its hinge: stop moving.
+        if force > params.pull_force_limit {
+            moved.blocked = moved.displacement < params.min_displacement;
+            break;
+        }
+    }
+    Ok(moved)
+}
+
 /// Runs the strategy on a grasped handle. `ik` is a whole-body solver from `odom` to the
 /// palm (e.g. [`crate::robot::hsr::whole_body_ik`]) used for the pull. The hand's compliance
 /// is `params.compliance` for the turn and `params.pull_compliance` for the pull; a door
@@ -229,68 +302,57 @@ async fn turn_and_pull(
             break;
         }
     }
-    // Pull back along the palm's −z with the handle held as turned.
+    // Move the handle, held as turned, the way the door is expected to open; a door that
+    // resists that way is moved back and tried the other way.
     hand.set_compliance(params.pull_compliance).await?;
-    let k_pull = params.pull_compliance.linear.z.max(1e-9);
-    let hand0 = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
-    let pull_dir = hand0.rotation * -Vector3::z();
     let names = ik.chain().names.clone();
-    let mut pull_force = 0.0f64;
-    let mut displacement = 0.0;
-    for k in 1..=params.pull_steps {
-        let state = robot.arm.joint_state().await?;
-        let seed = state.positions_of(&names)?;
-        let s = params.pull_distance * k as f64 / params.pull_steps as f64;
-        let mut target = hand0;
-        target.translation.vector += pull_dir * s;
-        let q = ik
-            .solve(&PoseTarget { target }, Some(&seed))
-            .map_err(|e| UnlatchError::Ik(e.to_string()))?
-            .q;
+    let q_start = robot.arm.joint_state().await?.positions_of(&names)?;
+    let first = params.first_direction;
+    let tried = confirm_move(robot, ik, &tare, params, first).await?;
+    let (opens, moved, blocked_force) = if tried.blocked {
+        // Back to where the move started, so the other way starts from the closed door.
         robot
             .arm
             .follow_trajectory(JointTrajectory {
                 joint_names: names.clone(),
                 points: vec![TrajectoryPoint {
-                    positions: q,
-                    time_from_start: params.step_seconds * 2.0,
+                    positions: q_start,
+                    time_from_start: params.step_seconds * params.pull_steps as f64,
                 }],
             })
             .await?;
-        let wrench = tare.read(robot).await?;
-        let force = wrench.force.z.abs();
-        pull_force = pull_force.max(force);
-        let hand = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
-        let palm = (hand.translation.vector - hand0.translation.vector).dot(&pull_dir);
-        displacement = palm - wrench.force.z.abs() / k_pull;
-        // A door that already gave way is free, however stiff its hinge: stop pulling.
-        if force > params.pull_force_limit && displacement >= params.min_displacement {
-            break;
-        }
-        if force > params.pull_force_limit {
+        let other = confirm_move(robot, ik, &tare, params, first.other()).await?;
+        if other.blocked {
             let report = UnlatchReport {
                 release,
                 peak_torque,
-                pull_displacement: displacement,
-                pull_force,
+                opens: first,
+                pull_displacement: other.displacement,
+                pull_force: other.force,
+                blocked_force: Some(tried.force),
             };
-            return Err(UnlatchError::PushDoor {
-                force,
-                displacement,
+            return Err(UnlatchError::Blocked {
+                first: tried.force,
+                second: other.force,
                 report,
             });
         }
-    }
+        (first.other(), other, Some(tried.force))
+    } else {
+        (first, tried, None)
+    };
     let report = UnlatchReport {
         release,
         peak_torque,
-        pull_displacement: displacement,
-        pull_force,
+        opens,
+        pull_displacement: moved.displacement,
+        pull_force: moved.force,
+        blocked_force,
     };
-    if displacement < params.min_displacement {
+    if moved.displacement < params.min_displacement {
         return Err(UnlatchError::NotFree {
-            force: pull_force,
-            displacement,
+            force: moved.force,
+            displacement: moved.displacement,
             report,
         });
     }

@@ -9,10 +9,11 @@ use std::time::Instant;
 use serde::Serialize;
 
 use super::config::MissionConfig;
-use super::episodes::{episode, Episode, DOOR_NAME};
+use super::episodes::{episode, DoorSet, Episode, DOOR_NAME};
 use super::executive::{Executive, Params, RunOptions};
 use super::report::Outcome;
 use crate::backends::sim::{SimBackend, WorldSpec};
+use crate::learning::OpenDirection;
 use crate::skills::DoorDetector;
 
 /// How one episode went.
@@ -23,6 +24,10 @@ pub struct EpisodeResult {
     pub revolute: bool,
     /// The door has a closer that beats its friction.
     pub self_closing: bool,
+    /// Which way the door truly opens.
+    pub opens: OpenDirection,
+    /// Which way the wrist found it opens, when the tree got that far.
+    pub opens_found: Option<OpenDirection>,
     /// The pull towards shut the wrist felt after the opening (N), when it was felt for.
     pub closer_pull_n: Option<f64>,
     /// The tree succeeded and the simulator's door is open to at least 90% of the target.
@@ -95,6 +100,8 @@ pub fn run_episode(
         class: e.class.to_string(),
         revolute: e.revolute,
         self_closing: e.self_closing,
+        opens: e.opens,
+        opens_found: report.opens,
         closer_pull_n: report.closer_pull_n,
         success,
         failure,
@@ -106,10 +113,17 @@ pub fn run_episode(
     })
 }
 
-/// Runs episodes `seed, seed + 1, …` on `jobs` threads; results in seed order.
+/// Which episodes a run takes: `count` of them from `first_seed` on, drawn from `set`.
+#[derive(Debug, Clone, Copy)]
+pub struct EpisodeRange {
+    pub count: usize,
+    pub first_seed: u64,
+    pub set: DoorSet,
+}
+
+/// Runs the episodes of `range` on `jobs` threads; results in seed order.
 pub fn run_episodes(
-    count: usize,
-    seed: u64,
+    range: EpisodeRange,
     jobs: usize,
     config: &MissionConfig,
     detector: &Arc<DoorDetector>,
@@ -119,17 +133,17 @@ pub fn run_episodes(
     let jobs = jobs.clamp(1, 16);
     let next = std::sync::atomic::AtomicUsize::new(0);
     let (tx, rx) = std::sync::mpsc::channel::<(usize, anyhow::Result<EpisodeResult>)>();
-    let mut results: Vec<Option<EpisodeResult>> = vec![None; count];
+    let mut results: Vec<Option<EpisodeResult>> = vec![None; range.count];
     std::thread::scope(|scope| -> anyhow::Result<()> {
         for _ in 0..jobs {
             let tx = tx.clone();
             let next = &next;
             scope.spawn(move || loop {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                if i >= count {
+                if i >= range.count {
                     break;
                 }
-                let e = episode(seed + i as u64);
+                let e = episode(range.first_seed + i as u64, range.set);
                 let r = run_episode(&e, config, detector, tree);
                 if tx.send((i, r)).is_err() {
                     break;
@@ -161,6 +175,10 @@ pub struct Summary {
     pub by_class: BTreeMap<String, (usize, usize)>,
     /// Hinged doors with and without a closer: (successes, episodes).
     pub by_closer: BTreeMap<String, (usize, usize)>,
+    /// Hinged doors pulled and pushed: (successes, episodes).
+    pub by_direction: BTreeMap<String, (usize, usize)>,
+    /// Episodes whose opening direction the wrist found, and how many of those it found right.
+    pub directions_found: (usize, usize),
 }
 
 /// Aggregates episode results.
@@ -169,6 +187,8 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
     let mut recoveries = BTreeMap::new();
     let mut by_class: BTreeMap<String, (usize, usize)> = BTreeMap::new();
     let mut by_closer: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+    let mut by_direction: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+    let mut directions_found = (0, 0);
     let mut with_recoveries = 0;
     for r in results {
         if let Some(f) = &r.failure {
@@ -192,6 +212,17 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
             let c = by_closer.entry(key.to_string()).or_default();
             c.1 += 1;
             c.0 += usize::from(r.success);
+            let key = match r.opens {
+                OpenDirection::Pull => "hinged, pulled",
+                OpenDirection::Push => "hinged, pushed",
+            };
+            let c = by_direction.entry(key.to_string()).or_default();
+            c.1 += 1;
+            c.0 += usize::from(r.success);
+        }
+        if let Some(found) = r.opens_found {
+            directions_found.0 += 1;
+            directions_found.1 += usize::from(found == r.opens);
         }
     }
     let ok: Vec<&EpisodeResult> = results.iter().filter(|r| r.success).collect();
@@ -217,6 +248,8 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
         mean_wall_s: mean(&mut results.iter().map(|r| r.wall_s), results.len()),
         by_class,
         by_closer,
+        by_direction,
+        directions_found,
     }
 }
 
@@ -226,9 +259,20 @@ impl Summary {
         use std::fmt::Write as _;
         let mut s = String::new();
         let _ = writeln!(s, "== {label}: {} episodes", self.episodes);
-        for (class, (ok, n)) in self.by_class.iter().chain(&self.by_closer) {
-            let _ = writeln!(s, "  {class}: {ok}/{n}");
+        let rows = self
+            .by_class
+            .iter()
+            .chain(&self.by_closer)
+            .chain(&self.by_direction);
+        for (class, (ok, n)) in rows {
+            let _ = writeln!(s, "  {class}: {ok}/{n} ({:.1}%)", percent(*ok, *n));
         }
+        let (found, right) = self.directions_found;
+        let _ = writeln!(
+            s,
+            "  opening direction found: {right}/{found} right ({:.1}%)",
+            percent(right, found)
+        );
         let _ = writeln!(s, "  failures: {}", fmt_map(&self.failures));
         let _ = writeln!(
             s,
@@ -247,17 +291,22 @@ impl Summary {
             100.0 * self.model_accuracy
         );
         let _ = writeln!(s, "  wall time per episode: {:.3} s", self.mean_wall_s);
-        let pct = if self.episodes == 0 {
-            0.0
-        } else {
-            100.0 * self.successes as f64 / self.episodes as f64
-        };
+        let pct = percent(self.successes, self.episodes);
         let _ = writeln!(
             s,
             "success: {}/{} ({pct:.1}%)",
             self.successes, self.episodes
         );
         s
+    }
+}
+
+/// `100 k / n`, 0 for no episodes.
+fn percent(k: usize, n: usize) -> f64 {
+    if n == 0 {
+        0.0
+    } else {
+        100.0 * k as f64 / n as f64
     }
 }
 

@@ -1,11 +1,25 @@
 //! Randomised door-world episodes for the mission benchmark: one door in front of the robot
 //! with a random kind and class, hinge side, radius (0.3–1.0 m), handle type and
 //! orientation, latch direction, friction and spring (a closer on about a fifth of hinged
-//! doors), a perturbed robot start pose, camera noise and a random slip rate around the
-//! thesis's.
+//! doors), opening direction (three in four room doors, a quarter of hinged doors, seen from
+//! their push side), a perturbed robot start pose, camera noise and a random slip rate
+//! around the thesis's.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+
+use crate::learning::OpenDirection;
+
+/// Which doors the episodes draw.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum DoorSet {
+    /// Doors as homes have them: push doors and closers among them.
+    #[default]
+    Homes,
+    /// The thesis's doors: every hinged door pulled, none with a closer (the same episodes
+    /// otherwise, seed for seed).
+    Thesis,
+}
 
 /// One generated episode.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +36,8 @@ pub struct Episode {
     pub target: f64,
     /// A hinged door with a closer that beats its friction: it swings shut when let go.
     pub self_closing: bool,
+    /// Which way the door opens from the robot's side (drawers: pull).
+    pub opens: OpenDirection,
     /// The world file's text.
     pub world: String,
 }
@@ -37,8 +53,8 @@ fn pick<'a, T>(rng: &mut ChaCha8Rng, items: &'a [T]) -> &'a T {
     &items[rng.random_range(0..items.len())]
 }
 
-/// The episode of one seed (the same seed gives the same episode).
-pub fn episode(seed: u64) -> Episode {
+/// The episode of one seed from a door set (the same seed gives the same episode).
+pub fn episode(seed: u64, set: DoorSet) -> Episode {
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6570_6973_6f64_6573);
     let class = *pick(
         &mut rng,
@@ -58,6 +74,7 @@ pub fn episode(seed: u64) -> Episode {
     let slip_rate = rng.random_range(0.05..0.2);
     let mut radius = 0.0;
     let mut self_closing = false;
+    let mut opens = OpenDirection::Pull;
     let door = if revolute {
         radius = rng.random_range(0.3..1.0);
         let margin = rng.random_range(0.05..0.09);
@@ -138,14 +155,19 @@ pub fn episode(seed: u64) -> Episode {
         // About a fifth have a closer: at the target it pulls the handle back towards shut
         // with 1.5-6 N beyond the friction (a light room-door closer, a fridge's), so the
         // door swings shut from a few tens of degrees when let go.
-        self_closing = rng.random_bool(0.2);
+        // Drawn in every set, so the sets share every other draw.
+        self_closing = rng.random_bool(0.2) && set == DoorSet::Homes;
+        let pull_at_target = rng.random_range(1.5..6.0);
         if self_closing {
-            let pull_at_target = rng.random_range(1.5..6.0);
             spring = (pull_at_target * radius + friction) / TARGET_RAD;
+        }
+        // Room doors are met from either side; cabinets and fridges open towards the user.
+        if class == "door" && rng.random_bool(0.75) && set == DoorSet::Homes {
+            opens = OpenDirection::Push;
         }
         format!(
             "  - name: {DOOR_NAME}\n    kind: revolute\n    pose: {{ xyz: [{distance:.3}, {lateral:.3}, {centre_z:.3}], yaw_deg: {yaw:.1} }}\n\
-             \x20   panel: {{ width: {width:.3}, height: {height:.3}, thickness: 0.03 }}\n    hinge: {hinge}\n    opens: pull\n\
+             \x20   panel: {{ width: {width:.3}, height: {height:.3}, thickness: 0.03 }}\n    hinge: {hinge}\n    opens: {opens}\n\
              \x20   limit_deg: {:.0}\n    handle: {handle}\n{latch}    friction: {:.2}\n    spring: {:.3}\n{body}",
             limit_deg, friction, spring,
         )
@@ -177,6 +199,7 @@ pub fn episode(seed: u64) -> Episode {
         radius,
         target: if revolute { TARGET_RAD } else { TARGET_M },
         self_closing,
+        opens,
         world,
     }
 }
@@ -190,18 +213,43 @@ mod tests {
     fn episodes_are_valid_worlds_and_reproducible() {
         let mut classes = std::collections::BTreeSet::new();
         for seed in 0..200 {
-            let e = episode(seed);
+            let e = episode(seed, DoorSet::Homes);
             WorldSpec::from_yaml(&e.world, "episode")
                 .and_then(|w| w.validate().map(|_| w))
                 .unwrap_or_else(|err| panic!("seed {seed}: {err}\n{}", e.world));
-            assert_eq!(e, episode(seed));
+            assert_eq!(e, episode(seed, DoorSet::Homes));
             if e.revolute {
                 assert!((0.3..1.0).contains(&e.radius));
             }
             classes.insert(e.class);
         }
         assert_eq!(classes.len(), 4);
-        let closers = (0..200).filter(|&s| episode(s).self_closing).count();
+        let closers = (0..200)
+            .filter(|&s| episode(s, DoorSet::Homes).self_closing)
+            .count();
         assert!((20..60).contains(&closers), "{closers} of 200 self-closing");
+        let hinged = (0..400).filter(|&s| episode(s, DoorSet::Homes).revolute);
+        let (pushed, all) = hinged.fold((0, 0), |(p, n), s| {
+            let push = episode(s, DoorSet::Homes).opens == OpenDirection::Push;
+            (p + usize::from(push), n + 1)
+        });
+        assert!(
+            (all / 6..all / 3).contains(&pushed),
+            "{pushed} of {all} hinged doors pushed"
+        );
+    }
+
+    #[test]
+    fn the_thesis_set_is_the_same_episodes_pulled_without_closers() {
+        for seed in 0..100 {
+            let homes = episode(seed, DoorSet::Homes);
+            let thesis = episode(seed, DoorSet::Thesis);
+            assert_eq!(thesis.opens, OpenDirection::Pull);
+            assert!(!thesis.self_closing);
+            assert_eq!((thesis.class, thesis.radius), (homes.class, homes.radius));
+            if homes.opens == OpenDirection::Pull && !homes.self_closing {
+                assert_eq!(thesis.world, homes.world, "seed {seed}");
+            }
+        }
     }
 }

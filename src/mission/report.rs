@@ -8,6 +8,7 @@ use serde::Serialize;
 
 use super::progress::{Fault, SkillCount};
 use crate::semantic_map::DoorRecord;
+use crate::learning::OpenDirection;
 
 /// How a mission ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -70,6 +71,9 @@ pub struct MissionReport {
     /// The opening reached (rad or m), from the tree's `opening` entry.
     pub opening: Option<f64>,
     pub model: Option<LearnedModel>,
+    /// Which way the door opened (pull or push), as the wrist found it (`Unlatch`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub opens: Option<OpenDirection>,
     /// Whether the door pulls itself shut, as the wrist felt it (`FeelCloser`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub self_closing: Option<bool>,
@@ -122,6 +126,9 @@ impl MissionReport {
                 "  opening reached: {o:.3} ({:.1} deg if hinged)",
                 o.to_degrees()
             );
+        }
+        if let Some(opens) = self.opens {
+            let _ = writeln!(s, "  opens by: {opens}");
         }
         if let Some(pull) = self.closer_pull_n {
             let _ = writeln!(s, "  pull towards shut at the end: {pull:.1} N");

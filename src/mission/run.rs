@@ -356,6 +356,7 @@ fn build_report(
     });
     let door_id = memory.known_door.clone();
     let closer = memory.closer;
+    let opens = memory.opens;
     drop(memory);
     let door = door_id.and_then(|id| {
         executive
@@ -387,6 +388,7 @@ fn build_report(
         recoveries,
         opening,
         model,
+        opens,
         self_closing: closer.map(|c| c.self_closing),
         closer_pull_n: closer.map(|c| c.pull_back_n),
         door,

@@ -6,10 +6,15 @@ use rusqlite::{params, OptionalExtension, Row, Transaction};
 
 use super::record::{DoorRecord, HandlePose};
 use super::{MapError, SemanticMap};
-use crate::learning::{ArticulationModel, DoorClass};
+use crate::learning::{ArticulationModel, DoorClass, OpenDirection};
 
 const COLUMNS: &str =
-    "id, class, x, y, z, orientation, parameters, trajectory, opening, last_opened_unix, failures, self_closing";
+    "id, class, x, y, z, orientation, parameters, trajectory, opening, last_opened_unix, failures, self_closing, opens";
+
+/// How many [`COLUMNS`] there are: a query's first extra column has this index.
+fn column_count() -> usize {
+    COLUMNS.split(',').count()
+}
 
 /// A row as stored, before its JSON columns are decoded.
 struct RawDoor {
@@ -23,6 +28,7 @@ struct RawDoor {
     last_opened_unix: Option<i64>,
     failures: i64,
     self_closing: Option<bool>,
+    opens: Option<String>,
 }
 
 fn raw_from_row(row: &Row<'_>) -> rusqlite::Result<RawDoor> {
@@ -37,6 +43,7 @@ fn raw_from_row(row: &Row<'_>) -> rusqlite::Result<RawDoor> {
         last_opened_unix: row.get(9)?,
         failures: row.get(10)?,
         self_closing: row.get(11)?,
+        opens: row.get(12)?,
     })
 }
 
@@ -49,6 +56,15 @@ fn decode(raw: RawDoor) -> Result<DoorRecord, MapError> {
         None => None,
     };
     let trajectory: Vec<Vector3<f64>> = serde_json::from_str(&raw.trajectory)?;
+    let opens = match raw.opens {
+        Some(name) => Some(OpenDirection::from_name(&name).ok_or_else(|| {
+            MapError::InvalidRecord {
+                id: raw.id.clone(),
+                why: format!("opens is '{name}', not pull or push"),
+            }
+        })?),
+        None => None,
+    };
     Ok(DoorRecord {
         id: raw.id,
         class,
@@ -62,6 +78,7 @@ fn decode(raw: RawDoor) -> Result<DoorRecord, MapError> {
         last_opened_unix: raw.last_opened_unix,
         failures: u32::try_from(raw.failures).unwrap_or(u32::MAX),
         self_closing: raw.self_closing,
+        opens,
     })
 }
 
@@ -101,7 +118,7 @@ pub(super) fn upsert_in(tx: &Transaction<'_>, door: &DoorRecord) -> Result<(), M
     let p = door.handle_pose.position;
     tx.execute(
         &format!(
-            "INSERT OR REPLACE INTO doors ({COLUMNS}, model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)"
+            "INSERT OR REPLACE INTO doors ({COLUMNS}, model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)"
         ),
         params![
             door.id,
@@ -116,6 +133,7 @@ pub(super) fn upsert_in(tx: &Transaction<'_>, door: &DoorRecord) -> Result<(), M
             door.last_opened_unix,
             i64::from(door.failures),
             door.self_closing,
+            door.opens.map(|o| o.name()),
             door.model.map(|m| m.kind().name()),
         ],
     )?;
@@ -188,7 +206,7 @@ impl SemanticMap {
             .query_row(
                 &sql,
                 params![point.x, point.y, point.z, class.map(|c| c.name())],
-                |row| Ok((raw_from_row(row)?, row.get::<_, f64>(12)?)),
+                |row| Ok((raw_from_row(row)?, row.get::<_, f64>(column_count())?)),
             )
             .optional()?;
         raw.map(|(r, d2)| decode(r).map(|d| (d, d2.sqrt())))

@@ -3,7 +3,7 @@
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::learning::{ArticulationModel, DoorClass, Experience};
+use crate::learning::{ArticulationModel, DoorClass, Experience, OpenDirection};
 
 /// A handle pose in the map frame: position (m) and orientation quaternion
 /// `[qx, qy, qz, qw]`.
@@ -67,6 +67,9 @@ pub struct DoorRecord {
     /// Whether the door pulls itself shut (a closer beating its friction), as last felt.
     #[serde(default)]
     pub self_closing: Option<bool>,
+    /// Which way it opens from the side the robot grasps it, as last found by the wrist.
+    #[serde(default)]
+    pub opens: Option<OpenDirection>,
 }
 
 impl DoorRecord {
@@ -82,6 +85,7 @@ impl DoorRecord {
             last_opened_unix: None,
             failures: 0,
             self_closing: None,
+            opens: None,
         }
     }
 }

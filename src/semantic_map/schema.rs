@@ -28,7 +28,8 @@ CREATE TABLE IF NOT EXISTS doors (
     opening          REAL,
     last_opened_unix INTEGER,
     failures         INTEGER NOT NULL DEFAULT 0,
-    self_closing     INTEGER
+    self_closing     INTEGER,
+    opens            TEXT
 );
 CREATE INDEX IF NOT EXISTS doors_by_class ON doors(class);
 CREATE TABLE IF NOT EXISTS experiences (
@@ -52,9 +53,10 @@ CREATE INDEX IF NOT EXISTS missions_by_finish ON missions(finished_unix);
 ";
 
 /// Columns added since version 1 (table, column, type), for databases created before them.
-const ADDED_COLUMNS: [(&str, &str, &str); 2] = [
+const ADDED_COLUMNS: [(&str, &str, &str); 3] = [
     ("experiences", "opening_starts", "TEXT"),
     ("doors", "self_closing", "INTEGER"),
+    ("doors", "opens", "TEXT"),
 ];
 
 /// Adds each of [`ADDED_COLUMNS`] a database lacks.

@@ -9,7 +9,7 @@ use crate::manipulation::{feel_closer, CloserParams, FeelCloserError};
 
 use super::failures::{fail, robot_failure};
 use super::run_scope::RunScope;
-use super::values::{tare_or_take, HoldValue, ModelValue};
+use super::values::{opens_input, tare_or_take, HoldValue, ModelValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -17,6 +17,7 @@ pub const DEF: SkillDef = SkillDef {
     ports: &[
         "hold",
         "model",
+        "opens",
         "self_closing",
         "pull_back_n",
         "threshold_n",
@@ -43,7 +44,8 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         let hold: Option<HoldValue> = ctx.input_opt("hold")?;
         // The zero from before the door was pulled: a closer's pull is all of it.
         let tare = tare_or_take(hold.map(|h| h.grasped_tare.unwrap_or(h.tare)), robot).await?;
-        let reading = feel_closer(robot, &model.model, &tare, &params)
+        let opens = opens_input(&ctx)?.unwrap_or_default();
+        let reading = feel_closer(robot, &model.model, opens, &tare, &params)
             .await
             .map_err(|e| match e {
                 FeelCloserError::Robot(r) => robot_failure(r),

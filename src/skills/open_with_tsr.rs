@@ -15,7 +15,7 @@ use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams};
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
 use super::run_scope::RunScope;
-use super::values::{tare_or_take, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
+use super::values::{opens_input, tare_or_take, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -23,6 +23,7 @@ pub const DEF: SkillDef = SkillDef {
     ports: &[
         "hold",
         "model",
+        "opens",
         "trajectory",
         "opening",
         "handle_at",
@@ -61,6 +62,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             angle_increment: ctx.input("step_rad")?,
             distance_increment: ctx.input("step_m")?,
             constraint_force_limit: ctx.input("mismatch_force_n")?,
+            direction: opens_input(&ctx)?.unwrap_or_default(),
             ..OpeningStepParams::default()
         };
         let robot = &services.robot;
@@ -123,7 +125,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
                     "constraint force {:.1} N passed {:.1} N following the {} hypothesis",
                     record.max_constraint_force,
                     params.constraint_force_limit,
-                    hypothesis.map_or("straight-pull", |m| m.kind().name())
+                    hypothesis.map_or("straight", |m| m.kind().name())
                 ),
             ));
         }

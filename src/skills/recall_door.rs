@@ -1,6 +1,6 @@
 //! `RecallDoor`: looks up the semantic map for a stored door of the wanted class near the
-//! robot, and offers its handle position (where to look and which handle to take) and its
-//! learned model (the first hypothesis).
+//! robot, and offers its handle position (where to look and which handle to take), its
+//! learned model (the first hypothesis) and which way it opens (the way tried first).
 
 use std::sync::Arc;
 
@@ -20,6 +20,7 @@ pub const DEF: SkillDef = SkillDef {
         "door",
         "prior",
         "handle_position",
+        "opens",
         "max_distance_m",
     ],
     run,
@@ -61,6 +62,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         services.memory().known_door = Some(door.id.clone());
         let p = door.handle_pose.position;
         ctx.set_output("handle_position", [p.x, p.y, p.z])?;
+        if let Some(opens) = door.opens {
+            ctx.set_output("opens", opens.name())?;
+        }
         if let Some(model) = door.model {
             ctx.set_output(
                 "prior",

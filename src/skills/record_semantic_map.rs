@@ -1,5 +1,6 @@
 //! `RecordSemanticMap`: stores the opened door — class, the handle pose when it was first
-//! grasped, the learned model, the trajectory, the opening and whether it closes by itself —
+//! grasped, the learned model, the trajectory, the opening, which way it opens and whether it
+//! closes by itself —
 //! and adds the trajectory to the class's experiences (Algorithm 6.2), so the next opening
 //! starts with a prior.
 
@@ -12,7 +13,7 @@ use crate::semantic_map::{DoorRecord, HandlePose};
 
 use super::failures::fail;
 use super::run_scope::RunScope;
-use super::values::{trajectory_points, HoldValue, ModelValue, TrajectoryValue};
+use super::values::{opens_input, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -25,6 +26,7 @@ pub const DEF: SkillDef = SkillDef {
         "trajectory",
         "opening",
         "self_closing",
+        "opens",
         "door_id",
     ],
     run,
@@ -37,6 +39,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         let trajectory: TrajectoryValue = ctx.input_opt("trajectory")?.unwrap_or_default();
         let opening: f64 = ctx.input("opening")?;
         let self_closing: Option<bool> = ctx.input_opt("self_closing")?;
+        let opens = opens_input(&ctx)?;
         let class = DoorClass::from_name(&door_class)
             .ok_or_else(|| fail("PortType", format!("unknown door class '{door_class}'")))?;
         let known = ctx.input_opt::<DoorRecord>("door")?.map(|d| d.id);
@@ -69,6 +72,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             record.opening = Some(opening);
             if self_closing.is_some() {
                 record.self_closing = self_closing;
+            }
+            if opens.is_some() {
+                record.opens = opens;
             }
             record.last_opened_unix = Some(now);
             map.upsert_door(&record)?;

@@ -8,7 +8,7 @@
 use std::ops::Deref;
 use std::sync::{Arc, Mutex, MutexGuard};
 
-use crate::learning::{ExperienceStore, ModelKind, Selection};
+use crate::learning::{ExperienceStore, ModelKind, OpenDirection, Selection};
 use crate::manipulation::CloserReading;
 use crate::robot::interface::CameraFrame;
 
@@ -79,6 +79,8 @@ pub struct RunMemory {
     pub raw_trajectory: Option<RawTrajectory>,
     /// What `FeelCloser` last felt, for the report.
     pub closer: Option<CloserReading>,
+    /// The way `Unlatch` found the door opens, for the report.
+    pub opens: Option<OpenDirection>,
 }
 
 impl RunMemory {
@@ -98,6 +100,7 @@ impl RunMemory {
             grasps: 0,
             raw_trajectory: None,
             closer: None,
+            opens: None,
         }
     }
 

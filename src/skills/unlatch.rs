@@ -1,5 +1,6 @@
 //! `Unlatch`: frees the grasped handle by turning the wrist under a torque limit and
-//! confirms it with a short pull (thesis 5.2.2; [`crate::manipulation::unlatch`]).
+//! confirms it with a short move, which finds whether the door opens by pulling or by
+//! pushing (thesis 5.2.2; [`crate::manipulation::unlatch`]).
 
 use std::sync::Arc;
 
@@ -10,7 +11,7 @@ use crate::robot::interface::frames;
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
 use super::run_scope::RunScope;
-use super::values::{trajectory_points, HoldValue};
+use super::values::{opens_input, trajectory_points, HoldValue};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {
@@ -18,6 +19,7 @@ pub const DEF: SkillDef = SkillDef {
     ports: &[
         "hold",
         "turn",
+        "opens",
         "trajectory",
         "turn_angle_rad",
         "torque_threshold_nm",
@@ -36,6 +38,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             pull_distance: ctx.input("pull_distance_m")?,
             pull_force_limit: ctx.input("pull_force_limit_n")?,
             min_displacement: ctx.input("min_displacement_m")?,
+            first_direction: opens_input(&ctx)?.unwrap_or_default(),
             ..UnlatchParams::default()
         };
         let robot = &services.robot;
@@ -44,7 +47,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             unlatch(robot, &mut motion.ik, &params).await
         };
         let report = report.map_err(|e| match e {
-            UnlatchError::PushDoor { .. } => fail("PushDoor", e.to_string()),
+            UnlatchError::Blocked { .. } => fail("DoorBlocked", e.to_string()),
             UnlatchError::NotFree { .. } => fail("Latched", e.to_string()),
             UnlatchError::BadParameter(m) => fail("PortType", m),
             UnlatchError::Ik(m) => fail("IkUnreachable", m),
@@ -79,6 +82,8 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             Release::Turned { direction } => direction * params.turn_angle,
             Release::FixedHandle => 0.0,
         };
+        services.memory().opens = Some(report.opens);
+        ctx.set_output("opens", report.opens.name())?;
         ctx.set_output("trajectory", trajectory)?;
         ctx.set_output("turn", turn)
     })

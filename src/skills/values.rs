@@ -5,7 +5,7 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::bt::Failure;
-use crate::learning::{ArticulationModel, ModelKind};
+use crate::learning::{ArticulationModel, ModelKind, OpenDirection};
 use crate::perception::grasp::HandleOrientation;
 use crate::perception::Detection;
 
@@ -133,6 +133,23 @@ pub async fn tare_or_take(
             .await
             .map_err(super::failures::robot_failure),
     }
+}
+
+/// The `opens` port: `pull`, `push`, or not known yet (null, unset, empty). Anything else
+/// is a `PortType` failure.
+pub fn opens_input(ctx: &crate::bt::LeafContext) -> Result<Option<OpenDirection>, Failure> {
+    let Some(name) = ctx.input_opt::<String>("opens")? else {
+        return Ok(None);
+    };
+    if name.is_empty() {
+        return Ok(None);
+    }
+    OpenDirection::from_name(&name).map(Some).ok_or_else(|| {
+        Failure::new(
+            "PortType",
+            format!("opens is '{name}'; a door opens by 'pull' or 'push'"),
+        )
+    })
 }
 
 /// The trajectory as vectors.

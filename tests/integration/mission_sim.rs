@@ -382,7 +382,7 @@ fn run_world(
 /// episode gives one trace however busy the machine is.
 #[test]
 fn one_episode_gives_one_trace_on_an_idle_and_a_busy_machine() {
-    let episode = jamb::mission::episodes::episode(7);
+    let episode = jamb::mission::episodes::episode(7, jamb::mission::episodes::DoorSet::Homes);
     let mut params = Params::new();
     params.insert("door_class".into(), episode.class.into());
     params.insert("target".into(), episode.target.into());

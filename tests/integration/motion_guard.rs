@@ -76,8 +76,8 @@ fn unlatching_ends_stiff_when_it_succeeds_and_when_it_is_halted_half_way() {
 }
 
 #[test]
-fn unlatching_a_push_door_fails_stiff() {
-    let world = lever_door_world(None, 2).replace("opens: pull", "opens: push");
+fn unlatching_a_locked_door_fails_stiff() {
+    let world = lever_door_world(Some("{ turn_deg: 70, direction: clockwise }"), 2);
     let sim = sim(&world);
     let robot = sim.robot();
     let mut mover = HandMover::new();
@@ -86,10 +86,10 @@ fn unlatching_a_push_door_fails_stiff() {
         unlatch(&robot, &mut mover.solver, &UnlatchParams::default()).await
     });
     assert!(
-        matches!(result, Err(UnlatchError::PushDoor { .. })),
+        matches!(result, Err(UnlatchError::Blocked { .. })),
         "{result:?}"
     );
-    assert_safe(&sim, "push door");
+    assert_safe(&sim, "locked door");
 }
 
 #[test]

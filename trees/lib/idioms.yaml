@@ -100,6 +100,7 @@ trees:
       max_steps: { type: int, default: 40 }
       model: { type: KinematicModel, default: null }
       prior: { type: KinematicModel, default: null }
+      opens: { type: string, default: null, description: "which way the door opens, pull or push (Unlatch); null: pull" }
       trajectory: { type: Trajectory, default: null }
       opening: { type: float, default: 0.0 }
       handle_at: { type: Point, default: null }
@@ -115,7 +116,7 @@ trees:
                 - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
                 - Sequence:
                     - Fallback:
-                        - OpenWithTSR: { hold: "{hold}", model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                        - OpenWithTSR: { hold: "{hold}", model: "{model}", opens: "{opens}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
                         # Skipped for any other failure, which then keeps its own reason.
                         - Sequence:
                             name: revise_model

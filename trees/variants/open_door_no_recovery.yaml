@@ -11,8 +11,9 @@ trees:
       max_steps: { type: int, default: 40 }
     root:
       Sequence:
+        - Script: { code: "opens := ''" }
         - ForceSuccess:
-            RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}" }
+            RecallDoor: { door_class: "{door_class}", door: "{known_door}", prior: "{prior}", handle_position: "{stored_handle}", opens: "{opens}" }
         - ForceSuccess:
             Script: { code: "model := prior" }
         - LookAt: { target: "{stored_handle}" }
@@ -22,7 +23,7 @@ trees:
         - ReachIK: { target: "{grasp}", standoff_m: 0.07 }
         - ReachIK: { target: "{grasp}" }
         - Grasp: { handle: "{handle}", hold: "{hold}" }
-        - Unlatch: { hold: "{hold}", turn: "{turn}", trajectory: "{trajectory}" }
+        - Unlatch: { hold: "{hold}", opens: "{opens}", turn: "{turn}", trajectory: "{trajectory}" }
         - Script: { code: "opening := 0.0" }
         # Step until open; any fault stops the steps, and the door is then not open.
         - ForceSuccess:
@@ -30,7 +31,7 @@ trees:
               num_cycles: "{max_steps}"
               child:
                 Sequence:
-                  - OpenWithTSR: { hold: "{hold}", model: "{model}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                  - OpenWithTSR: { hold: "{hold}", model: "{model}", opens: "{opens}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
                   - UpdateModel: { hold: "{hold}", trajectory: "{trajectory}", door_class: "{door_class}", prior: "{prior}", model: "{model}", opening: "{opening}" }
                   - Inverter:
                       IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
@@ -44,4 +45,5 @@ trees:
             model: "{model}"
             trajectory: "{trajectory}"
             opening: "{opening}"
+            opens: "{opens}"
             door_id: "{door_id}"
