@@ -201,18 +201,12 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                     first_seed: seed,
                     set: doors,
                 };
-                let results = crate::mission::bench::run_episodes(
-                    range,
-                    jobs,
-                    &config,
-                    &detector,
-                    t,
-                    |r| {
+                let results =
+                    crate::mission::bench::run_episodes(range, jobs, &config, &detector, t, |r| {
                         if verbose {
                             eprintln!("{}", serde_json::to_string(r).unwrap_or_default());
                         }
-                    },
-                )?;
+                    })?;
                 let summary = crate::mission::bench::summarize(&results);
                 print!("{}", summary.text(&t.display().to_string()));
             }

@@ -7,8 +7,8 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use super::progress::{Fault, SkillCount};
-use crate::semantic_map::DoorRecord;
 use crate::learning::OpenDirection;
+use crate::semantic_map::DoorRecord;
 
 /// How a mission ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -74,6 +74,10 @@ pub struct MissionReport {
     /// Which way the door opened (pull or push), as the wrist found it (`Unlatch`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub opens: Option<OpenDirection>,
+    /// Whether the way `Unlatch` tried first resisted, so the door was opened the other way
+    /// (false: the first way, the stored one for a known door, moved it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_way_resisted: Option<bool>,
     /// Whether the door pulls itself shut, as the wrist felt it (`FeelCloser`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub self_closing: Option<bool>,
@@ -128,7 +132,12 @@ impl MissionReport {
             );
         }
         if let Some(opens) = self.opens {
-            let _ = writeln!(s, "  opens by: {opens}");
+            let how = if self.first_way_resisted == Some(true) {
+                format!(" (after the {} resisted)", opens.other())
+            } else {
+                String::new()
+            };
+            let _ = writeln!(s, "  opens by: {opens}{how}");
         }
         if let Some(pull) = self.closer_pull_n {
             let _ = writeln!(s, "  pull towards shut at the end: {pull:.1} N");

@@ -57,12 +57,14 @@ fn decode(raw: RawDoor) -> Result<DoorRecord, MapError> {
     };
     let trajectory: Vec<Vector3<f64>> = serde_json::from_str(&raw.trajectory)?;
     let opens = match raw.opens {
-        Some(name) => Some(OpenDirection::from_name(&name).ok_or_else(|| {
-            MapError::InvalidRecord {
-                id: raw.id.clone(),
-                why: format!("opens is '{name}', not pull or push"),
-            }
-        })?),
+        Some(name) => {
+            Some(
+                OpenDirection::from_name(&name).ok_or_else(|| MapError::InvalidRecord {
+                    id: raw.id.clone(),
+                    why: format!("opens is '{name}', not pull or push"),
+                })?,
+            )
+        }
         None => None,
     };
     Ok(DoorRecord {

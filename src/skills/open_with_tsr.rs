@@ -15,7 +15,9 @@ use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams};
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
 use super::run_scope::RunScope;
-use super::values::{opens_input, tare_or_take, trajectory_points, HoldValue, ModelValue, TrajectoryValue};
+use super::values::{
+    opens_input, tare_or_take, trajectory_points, HoldValue, ModelValue, TrajectoryValue,
+};
 use super::SkillDef;
 
 pub const DEF: SkillDef = SkillDef {

@@ -79,8 +79,9 @@ pub struct RunMemory {
     pub raw_trajectory: Option<RawTrajectory>,
     /// What `FeelCloser` last felt, for the report.
     pub closer: Option<CloserReading>,
-    /// The way `Unlatch` found the door opens, for the report.
-    pub opens: Option<OpenDirection>,
+    /// The way `Unlatch` found the door opens, and whether the way it tried first resisted,
+    /// for the report.
+    pub opens: Option<(OpenDirection, bool)>,
 }
 
 impl RunMemory {

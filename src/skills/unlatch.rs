@@ -82,7 +82,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             Release::Turned { direction } => direction * params.turn_angle,
             Release::FixedHandle => 0.0,
         };
-        services.memory().opens = Some(report.opens);
+        services.memory().opens = Some((report.opens, report.blocked_force.is_some()));
         ctx.set_output("opens", report.opens.name())?;
         ctx.set_output("trajectory", trajectory)?;
         ctx.set_output("turn", turn)

@@ -86,7 +86,10 @@ fn a_push_door_resists_the_pull_and_is_found_to_open_by_pushing() {
     eprintln!("push door: {report:?}");
     assert_eq!(report.opens, OpenDirection::Push);
     let pulled = report.blocked_force.expect("the pull was tried first");
-    assert!(pulled > UnlatchParams::default().pull_force_limit, "{pulled}");
+    assert!(
+        pulled > UnlatchParams::default().pull_force_limit,
+        "{pulled}"
+    );
     let door = sim.ground_truth().door("door").unwrap();
     assert!(!door.latched);
     assert!(door.position > 0.01, "pushed ajar: {}", door.position);

@@ -71,3 +71,39 @@ fn a_door_held_by_its_friction_is_let_go() {
     assert_eq!(report.holding_at_end, Some(false));
     assert!(door_angle(&sim) > 1.2);
 }
+
+/// A fridge 1.1 m ahead whose door pulls itself shut with about 4 N at the handle at 80°.
+fn fridge_world() -> String {
+    "name: fridge-closer\nseed: 11\nroom: { min: [-1.5, -2.0], max: [2.5, 2.0], height: 2.5 }\n\
+     gripper: { slip_rate_per_metre: 0.0 }\n\
+     robot:\n  joints: { head_tilt_joint: -0.35, wrist_flex_joint: -1.57 }\n\
+     doors:\n  - name: door\n    kind: revolute\n    pose: { xyz: [1.1, 0.0, 0.85], yaw_deg: 180 }\n\
+     \x20   panel: { width: 0.6, height: 1.7, thickness: 0.05 }\n    colour: [240, 240, 242]\n\
+     \x20   hinge: right\n    opens: pull\n    limit_deg: 120\n\
+     \x20   handle: { type: bar, orientation: vertical, position: [-0.26, 0.2], length: 0.3, standoff: 0.04 }\n\
+     \x20   friction: 0.5\n    spring: 2.0\n    body: { depth: 0.6, colour: [240, 240, 242] }\n"
+        .to_string()
+}
+
+#[test]
+fn a_self_closing_fridge_is_held_open() {
+    let (exec, sim) = world_executive(&fridge_world(), "closer-fridge");
+    let params: Params = [("door_class".to_string(), "refrigerator door".into())]
+        .into_iter()
+        .collect();
+    let report = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(exec.run_with("open_door", params, RunOptions::default()))
+        .unwrap();
+    eprintln!("{}", report.summary());
+    assert_eq!(report.outcome, Outcome::Success, "{}", report.summary());
+    assert_eq!(report.self_closing, Some(true), "{}", report.summary());
+    assert_eq!(report.holding_at_end, Some(true));
+    assert!(
+        door_angle(&sim) > 1.2,
+        "held at {:.2} rad",
+        door_angle(&sim)
+    );
+}

@@ -159,6 +159,13 @@ pub fn world_executive(world: &str, name: &str) -> (jamb::mission::Executive, Si
     let data = std::env::temp_dir().join(format!("jamb-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&data);
     std::fs::create_dir_all(&data).unwrap();
+    executive_in(world, &data)
+}
+
+/// An executive with the shipped detector on a fresh simulator of `world`, its semantic map
+/// in `data` as earlier runs left it (a robot coming back to a door it knows).
+pub fn executive_in(world: &str, data: &std::path::Path) -> (jamb::mission::Executive, SimBackend) {
+    let data = data.to_path_buf();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut config = jamb::mission::MissionConfig::defaults_in(root);
     config.data_dir = Some(data);
