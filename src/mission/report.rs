@@ -47,6 +47,16 @@ pub struct DoorScore {
     pub open: bool,
 }
 
+/// A contact between the robot and the world that no plan asked for (the simulator's truth,
+/// for scoring runs only): the base against a jamb, the arm against a panel.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContactScore {
+    /// Robot time it began (s).
+    pub time: f64,
+    pub link: String,
+    pub object: String,
+}
+
 /// Everything a mission layer wants to know afterwards.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MissionReport {
@@ -97,6 +107,9 @@ pub struct MissionReport {
     /// truth was attached to the run (scoring only; never seen by the skills).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub simulator: Option<Vec<DoorScore>>,
+    /// The unplanned contacts during the mission, with the same scorer.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unplanned_contacts: Option<Vec<ContactScore>>,
 }
 
 impl MissionReport {
@@ -207,6 +220,28 @@ impl MissionReport {
                 })
                 .collect();
             let _ = writeln!(s, "  simulator truth (scoring only): {}", text.join(", "));
+        }
+        if let Some(contacts) = &self.unplanned_contacts {
+            let text: Vec<String> = contacts
+                .iter()
+                .take(5)
+                .map(|c| format!("{} on {} at {:.1} s", c.link, c.object, c.time))
+                .collect();
+            let more = contacts.len().saturating_sub(5);
+            let _ = writeln!(
+                s,
+                "  unplanned contacts (simulator truth): {}{}",
+                if text.is_empty() {
+                    "none".to_string()
+                } else {
+                    text.join(", ")
+                },
+                if more > 0 {
+                    format!(" and {more} more")
+                } else {
+                    String::new()
+                }
+            );
         }
         let skills: Vec<String> = self
             .skills

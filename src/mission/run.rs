@@ -396,5 +396,6 @@ fn build_report(
         holding_at_end: None,
         safe_stop_error: None,
         simulator: None,
+        unplanned_contacts: None,
     }
 }

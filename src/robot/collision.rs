@@ -200,6 +200,32 @@ impl CollisionModel {
         None
     }
 
+    /// Every robot shape touching or overlapping a world object at the last update, as
+    /// `(link index, world index)` pairs (one per pair, however many shapes a link has). A
+    /// bounding-sphere test rejects far pairs before the exact one.
+    pub fn world_contacts(&self, world: &[WorldObject]) -> Vec<(usize, usize)> {
+        let spheres: Vec<(Vector3<f64>, f64)> = world
+            .iter()
+            .map(|o| bounding_sphere(&o.pose, &o.shape))
+            .collect();
+        let mut pairs = Vec::new();
+        for s in &self.shapes {
+            let pose = self.link_poses[s.link] * s.local;
+            let (centre, radius) = bounding_sphere(&pose, &s.shape);
+            let ps = to_parry_pose(&pose);
+            for (k, o) in world.iter().enumerate() {
+                let (c, r) = spheres[k];
+                if (centre - c).norm() > radius + r || pairs.contains(&(s.link, k)) {
+                    continue;
+                }
+                if within(&ps, &s.shape, &to_parry_pose(&o.pose), &o.shape, 0.0).is_some() {
+                    pairs.push((s.link, k));
+                }
+            }
+        }
+        pairs
+    }
+
     /// The first pair of non-adjacent links closer than `margin`, at the last update.
     pub fn first_self_collision(&self, margin: f64) -> Option<CollisionPair> {
         for &(i, j) in &self.self_pairs {
@@ -300,6 +326,16 @@ fn distance(
     query::distance(p1, s1.as_ref(), p2, s2.as_ref())
         .map(|r| r.distance)
         .unwrap_or(f64::INFINITY)
+}
+
+/// A sphere around a posed shape (centre in the pose's frame of reference, radius).
+fn bounding_sphere(pose: &Isometry3<f64>, shape: &SharedShape) -> (Vector3<f64>, f64) {
+    let sphere = shape.compute_local_bounding_sphere();
+    let centre = crate::geometry::glam_convert::vector_from_parry(&sphere.center);
+    (
+        (pose * nalgebra::Point3::from(centre)).coords,
+        sphere.radius,
+    )
 }
 
 /// The parry shape for a primitive and the pose correction from URDF's shape frame to parry's

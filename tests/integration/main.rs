@@ -39,6 +39,7 @@ mod semantic_map_crash;
 mod semantic_map_store;
 mod sim_camera;
 mod sim_cli;
+mod sim_contacts;
 mod sim_demonstration;
 mod sim_determinism;
 mod sim_door_opening;

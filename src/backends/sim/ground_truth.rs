@@ -4,6 +4,7 @@
 use nalgebra::{Isometry3, Point3};
 
 use super::clock::{lock, Shared};
+use super::contacts::ContactEvent;
 use super::render::{render, DepthNoise, Rendered};
 use super::scene::build_scene;
 use super::state::SlipEvent;
@@ -123,6 +124,11 @@ impl GroundTruth {
     pub fn held_door(&self) -> Option<String> {
         let s = lock(&self.shared);
         s.grasp.map(|g| s.doors[g.door].name.clone())
+    }
+
+    /// Every robot–world contact that began so far (checked every 20 ms of simulated time).
+    pub fn contacts(&self) -> Vec<ContactEvent> {
+        lock(&self.shared).contacts.events.clone()
     }
 
     /// Every slip so far.

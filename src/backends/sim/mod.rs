@@ -22,6 +22,7 @@
 
 pub mod backend;
 pub mod clock;
+pub mod contacts;
 pub mod door;
 pub mod ground_truth;
 pub mod label_boxes;

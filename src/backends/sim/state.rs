@@ -12,9 +12,11 @@ use nalgebra::{Isometry3, Point3, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::contacts::{self, ContactLog};
 use super::door::{DoorModel, DoorState, HANDLE_RETURN_SPRING};
 use super::robot_model::SimRobotModel;
 use super::world::{DoorKind, WorldSpec};
+use crate::robot::collision::CollisionModel;
 use crate::robot::interface::{BaseVelocity, Compliance, Wrench};
 use crate::robot::kinematics::forward_kinematics_into;
 
@@ -122,6 +124,8 @@ pub struct SimState {
     /// Where the held hand truly is (the handle holds it), for the slip distance.
     pub true_hand: Option<Isometry3<f64>>,
     pub slips: Vec<SlipEvent>,
+    /// Robot–world contacts, for scoring.
+    pub contacts: ContactLog,
     pub rng: ChaCha8Rng,
     pub frames_rendered: u64,
     next_id: u64,
@@ -169,6 +173,7 @@ impl SimState {
             })
             .collect();
         let n = q.len();
+        let contacts = ContactLog::new(CollisionModel::new(&robot.model));
         let mut state = SimState {
             rng: ChaCha8Rng::seed_from_u64(spec.seed),
             spec,
@@ -189,6 +194,7 @@ impl SimState {
             hand_wrench: Wrench::zero(),
             true_hand: None,
             slips: Vec::new(),
+            contacts,
             frames_rendered: 0,
             next_id: 1,
             waiters: BTreeMap::new(),
@@ -275,6 +281,9 @@ impl SimState {
             let dt_us = STEP_US.min(deadline_us - self.time_us);
             self.step(dt_us as f64 * 1e-6);
             self.time_us += dt_us;
+            if self.time_us % contacts::PERIOD_US == 0 {
+                contacts::check_contacts(self);
+            }
         }
     }
 
