@@ -41,6 +41,8 @@ pub struct EpisodeResult {
     pub recoveries: BTreeMap<String, u32>,
     /// The learned model kind matches the door's kind.
     pub model_correct: Option<bool>,
+    /// Contacts with the world no plan asked for (the simulator's truth), as `link on object`.
+    pub unplanned_contacts: Vec<String>,
     pub robot_time_s: f64,
     pub wall_s: f64,
 }
@@ -108,6 +110,10 @@ pub fn run_episode(
         opening: truth.position,
         recoveries: report.recoveries_by_reason.clone(),
         model_correct,
+        unplanned_contacts: crate::mission::scoring::unplanned_contacts(&sim, 0)
+            .into_iter()
+            .map(|c| format!("{} on {}", c.link, c.object))
+            .collect(),
         robot_time_s: report.robot_time_s,
         wall_s: started.elapsed().as_secs_f64(),
     })
@@ -179,6 +185,9 @@ pub struct Summary {
     pub by_direction: BTreeMap<String, (usize, usize)>,
     /// Episodes whose opening direction the wrist found, and how many of those it found right.
     pub directions_found: (usize, usize),
+    /// Episodes with at least one unplanned contact, and what touched most often.
+    pub episodes_with_contacts: usize,
+    pub contacts: BTreeMap<String, usize>,
 }
 
 /// Aggregates episode results.
@@ -189,6 +198,8 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
     let mut by_closer: BTreeMap<String, (usize, usize)> = BTreeMap::new();
     let mut by_direction: BTreeMap<String, (usize, usize)> = BTreeMap::new();
     let mut directions_found = (0, 0);
+    let mut episodes_with_contacts = 0;
+    let mut contacts: BTreeMap<String, usize> = BTreeMap::new();
     let mut with_recoveries = 0;
     for r in results {
         if let Some(f) = &r.failure {
@@ -220,6 +231,10 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
             c.1 += 1;
             c.0 += usize::from(r.success);
         }
+        episodes_with_contacts += usize::from(!r.unplanned_contacts.is_empty());
+        for c in &r.unplanned_contacts {
+            *contacts.entry(c.clone()).or_default() += 1;
+        }
         if let Some(found) = r.opens_found {
             directions_found.0 += 1;
             directions_found.1 += usize::from(found == r.opens);
@@ -250,6 +265,8 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
         by_closer,
         by_direction,
         directions_found,
+        episodes_with_contacts,
+        contacts,
     }
 }
 
@@ -274,6 +291,12 @@ impl Summary {
             percent(right, found)
         );
         let _ = writeln!(s, "  failures: {}", fmt_map(&self.failures));
+        let _ = writeln!(
+            s,
+            "  unplanned contacts: in {} episodes ({})",
+            self.episodes_with_contacts,
+            fmt_map(&self.contacts)
+        );
         let _ = writeln!(
             s,
             "  recoveries used: {} (in {} episodes)",

@@ -2,9 +2,10 @@
 //! time the robot's collision shapes are tested against the scene's walls, panels, handles,
 //! carcasses and furniture, and each contact that begins is logged once, until it ends.
 //!
-//! A contact is intended when the hand touches a handle (grasping it) or the panel of the
-//! door it holds (opening it); every other contact — the base against a jamb, the arm
-//! against a swinging panel — is one no plan asked for. The floor and ceiling are never
+//! A contact is intended when the hand touches a door's handle or panel: grasping, pushing
+//! and letting go of a door is the hand's work (its fingertips brush the panel behind a
+//! bar handle). Every other contact — the base against a jamb, the arm against a swinging
+//! panel, the hand against a wall — is one no plan asked for. The floor and ceiling are never
 //! contacts.
 
 use std::collections::BTreeSet;
@@ -28,7 +29,7 @@ pub struct ContactEvent {
     /// What it touched: `wall`, `panel of NAME`, `handle of NAME`, `carcass of NAME`,
     /// `box NAME`.
     pub object: String,
-    /// The hand on a handle, or on the panel of the door it holds.
+    /// The hand on a door's handle or panel.
     pub intended: bool,
 }
 
@@ -75,7 +76,6 @@ pub fn check_contacts(state: &mut SimState) {
         });
         labels.push(p.label);
     }
-    let held = state.grasp.map(|g| g.door);
     let time = state.time();
     let log = &mut state.contacts;
     if log.model.update(&state.robot.model, &state.q).is_err() {
@@ -90,11 +90,7 @@ pub fn check_contacts(state: &mut SimState) {
         }
         if !log.touching.contains(&key) {
             let hand = link_name.starts_with("hand_");
-            let intended = match labels[k] {
-                Label::Handle(_) => hand,
-                Label::Panel(i) => hand && held == Some(i as usize),
-                _ => false,
-            };
+            let intended = hand && matches!(labels[k], Label::Handle(_) | Label::Panel(_));
             log.events.push(ContactEvent {
                 time,
                 link: link_name,
