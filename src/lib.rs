@@ -11,6 +11,7 @@ pub mod geometry;
 pub mod learning;
 pub mod manipulation;
 pub mod mission;
+pub mod navigation;
 pub mod perception;
 pub mod robot;
 pub mod semantic_map;

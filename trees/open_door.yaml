@@ -15,6 +15,12 @@ trees:
       target: { type: float, default: 1.4, description: "opening to reach: rad for hinged doors, m for drawers" }
       open_attempts: { type: int, default: 5, description: "attempts at the opening loop; each after the first starts by re-grasping (4 slips recovered)" }
       keep_open: { type: bool, default: true, description: "hold a door that closes by itself open at the end, the hand stiff on its handle (false: let it go and fail with DoorClosesByItself, as it shuts)" }
+      model: { direction: output, type: KinematicModel, description: "the model learned" }
+      opening: { direction: output, type: float, description: "the opening reached (rad or m)" }
+      opens: { direction: output, type: string, description: "which way the door opened: pull or push" }
+      hold: { direction: output, type: Hold, description: "the last grasp: its anchor is the handle frame when first grasped" }
+      self_closing: { direction: output, type: bool, description: "the door closes by itself" }
+      holding_open: { direction: output, type: bool, description: "the hand holds the door open at the end" }
     root:
       Sequence:
         # No failure yet: the recovery conditions below read `last_failure`; the door is not

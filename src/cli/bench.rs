@@ -55,10 +55,12 @@ pub enum BenchWhat {
         /// Print the world file of episode SEED and exit (to replay it with `jamb run --world`).
         #[arg(long, value_name = "SEED")]
         print_world: Option<u64>,
-        /// Which doors to draw: `homes` (push doors and closers among them) or `thesis`
-        /// (the same episodes, every door pulled and none self-closing).
-        #[arg(long, value_enum, default_value_t = DoorSet::Homes)]
-        doors: DoorSet,
+        /// Which doors to draw: `homes` (push doors and closers among them), `thesis` (the
+        /// same episodes, every door pulled and none self-closing) or `doorways` (room doors
+        /// in walls, scored by the arrival beyond them). Default: `doorways` for a
+        /// `go_through` tree, `homes` otherwise.
+        #[arg(long, value_enum)]
+        doors: Option<DoorSet>,
     },
     /// ROS 2: PointCloud2 640x480 decode time, discovery time and action round trips over
     /// 127.0.0.1 (two nodes in this process).
@@ -184,6 +186,14 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             print_world,
             doors,
         } => {
+            let doors = doors.unwrap_or_else(|| {
+                let stem = tree.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+                if stem == "go_through" {
+                    DoorSet::Doorways
+                } else {
+                    DoorSet::Homes
+                }
+            });
             if let Some(s) = print_world {
                 let e = crate::mission::episodes::episode(s, doors);
                 println!("# class: {}, target: {}\n{}", e.class, e.target, e.world);

@@ -50,6 +50,10 @@ pub struct EpisodeResult {
 /// Fraction of the target the true opening must reach to count.
 pub const TARGET_FRACTION: f64 = 0.9;
 
+/// How far beyond the door's plane the base's centre must end to have gone through (m):
+/// half the tree's default goal, with the 0.43 m footprint then wholly past the wall.
+pub const ARRIVAL_BEYOND_M: f64 = 0.5;
+
 /// Runs one episode through `tree` (a tree file path) with a fresh semantic map.
 pub fn run_episode(
     e: &Episode,
@@ -84,14 +88,31 @@ pub fn run_episode(
         .ground_truth()
         .door(DOOR_NAME)
         .ok_or_else(|| anyhow::anyhow!("the episode has no door"))?;
-    let open_enough = truth.position >= TARGET_FRACTION * e.target;
-    let success = report.outcome == Outcome::Success && open_enough;
-    let failure = if success {
-        None
-    } else if report.outcome == Outcome::Success {
-        Some("NotOpenEnough".to_string())
-    } else {
-        report.failure_reason.clone()
+    let unplanned_contacts: Vec<String> = crate::mission::scoring::unplanned_contacts(&sim, 0)
+        .into_iter()
+        .map(|c| format!("{} on {}", c.link, c.object))
+        .collect();
+    // A doorway episode is scored by the arrival beyond the door without touching anything,
+    // any other by the door's opening.
+    let reached = match e.doorway {
+        Some(d) => {
+            let base = sim.ground_truth().base_pose().translation.vector;
+            let through = base.x >= d.plane_x + ARRIVAL_BEYOND_M
+                && (base.y - d.centre_y).abs() <= d.width / 2.0;
+            match (through, unplanned_contacts.is_empty()) {
+                (false, _) => Err("NotThrough"),
+                (true, false) => Err("UnplannedContact"),
+                (true, true) => Ok(()),
+            }
+        }
+        None if truth.position >= TARGET_FRACTION * e.target => Ok(()),
+        None => Err("NotOpenEnough"),
+    };
+    let success = report.outcome == Outcome::Success && reached.is_ok();
+    let failure = match (report.outcome, reached) {
+        (Outcome::Success, Ok(())) => None,
+        (Outcome::Success, Err(why)) => Some(why.to_string()),
+        _ => report.failure_reason.clone(),
     };
     let model_correct = report
         .model
@@ -110,10 +131,7 @@ pub fn run_episode(
         opening: truth.position,
         recoveries: report.recoveries_by_reason.clone(),
         model_correct,
-        unplanned_contacts: crate::mission::scoring::unplanned_contacts(&sim, 0)
-            .into_iter()
-            .map(|c| format!("{} on {}", c.link, c.object))
-            .collect(),
+        unplanned_contacts,
         robot_time_s: report.robot_time_s,
         wall_s: started.elapsed().as_secs_f64(),
     })

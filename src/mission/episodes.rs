@@ -19,7 +19,22 @@ pub enum DoorSet {
     /// The thesis's doors: every hinged door pulled, none with a closer (the same episodes
     /// otherwise, seed for seed).
     Thesis,
+    /// Room doors to go through: every door a room door 0.75–0.97 m wide, set in a wall
+    /// with a corridor beyond, pushed or pulled, some with a closer.
+    Doorways,
 }
+
+/// Where a doorway episode's far side is, for scoring an arrival: the door faces −x, its
+/// back face (the wall's) in the plane `x = plane_x`, its doorway centred on `y = centre_y`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DoorwayTruth {
+    pub plane_x: f64,
+    pub centre_y: f64,
+    pub width: f64,
+}
+
+/// The opening asked of a door the robot is to go through (rad).
+pub const GO_THROUGH_RAD: f64 = 1.5;
 
 /// One generated episode.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,6 +53,8 @@ pub struct Episode {
     pub self_closing: bool,
     /// Which way the door opens from the robot's side (drawers: pull).
     pub opens: OpenDirection,
+    /// The doorway of a [`DoorSet::Doorways`] episode.
+    pub doorway: Option<DoorwayTruth>,
     /// The world file's text.
     pub world: String,
 }
@@ -56,14 +73,18 @@ fn pick<'a, T>(rng: &mut ChaCha8Rng, items: &'a [T]) -> &'a T {
 /// The episode of one seed from a door set (the same seed gives the same episode).
 pub fn episode(seed: u64, set: DoorSet) -> Episode {
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6570_6973_6f64_6573);
-    let class = *pick(
+    let doorways = set == DoorSet::Doorways;
+    let drawn = *pick(
         &mut rng,
         &["door", "cabinet door", "refrigerator door", "drawer"],
     );
+    let class = if doorways { "door" } else { drawn };
     let revolute = class != "drawer";
     let distance = rng.random_range(1.05..1.45);
     let lateral = rng.random_range(-0.15..0.15);
-    let yaw = 180.0 + rng.random_range(-8.0..8.0);
+    let skew = rng.random_range(-8.0..8.0);
+    // A door set in a wall faces straight into the room; the robot's start is still skewed.
+    let yaw = if doorways { 180.0 } else { 180.0 + skew };
     let base = [
         rng.random_range(-0.1..0.1),
         rng.random_range(-0.1..0.1),
@@ -75,10 +96,21 @@ pub fn episode(seed: u64, set: DoorSet) -> Episode {
     let mut radius = 0.0;
     let mut self_closing = false;
     let mut opens = OpenDirection::Pull;
+    let mut doorway = None;
     let door = if revolute {
         radius = rng.random_range(0.3..1.0);
+        if doorways {
+            radius = 0.7 + (radius - 0.3) / 0.7 * 0.22;
+        }
         let margin = rng.random_range(0.05..0.09);
         let width: f64 = radius + margin;
+        if doorways {
+            doorway = Some(DoorwayTruth {
+                plane_x: distance + 0.03,
+                centre_y: lateral,
+                width,
+            });
+        }
         let hinge = *pick(&mut rng, &["left", "right"]);
         // The handle sits `margin` from the edge opposite the hinge; the door frame's y runs
         // to the viewer's right.
@@ -156,19 +188,20 @@ pub fn episode(seed: u64, set: DoorSet) -> Episode {
         // with 1.5-6 N beyond the friction (a light room-door closer, a fridge's), so the
         // door swings shut from a few tens of degrees when let go.
         // Drawn in every set, so the sets share every other draw.
-        self_closing = rng.random_bool(0.2) && set == DoorSet::Homes;
+        self_closing = rng.random_bool(0.2) && set != DoorSet::Thesis;
         let pull_at_target = rng.random_range(1.5..6.0);
         if self_closing {
             spring = (pull_at_target * radius + friction) / TARGET_RAD;
         }
         // Room doors are met from either side; cabinets and fridges open towards the user.
-        if class == "door" && rng.random_bool(0.75) && set == DoorSet::Homes {
+        if class == "door" && rng.random_bool(0.75) && set != DoorSet::Thesis {
             opens = OpenDirection::Push;
         }
+        let in_wall = if doorways { "    in_wall: true\n" } else { "" };
         format!(
             "  - name: {DOOR_NAME}\n    kind: revolute\n    pose: {{ xyz: [{distance:.3}, {lateral:.3}, {centre_z:.3}], yaw_deg: {yaw:.1} }}\n\
              \x20   panel: {{ width: {width:.3}, height: {height:.3}, thickness: 0.03 }}\n    hinge: {hinge}\n    opens: {opens}\n\
-             \x20   limit_deg: {:.0}\n    handle: {handle}\n{latch}    friction: {:.2}\n    spring: {:.3}\n{body}",
+             \x20   limit_deg: {:.0}\n    handle: {handle}\n{latch}    friction: {:.2}\n    spring: {:.3}\n{body}{in_wall}",
             limit_deg, friction, spring,
         )
     } else {
@@ -185,8 +218,10 @@ pub fn episode(seed: u64, set: DoorSet) -> Episode {
             rng.random_range(0.5..3.0),
         )
     };
+    // A door in a wall has its back face on the room's far wall.
+    let room_x = doorway.map_or(3.0, |d| d.plane_x);
     let world = format!(
-        "name: episode-{seed}\nseed: {seed}\nroom: {{ min: [-1.5, -2.5], max: [3.0, 2.5], height: 2.5 }}\n\
+        "name: episode-{seed}\nseed: {seed}\nroom: {{ min: [-1.5, -2.5], max: [{room_x:.3}, 2.5], height: 2.5 }}\n\
          robot:\n  base: [{:.3}, {:.3}, {:.1}]\n  joints: {{ head_tilt_joint: -0.35, wrist_flex_joint: -1.57 }}\n\
          camera: {{ sigma_at_1m: {sigma:.4}, outlier_rate: {outliers:.4} }}\n\
          gripper: {{ slip_rate_per_metre: {slip_rate:.3} }}\ndoors:\n{door}",
@@ -197,9 +232,14 @@ pub fn episode(seed: u64, set: DoorSet) -> Episode {
         class,
         revolute,
         radius,
-        target: if revolute { TARGET_RAD } else { TARGET_M },
+        target: match (revolute, doorways) {
+            (true, true) => GO_THROUGH_RAD,
+            (true, false) => TARGET_RAD,
+            (false, _) => TARGET_M,
+        },
         self_closing,
         opens,
+        doorway,
         world,
     }
 }

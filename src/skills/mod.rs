@@ -13,6 +13,7 @@ pub mod detector;
 pub mod estimate_grasp;
 pub mod failures;
 pub mod feel_closer;
+pub mod follow_path;
 pub mod grasp;
 pub mod grasp_offset;
 pub mod is_door_open;
@@ -21,6 +22,7 @@ pub mod look_at;
 pub mod motion;
 pub mod move_base;
 pub mod open_with_tsr;
+pub mod plan_through_door;
 pub mod reach_ik;
 pub mod recall_door;
 pub mod record_semantic_map;
@@ -49,7 +51,7 @@ pub struct SkillDef {
 }
 
 /// Every skill implemented in Rust.
-pub const ALL: [&SkillDef; 17] = [
+pub const ALL: [&SkillDef; 19] = [
     &approach_door::DEF,
     &look_at::DEF,
     &detect_door::DEF,
@@ -65,6 +67,8 @@ pub const ALL: [&SkillDef; 17] = [
     &is_door_open::DEF,
     &retreat::DEF,
     &move_base::DEF,
+    &plan_through_door::DEF,
+    &follow_path::DEF,
     &recall_door::DEF,
     &record_semantic_map::DEF,
 ];

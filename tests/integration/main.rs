@@ -16,6 +16,7 @@ mod manipulation_opening_obstacles;
 mod manipulation_projection;
 mod manipulation_unlatch;
 mod mission_closers;
+mod mission_go_through;
 mod mission_push_doors;
 mod mission_sim;
 mod motion_guard;

@@ -126,6 +126,12 @@ impl GroundTruth {
         s.grasp.map(|g| s.doors[g.door].name.clone())
     }
 
+    /// Where the base truly is (`base_footprint` in `odom`).
+    pub fn base_pose(&self) -> Isometry3<f64> {
+        let s = lock(&self.shared);
+        s.link_poses[s.robot.base_link]
+    }
+
     /// Every robot–world contact that began so far (checked every 20 ms of simulated time).
     pub fn contacts(&self) -> Vec<ContactEvent> {
         lock(&self.shared).contacts.events.clone()

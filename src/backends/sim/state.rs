@@ -281,7 +281,7 @@ impl SimState {
             let dt_us = STEP_US.min(deadline_us - self.time_us);
             self.step(dt_us as f64 * 1e-6);
             self.time_us += dt_us;
-            if self.time_us % contacts::PERIOD_US == 0 {
+            if self.time_us.is_multiple_of(contacts::PERIOD_US) {
                 contacts::check_contacts(self);
             }
         }
