@@ -10,6 +10,7 @@ ports:
 parameters:
   step_rad: { type: float, default: 0.17453292519943295, description: "increment for revolute hypotheses (10 degrees)" }
   step_m: { type: float, default: 0.05, description: increment for prismatic hypotheses and the straight pull }
+  walk_with_door: { type: bool, default: false, description: "along a hinged door, the base first carries the arm unchanged with the hand (walking with the door, the panel keeping its distance), kept off the wall beside the doorway and the panel" }
   mismatch_force_n: { type: float, default: 10.0, description: "constraint force across the motion that marks the hypothesis as wrong (well below the 24 N slip limit)" }
 failures:
   ModelMismatch: the constraint force grew past the threshold

@@ -14,7 +14,7 @@ trees:
       Sequence:
         # A door that shuts by itself once let go is not driven through (keep_open: false
         # makes OpenDoor fail with DoorClosesByItself).
-        - OpenDoor: { door_class: "{door_class}", target: "{target}", keep_open: false, model: "{model}", opening: "{opening}", opens: "{opens}", hold: "{hold}" }
+        - OpenDoor: { door_class: "{door_class}", target: "{target}", keep_open: false, walk_with_door: true, model: "{model}", opening: "{opening}", opens: "{opens}", hold: "{hold}" }
         - Retreat: { distance_m: 0.0, fold: true }
         - PlanThroughDoor: { hold: "{hold}", model: "{model}", opening: "{opening}", opens: "{opens}", beyond_m: "{beyond_m}", path: "{path}" }
         - FollowPath: { path: "{path}" }

@@ -15,6 +15,7 @@ trees:
       target: { type: float, default: 1.4, description: "opening to reach: rad for hinged doors, m for drawers" }
       open_attempts: { type: int, default: 5, description: "attempts at the opening loop; each after the first starts by re-grasping (4 slips recovered)" }
       keep_open: { type: bool, default: true, description: "hold a door that closes by itself open at the end, the hand stiff on its handle (false: let it go and fail with DoorClosesByItself, as it shuts)" }
+      walk_with_door: { type: bool, default: false, description: "the base walks with a hinged door, kept off the wall beside the doorway and the panel (for going through)" }
       model: { direction: output, type: KinematicModel, description: "the model learned" }
       opening: { direction: output, type: float, description: "the opening reached (rad or m)" }
       opens: { direction: output, type: string, description: "which way the door opened: pull or push" }
@@ -65,6 +66,7 @@ trees:
                     prior: "{prior}"
                     model: "{model}"
                     opens: "{opens}"
+                    walk_with_door: "{walk_with_door}"
                     trajectory: "{trajectory}"
                     opening: "{opening}"
                     handle_at: "{handle_at}"

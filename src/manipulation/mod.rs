@@ -15,6 +15,7 @@
 //! - [`unlatch::unlatch`]: releasing a grasped handle by wrist torque (thesis 5.2.2).
 //! - [`closer::feel_closer`]: whether a held door pulls back towards shut by itself.
 
+pub mod base_keep_out;
 pub mod cbirrt;
 pub mod closer;
 pub mod collision_world;
@@ -32,6 +33,7 @@ pub mod tsr_chain;
 pub mod unlatch;
 pub mod wrench;
 
+pub use base_keep_out::BaseKeepOut;
 pub use cbirrt::{Cbirrt, CbirrtError, CbirrtParams, CbirrtPlan, CbirrtStats};
 pub use closer::{feel_closer, CloserParams, CloserReading, FeelCloserError};
 pub use collision_world::{
@@ -43,7 +45,7 @@ pub use error::ManipulationError;
 pub use from_model::regions_from_model;
 pub use opening_step::{opening_step, OpeningStepError, OpeningStepParams, StepRecord};
 pub use projection::{Projection, ProjectionOptions, Projector};
-pub use stepping::{waypoint_regions, SteppingError, SteppingParams, SteppingPlanner};
+pub use stepping::{waypoint_regions, BaseFollow, SteppingError, SteppingParams, SteppingPlanner};
 pub use tsr::{Bounds, Tsr};
 pub use tsr_chain::{ChainDistance, ChainDistanceOptions, TsrChain};
 pub use unlatch::{unlatch, Release, UnlatchError, UnlatchParams, UnlatchReport};

@@ -14,9 +14,10 @@
 
 use nalgebra::{Isometry3, Vector3, Vector6};
 
+use super::base_keep_out::BaseKeepOut;
 use super::error::ManipulationError;
 use super::from_model::regions_from_model;
-use super::stepping::{waypoint_regions, SteppingError, SteppingPlanner};
+use super::stepping::{waypoint_regions, BaseFollow, SteppingError, SteppingPlanner};
 use super::wrench::{held_point as deflected, Tare};
 use crate::learning::{ArticulationModel, OpenDirection};
 use crate::robot::interface::{
@@ -48,6 +49,12 @@ pub struct OpeningStepParams {
     /// Which way the door opens from the grasp (default pull: the hand moves back along
     /// the palm's −z; push: ahead along +z).
     pub direction: OpenDirection,
+    /// Whether the base first tries to carry the arm unchanged with the hand along a hinged
+    /// door (default false): it walks with the door, so the panel keeps its distance.
+    pub base_follow: bool,
+    /// Where the base must not go (the wall, the swinging panel), when the door is known
+    /// well enough to say; a start already inside it turns it off for the step.
+    pub keep_out: Option<BaseKeepOut>,
 }
 
 impl Default for OpeningStepParams {
@@ -62,6 +69,8 @@ impl Default for OpeningStepParams {
             stiffness_across: 300.0,
             stiffness_angular: 2.0,
             direction: OpenDirection::Pull,
+            base_follow: false,
+            keep_out: None,
         }
     }
 }
@@ -96,6 +105,10 @@ pub enum OpeningStepError {
     #[error(transparent)]
     Robot(#[from] RobotError),
 }
+
+/// How far a following base drifts towards its line per waypoint (m): 5 waypoints a step
+/// move it up to 10 cm a step, a few centimetres at a time for the arm to absorb.
+const DRIFT_PER_WAYPOINT: f64 = 0.02;
 
 /// Stiffness per palm axis: `k_across + (k_along − k_across) |tᵢ|` for the motion tangent
 /// `t` in palm axes.
@@ -214,7 +227,28 @@ async fn step_along(
     let names = chain.names.clone();
     let state = robot.arm.joint_state().await?;
     let q0 = state.positions_of(&names)?;
-    let path = planner.plan(&q0, &waypoints, &mut |_| true)?;
+    let flat = |p: &Isometry3<f64>| nalgebra::Vector2::new(p.translation.x, p.translation.y);
+    let keep_out = params.keep_out.as_ref().filter(|k| {
+        planner
+            .base_and_hand(&q0)
+            .is_none_or(|(base, hand)| k.allows(&flat(&base), &flat(&hand)))
+    });
+    // The base walks with a hinged door; a drawer or a straight pull leaves it to the arm.
+    let revolute = matches!(model, ArticulationModel::Revolute { .. });
+    planner.set_base_follow((params.base_follow && revolute).then(|| BaseFollow {
+        drift_to: keep_out.and_then(|k| k.drift_to),
+        drift_per_waypoint: DRIFT_PER_WAYPOINT,
+    }));
+    let planned = {
+        let check = planner.clone();
+        let mut is_free = |q: &[f64]| match (keep_out, check.base_and_hand(q)) {
+            (Some(k), Some((base, hand))) => k.allows(&flat(&base), &flat(&hand)),
+            _ => true,
+        };
+        planner.plan(&q0, &waypoints, &mut is_free)
+    };
+    planner.set_base_follow(None);
+    let path = planned?;
     let planned: Vec<Vector3<f64>> = path
         .iter()
         .map(|q| {

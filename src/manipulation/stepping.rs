@@ -6,9 +6,12 @@
 //! planner holds a [`ChainCollisionChecker`], the straight joint-space segment from the
 //! previous waypoint is free of the obstacles at the checker's resolution. The arm is tried
 //! first with the base held; the base joints are unlocked (weighted down) only when the arm
-//! alone cannot reach or would jump.
+//! alone cannot reach or would jump. With [`SteppingPlanner::set_base_follow`] the base is
+//! tried before either: it carries the arm unchanged along with the hand, the way a person
+//! walks with a door, so a swinging panel keeps its distance from the base. The first
+//! candidate that converges and passes the checks is taken.
 
-use nalgebra::Vector6;
+use nalgebra::{Isometry3, Vector3, Vector6};
 
 use super::collision_world::ChainCollisionChecker;
 use super::error::ManipulationError;
@@ -84,6 +87,27 @@ pub struct SteppingPlanner {
     arm_weights: Vec<f64>,
     body_weights: Vec<f64>,
     obstacles: Option<ChainCollisionChecker>,
+    base_follow: Option<BaseFollow>,
+}
+
+/// How the base follows the hand (see [`SteppingPlanner::set_base_follow`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BaseFollow {
+    /// A floor line (point, unit direction) the base drifts towards as it follows, e.g. the
+    /// middle of the doorway it will have to pass.
+    pub drift_to: Option<(nalgebra::Vector2<f64>, nalgebra::Vector2<f64>)>,
+    /// The most it drifts per waypoint (m).
+    pub drift_per_waypoint: f64,
+}
+
+/// The planar pose `(x, y, yaw)` of a pose, for the base joints.
+fn planar(pose: &Isometry3<f64>) -> [f64; 3] {
+    let heading = pose.rotation * Vector3::x();
+    [
+        pose.translation.x,
+        pose.translation.y,
+        heading.y.atan2(heading.x),
+    ]
 }
 
 impl SteppingPlanner {
@@ -111,7 +135,14 @@ impl SteppingPlanner {
             arm_weights,
             body_weights,
             obstacles: None,
+            base_follow: None,
         })
+    }
+
+    /// Whether (and how) the base is first tried carrying the arm unchanged with the hand
+    /// from waypoint to waypoint (only with three base joints: x, y and yaw, in that order).
+    pub fn set_base_follow(&mut self, follow: Option<BaseFollow>) {
+        self.base_follow = follow.filter(|_| self.params.base_joints.len() == 3);
     }
 
     pub fn projector(&self) -> &Projector {
@@ -165,18 +196,79 @@ impl SteppingPlanner {
         let mut path = Vec::with_capacity(waypoints.len());
         let mut previous = q_start.to_vec();
         for (index, tsr) in waypoints.iter().enumerate() {
-            let q = self.reach(index, &previous, tsr)?;
-            let segment_free = self
-                .obstacles
-                .as_mut()
-                .is_none_or(|c| c.segment_is_free(&previous, &q));
-            if !segment_free || !is_free(&q) {
-                return Err(SteppingError::Collision { index });
-            }
+            // The base in the hand's frame at the previous waypoint, which following keeps.
+            let base_in_hand = match &self.base_follow {
+                Some(_) => {
+                    let hand = self
+                        .projector
+                        .chain()
+                        .forward(&previous)
+                        .map_err(ManipulationError::from)?;
+                    Some(hand.inverse() * self.base_pose(&previous))
+                }
+                None => None,
+            };
+            let q = self.reach(index, &previous, tsr, base_in_hand.as_ref(), is_free)?;
             previous.clone_from(&q);
             path.push(q);
         }
         Ok(path)
+    }
+
+    /// The base's and the hand's poses in the chain's root frame at `q` (`None` without the
+    /// three base joints or for a bad configuration).
+    pub fn base_and_hand(&self, q: &[f64]) -> Option<(Isometry3<f64>, Isometry3<f64>)> {
+        if self.params.base_joints.len() != 3 {
+            return None;
+        }
+        let hand = self.projector.chain().forward(q).ok()?;
+        Some((self.base_pose(q), hand))
+    }
+
+    /// The base's pose in the chain's root frame, from the base joints of `q`.
+    fn base_pose(&self, q: &[f64]) -> Isometry3<f64> {
+        let b = &self.params.base_joints;
+        Isometry3::new(Vector3::new(q[b[0]], q[b[1]], 0.0), Vector3::z() * q[b[2]])
+    }
+
+    /// `previous` with the base moved to carry the arm along with the hand to `tsr`'s pose.
+    fn followed(&self, previous: &[f64], tsr: &Tsr, base_in_hand: &Isometry3<f64>) -> Vec<f64> {
+        let centre = Vector6::from(tsr.bounds().map(|[lo, hi]| (lo + hi) / 2.0));
+        let [mut x, mut y, yaw] = planar(&(tsr.pose_at(&centre) * base_in_hand));
+        if let Some(BaseFollow {
+            drift_to: Some((point, direction)),
+            drift_per_waypoint,
+        }) = &self.base_follow
+        {
+            let p = nalgebra::Vector2::new(x, y);
+            let on_line = point + direction * (p - point).dot(direction);
+            let towards = on_line - p;
+            let step = towards.norm().min(drift_per_waypoint.max(0.0));
+            if let Some(u) = towards.try_normalize(1e-9) {
+                x += u.x * step;
+                y += u.y * step;
+            }
+        }
+        let b = &self.params.base_joints;
+        let mut q = previous.to_vec();
+        q[b[0]] = x;
+        q[b[1]] = y;
+        q[b[2]] = previous[b[2]] + crate::geometry::wrap_angle(yaw - previous[b[2]]);
+        q
+    }
+
+    /// Whether `q`, reached from `previous`, passes the caller's check and the obstacles.
+    fn passes(
+        &mut self,
+        previous: &[f64],
+        q: &[f64],
+        is_free: &mut dyn FnMut(&[f64]) -> bool,
+    ) -> bool {
+        is_free(q)
+            && self
+                .obstacles
+                .as_mut()
+                .is_none_or(|c| c.segment_is_free(previous, q))
     }
 
     fn reach(
@@ -184,18 +276,26 @@ impl SteppingPlanner {
         index: usize,
         previous: &[f64],
         tsr: &Tsr,
+        base_in_hand: Option<&Isometry3<f64>>,
+        is_free: &mut dyn FnMut(&[f64]) -> bool,
     ) -> Result<Vec<f64>, SteppingError> {
         let mut last = SteppingError::Unreachable {
             index,
             distance: f64::INFINITY,
         };
-        let weight_sets = [self.arm_weights.clone(), self.body_weights.clone()];
-        // A converged projection first (the arm alone, then with the base); only when none
-        // converges is one that stalled within `accept_distance` taken.
+        // Each candidate: a seed and the joint weights its projection moves.
+        let mut candidates = Vec::with_capacity(3);
+        if let Some(t) = base_in_hand {
+            candidates.push((self.followed(previous, tsr, t), self.body_weights.clone()));
+        }
+        candidates.push((previous.to_vec(), self.arm_weights.clone()));
+        candidates.push((previous.to_vec(), self.body_weights.clone()));
+        // A converged projection that passes the checks first; only when none converges is
+        // one that stalled within `accept_distance` taken.
         let mut stalled: Option<Vec<f64>> = None;
-        for weights in &weight_sets {
+        for (seed, weights) in &candidates {
             self.projector.set_joint_weights(weights)?;
-            let mut q = previous.to_vec();
+            let mut q = seed.clone();
             let p = self.projector.project(tsr, &mut q)?;
             let step = q
                 .iter()
@@ -206,10 +306,21 @@ impl SteppingPlanner {
                 last = SteppingError::Discontinuous { index, step };
                 continue;
             }
+            if !(p.converged || p.distance <= self.params.accept_distance) {
+                last = SteppingError::Unreachable {
+                    index,
+                    distance: p.distance,
+                };
+                continue;
+            }
+            if !self.passes(previous, &q, is_free) {
+                last = SteppingError::Collision { index };
+                continue;
+            }
             if p.converged {
                 return Ok(q);
             }
-            if p.distance <= self.params.accept_distance && stalled.is_none() {
+            if stalled.is_none() {
                 stalled = Some(q);
             }
             last = SteppingError::Unreachable {

@@ -1,13 +1,21 @@
 //! A doorway as the robot knows it after opening its door: the hinge (the learned model's
 //! axis), the door's plane and inward normal (the handle frame it first grasped), the door's
-//! width (hinge to handle, plus the handle's usual distance from the free edge) and its
+//! width (hinge to handle, plus a distance to the free edge: short for the jamb, long for
+//! the panel, so that either errs on the side of room) and its
 //! opening now. The wall is taken to run on in the door's plane on both sides: a room door
 //! is set in a wall, and nothing the robot learned says how far it goes.
 
-use nalgebra::Vector2;
+use nalgebra::{Isometry3, Vector2, Vector3};
 
 use super::floor_plan::{FloorPlan, Obstacle};
-use crate::learning::OpenDirection;
+use crate::learning::{ArticulationModel, OpenDirection};
+
+/// How far a panel may run on beyond the grasped point (m): a lever's grip centre sits up
+/// to about 0.2 m from the free edge.
+pub const PANEL_BEYOND_HANDLE: f64 = 0.25;
+
+/// The open panel's name in a floor plan.
+const PANEL: &str = "door panel";
 
 /// Which side of the door's plane a point is on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -27,8 +35,10 @@ pub struct DoorwayEstimate {
     pub along: Vector2<f64>,
     /// Unit normal of the door's plane, pointing away from the side it was grasped from.
     pub inward: Vector2<f64>,
-    /// Hinge to free edge (m).
+    /// Hinge to the jamb on the free edge's side (m): no more than the door is wide.
     pub width: f64,
+    /// Hinge to the panel's free edge (m): no less than the panel is long.
+    pub panel_length: f64,
     /// The door's opening now (rad).
     pub opening: f64,
     pub opens: OpenDirection,
@@ -56,6 +66,49 @@ impl Default for DoorwayParams {
 }
 
 impl DoorwayEstimate {
+    /// The doorway from the learned model, the handle frame first grasped (z into the door)
+    /// and the opening; `edge_margin` is the handle's distance from the free edge.
+    pub fn from_model(
+        model: &ArticulationModel,
+        anchor: &Isometry3<f64>,
+        opening: f64,
+        opens: OpenDirection,
+        edge_margin: f64,
+    ) -> Result<DoorwayEstimate, String> {
+        let ArticulationModel::Revolute { center, axis, .. } = model else {
+            return Err(format!(
+                "a {} door has no doorway to go through",
+                model.kind().name()
+            ));
+        };
+        if axis.normalize().z.abs() < 0.9 {
+            return Err("the hinge axis is not upright".into());
+        }
+        let flat = |v: Vector3<f64>| Vector2::new(v.x, v.y);
+        let hinge = flat(*center);
+        let inward = flat(anchor.rotation * Vector3::z())
+            .try_normalize(1e-6)
+            .ok_or("the door's normal is vertical")?;
+        let handle = flat(anchor.translation.vector);
+        let in_plane = handle - inward * (handle - hinge).dot(&inward);
+        let radius = (in_plane - hinge).norm();
+        let along = (in_plane - hinge)
+            .try_normalize(1e-6)
+            .ok_or("the handle is on the hinge axis")?;
+        if !opening.is_finite() {
+            return Err("the opening is not finite".into());
+        }
+        Ok(DoorwayEstimate {
+            hinge,
+            along,
+            inward,
+            width: radius + edge_margin,
+            panel_length: radius + PANEL_BEYOND_HANDLE,
+            opening,
+            opens,
+        })
+    }
+
     /// Unit direction from the hinge along the open panel.
     pub fn panel_direction(&self) -> Vector2<f64> {
         let side = match self.opens {
@@ -85,12 +138,19 @@ impl DoorwayEstimate {
         }
     }
 
+    /// The walls on either side of the doorway, without the panel.
+    pub fn walls(&self, params: &DoorwayParams) -> FloorPlan {
+        let mut plan = self.floor_plan(params);
+        plan.obstacles.retain(|o| o.name != PANEL);
+        plan
+    }
+
     /// The walls on either side of the doorway and the open panel.
     pub fn floor_plan(&self, params: &DoorwayParams) -> FloorPlan {
         let depth = self.inward * (params.wall_depth / 2.0);
         let free_edge = self.hinge + self.along * self.width;
         let extent = self.along * params.wall_extent;
-        let panel_end = self.hinge + self.panel_direction() * self.width;
+        let panel_end = self.hinge + self.panel_direction() * self.panel_length;
         let obstacles = [
             Obstacle::segment(
                 "wall beside the hinge",
@@ -104,7 +164,7 @@ impl DoorwayEstimate {
                 free_edge + extent + depth,
                 params.wall_depth,
             ),
-            Obstacle::segment("door panel", self.hinge, panel_end, params.panel_thickness),
+            Obstacle::segment(PANEL, self.hinge, panel_end, params.panel_thickness),
         ];
         FloorPlan {
             obstacles: obstacles.into_iter().flatten().collect(),
@@ -123,6 +183,7 @@ mod tests {
             along: Vector2::new(0.0, -1.0),
             inward: Vector2::new(1.0, 0.0),
             width: 0.9,
+            panel_length: 0.9,
             opening: std::f64::consts::FRAC_PI_2,
             opens,
         }

@@ -5,12 +5,15 @@
 
 use std::sync::Arc;
 
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 
 use crate::bt::{LeafContext, LeafFuture};
 use crate::learning::models::unwrap_angle;
-use crate::learning::ArticulationModel;
+use crate::learning::{ArticulationModel, OpenDirection};
+use crate::manipulation::BaseKeepOut;
 use crate::manipulation::{opening_step, OpeningStepError, OpeningStepParams};
+use crate::navigation::doorway::DoorwayParams;
+use crate::navigation::{DoorwayEstimate, FloorPlan, Obstacle};
 
 use super::failures::{fail, robot_failure};
 use super::grasp_offset::RawTrajectory;
@@ -32,6 +35,7 @@ pub const DEF: SkillDef = SkillDef {
         "step_rad",
         "step_m",
         "mismatch_force_n",
+        "walk_with_door",
     ],
     run,
 };
@@ -56,6 +60,51 @@ pub fn opening_along(model: Option<&ArticulationModel>, points: &[Vector3<f64>])
     }
 }
 
+/// The HSR's footprint radius and the margin the base keeps while opening (m).
+const BASE_ROOM: f64 = 0.215 + 0.02;
+
+/// Where the base must not go while opening: once the model is a hinge, the wall beside the
+/// doorway and the panel (and a pushed door's base drifts to the doorway's middle, which it
+/// will have to pass); before that, across the door's plane through the handle first
+/// grasped.
+fn keep_out(
+    model: Option<&ModelValue>,
+    hold: Option<&HoldValue>,
+    opens: OpenDirection,
+) -> Option<BaseKeepOut> {
+    let anchor = hold?.anchor?.to_isometry().ok()?;
+    let hinged =
+        model.and_then(|m| DoorwayEstimate::from_model(&m.model, &anchor, 0.0, opens, 0.05).ok());
+    let Some(doorway) = hinged else {
+        let handle = Vector2::new(anchor.translation.x, anchor.translation.y);
+        let inward = anchor.rotation * Vector3::z();
+        let inward = Vector2::new(inward.x, inward.y).try_normalize(1e-6)?;
+        let along = Vector2::new(-inward.y, inward.x) * 5.0;
+        let depth = inward * (DoorwayParams::default().wall_depth / 2.0);
+        return Some(BaseKeepOut {
+            walls: FloorPlan {
+                obstacles: Obstacle::segment(
+                    "door plane",
+                    handle - along + depth,
+                    handle + along + depth,
+                    DoorwayParams::default().wall_depth,
+                )
+                .into_iter()
+                .collect(),
+            },
+            panel: None,
+            radius: BASE_ROOM,
+            drift_to: None,
+        });
+    };
+    Some(BaseKeepOut {
+        walls: doorway.walls(&DoorwayParams::default()),
+        panel: Some((doorway.hinge, doorway.panel_length)),
+        radius: BASE_ROOM,
+        drift_to: (opens == OpenDirection::Push).then_some((doorway.middle(), doorway.inward)),
+    })
+}
+
 fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let model: Option<ModelValue> = ctx.input_opt("model")?;
@@ -69,6 +118,18 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         };
         let robot = &services.robot;
         let hold: Option<HoldValue> = ctx.input_opt("hold")?;
+        // Walking with the door: the base carries the arm along with the hand, kept off the
+        // wall and the panel.
+        let walk: bool = ctx.input("walk_with_door")?;
+        let params = OpeningStepParams {
+            base_follow: walk,
+            keep_out: if walk {
+                keep_out(model.as_ref(), hold.as_ref(), params.direction)
+            } else {
+                None
+            },
+            ..params
+        };
         let tare = tare_or_take(hold.map(|h| h.tare), robot).await?;
         let grasp = hold.map_or(0, |h| h.grasp);
         let hypothesis = model.as_ref().map(|m| m.model);

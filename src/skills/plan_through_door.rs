@@ -9,7 +9,6 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector2, Vector3};
 
 use crate::bt::{LeafContext, LeafFuture};
-use crate::learning::ArticulationModel;
 use crate::navigation::doorway::DoorwayParams;
 use crate::navigation::{plan_path, DoorwayEstimate, PathError, PathParams};
 use crate::robot::interface::frames;
@@ -36,48 +35,6 @@ pub const DEF: SkillDef = SkillDef {
     run,
 };
 
-/// The doorway from the learned model, the handle frame first grasped (z into the door)
-/// and the opening; `edge_margin` is the handle's distance from the free edge.
-pub fn doorway_from(
-    model: &ArticulationModel,
-    anchor: &Isometry3<f64>,
-    opening: f64,
-    opens: crate::learning::OpenDirection,
-    edge_margin: f64,
-) -> Result<DoorwayEstimate, String> {
-    let ArticulationModel::Revolute { center, axis, .. } = model else {
-        return Err(format!(
-            "a {} door has no doorway to go through",
-            model.kind().name()
-        ));
-    };
-    if axis.normalize().z.abs() < 0.9 {
-        return Err("the hinge axis is not upright".into());
-    }
-    let flat = |v: Vector3<f64>| Vector2::new(v.x, v.y);
-    let hinge = flat(*center);
-    let inward = flat(anchor.rotation * Vector3::z())
-        .try_normalize(1e-6)
-        .ok_or("the door's normal is vertical")?;
-    let handle = flat(anchor.translation.vector);
-    let in_plane = handle - inward * (handle - hinge).dot(&inward);
-    let radius = (in_plane - hinge).norm();
-    let along = (in_plane - hinge)
-        .try_normalize(1e-6)
-        .ok_or("the handle is on the hinge axis")?;
-    if !opening.is_finite() {
-        return Err("the opening is not finite".into());
-    }
-    Ok(DoorwayEstimate {
-        hinge,
-        along,
-        inward,
-        width: radius + edge_margin,
-        opening,
-        opens,
-    })
-}
-
 fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
     Box::pin(async move {
         let model: ModelValue = ctx
@@ -98,8 +55,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             ..PathParams::default()
         };
         let edge_margin: f64 = ctx.input("edge_margin_m")?;
-        let doorway = doorway_from(&model.model, &anchor, opening, opens, edge_margin)
-            .map_err(|why| fail("NotARoomDoor", why))?;
+        let doorway =
+            DoorwayEstimate::from_model(&model.model, &anchor, opening, opens, edge_margin)
+                .map_err(|why| fail("NotARoomDoor", why))?;
         let base = services
             .robot
             .frames
@@ -135,7 +93,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::learning::OpenDirection;
+    use crate::learning::{ArticulationModel, OpenDirection};
 
     #[test]
     fn the_doorway_comes_from_the_hinge_and_the_first_grasp() {
@@ -151,14 +109,18 @@ mod tests {
             Translation3::new(0.94, -0.35, 1.0),
             UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2),
         );
-        let d = doorway_from(&model, &anchor, 1.5, OpenDirection::Push, 0.05).unwrap();
+        let d =
+            DoorwayEstimate::from_model(&model, &anchor, 1.5, OpenDirection::Push, 0.05).unwrap();
         assert!((d.inward - Vector2::new(1.0, 0.0)).norm() < 1e-9);
         assert!((d.along - Vector2::new(0.0, -1.0)).norm() < 1e-9);
         assert!((d.width - 0.85).abs() < 1e-9);
+        assert!(d.panel_length > d.width);
         let drawer = ArticulationModel::Prismatic {
             origin: Vector3::zeros(),
             direction: Vector3::x(),
         };
-        assert!(doorway_from(&drawer, &anchor, 0.3, OpenDirection::Pull, 0.05).is_err());
+        assert!(
+            DoorwayEstimate::from_model(&drawer, &anchor, 0.3, OpenDirection::Pull, 0.05).is_err()
+        );
     }
 }

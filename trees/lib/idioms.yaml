@@ -101,6 +101,7 @@ trees:
       model: { type: KinematicModel, default: null }
       prior: { type: KinematicModel, default: null }
       opens: { type: string, default: null, description: "which way the door opens, pull or push (Unlatch); null: pull" }
+      walk_with_door: { type: bool, default: false, description: "the base walks with a hinged door, off the wall and the panel (OpenWithTSR)" }
       trajectory: { type: Trajectory, default: null }
       opening: { type: float, default: 0.0 }
       handle_at: { type: Point, default: null }
@@ -116,7 +117,7 @@ trees:
                 - IsDoorOpen: { opening: "{opening}", target: "{target}", model: "{model}", door_class: "{door_class}" }
                 - Sequence:
                     - Fallback:
-                        - OpenWithTSR: { hold: "{hold}", model: "{model}", opens: "{opens}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
+                        - OpenWithTSR: { hold: "{hold}", model: "{model}", opens: "{opens}", walk_with_door: "{walk_with_door}", trajectory: "{trajectory}", opening: "{opening}", handle_at: "{handle_at}" }
                         # Skipped for any other failure, which then keeps its own reason.
                         - Sequence:
                             name: revise_model
