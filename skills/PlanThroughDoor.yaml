@@ -11,6 +11,7 @@ parameters:
   lateral_m: { type: float, default: 0.0, description: "how far from the doorway's middle, towards the free edge, the path ends (m)" }
   robot_radius_m: { type: float, default: 0.215, description: "the base's footprint radius (the HSR: a 0.43 m disc)" }
   clearance_m: { type: float, default: 0.05, description: room kept beyond the footprint }
+  push_to_rad: { type: float, default: 1.57, description: "a pushed door's panel is planned around where the base pushes it as it drives through (rad)" }
   edge_margin_m: { type: float, default: 0.05, description: "the handle's distance from the door's free edge, which the hinge-to-handle radius lacks" }
 failures:
   NoModel: no revolute model or no grasp of the door

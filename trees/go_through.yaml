@@ -1,7 +1,8 @@
 # Go through a room door (the thesis's reason for opening one): open it, pulled or pushed,
-# fold the arm, plan a path for the base's footprint through the doorway as the opening left
-# it (the learned hinge, the door's plane, the panel where it now stands) and drive it to a
-# point beyond the door. The door is left open.
+# the base walking with the door off the wall and the panel, fold the arm, plan a path for
+# the base's footprint through the doorway as the opening left it (the learned hinge, the
+# door's plane, the panel where it now stands) and drive it to a point beyond the door. The
+# door is left open.
 include: [open_door.yaml]
 main: GoThroughDoor
 trees:

@@ -108,7 +108,7 @@ pub enum OpeningStepError {
 
 /// How far a following base drifts towards its line per waypoint (m): 5 waypoints a step
 /// move it up to 10 cm a step, a few centimetres at a time for the arm to absorb.
-const DRIFT_PER_WAYPOINT: f64 = 0.02;
+const DRIFT_PER_WAYPOINT: f64 = 0.05;
 
 /// Stiffness per palm axis: `k_across + (k_along − k_across) |tᵢ|` for the motion tangent
 /// `t` in palm axes.

@@ -8,7 +8,7 @@
 //! first with the base held; the base joints are unlocked (weighted down) only when the arm
 //! alone cannot reach or would jump. With [`SteppingPlanner::set_base_follow`] the base is
 //! tried before either: it carries the arm unchanged along with the hand, the way a person
-//! walks with a door, so a swinging panel keeps its distance from the base. The first
+//! walks with a door, so a swinging panel keeps its distance from the base; then the first
 //! candidate that converges and passes the checks is taken.
 
 use nalgebra::{Isometry3, Vector3, Vector6};
@@ -209,6 +209,10 @@ impl SteppingPlanner {
                 None => None,
             };
             let q = self.reach(index, &previous, tsr, base_in_hand.as_ref(), is_free)?;
+            // Without following, the first converged candidate is the step, checked here.
+            if base_in_hand.is_none() && !self.passes(&previous, &q, is_free) {
+                return Err(SteppingError::Collision { index });
+            }
             previous.clone_from(&q);
             path.push(q);
         }
@@ -234,26 +238,42 @@ impl SteppingPlanner {
     /// `previous` with the base moved to carry the arm along with the hand to `tsr`'s pose.
     fn followed(&self, previous: &[f64], tsr: &Tsr, base_in_hand: &Isometry3<f64>) -> Vec<f64> {
         let centre = Vector6::from(tsr.bounds().map(|[lo, hi]| (lo + hi) / 2.0));
-        let [mut x, mut y, yaw] = planar(&(tsr.pose_at(&centre) * base_in_hand));
-        if let Some(BaseFollow {
-            drift_to: Some((point, direction)),
-            drift_per_waypoint,
-        }) = &self.base_follow
-        {
-            let p = nalgebra::Vector2::new(x, y);
-            let on_line = point + direction * (p - point).dot(direction);
-            let towards = on_line - p;
-            let step = towards.norm().min(drift_per_waypoint.max(0.0));
-            if let Some(u) = towards.try_normalize(1e-9) {
-                x += u.x * step;
-                y += u.y * step;
-            }
-        }
+        let [x, y, yaw] = planar(&(tsr.pose_at(&centre) * base_in_hand));
+        let [x, y] = self.drifted([x, y]);
         let b = &self.params.base_joints;
         let mut q = previous.to_vec();
         q[b[0]] = x;
         q[b[1]] = y;
         q[b[2]] = previous[b[2]] + crate::geometry::wrap_angle(yaw - previous[b[2]]);
+        q
+    }
+
+    /// A floor point moved towards the follow's drift line by at most its drift.
+    fn drifted(&self, [x, y]: [f64; 2]) -> [f64; 2] {
+        let Some(BaseFollow {
+            drift_to: Some((point, direction)),
+            drift_per_waypoint,
+        }) = &self.base_follow
+        else {
+            return [x, y];
+        };
+        let p = nalgebra::Vector2::new(x, y);
+        let on_line = point + direction * (p - point).dot(direction);
+        let towards = on_line - p;
+        let step = towards.norm().min(drift_per_waypoint.max(0.0));
+        match towards.try_normalize(1e-9) {
+            Some(u) => [x + u.x * step, y + u.y * step],
+            None => [x, y],
+        }
+    }
+
+    /// `previous` with only the base drifted, for the arm to reach from.
+    fn drifted_in_place(&self, previous: &[f64]) -> Vec<f64> {
+        let b = &self.params.base_joints;
+        let [x, y] = self.drifted([previous[b[0]], previous[b[1]]]);
+        let mut q = previous.to_vec();
+        q[b[0]] = x;
+        q[b[1]] = y;
         q
     }
 
@@ -287,6 +307,14 @@ impl SteppingPlanner {
         let mut candidates = Vec::with_capacity(3);
         if let Some(t) = base_in_hand {
             candidates.push((self.followed(previous, tsr, t), self.body_weights.clone()));
+            // Towards the drift line on the spot, the arm reaching the rest.
+            if self
+                .base_follow
+                .as_ref()
+                .is_some_and(|f| f.drift_to.is_some())
+            {
+                candidates.push((self.drifted_in_place(previous), self.arm_weights.clone()));
+            }
         }
         candidates.push((previous.to_vec(), self.arm_weights.clone()));
         candidates.push((previous.to_vec(), self.body_weights.clone()));
@@ -313,7 +341,8 @@ impl SteppingPlanner {
                 };
                 continue;
             }
-            if !self.passes(previous, &q, is_free) {
+            // A following base tries the next candidate when one does not pass.
+            if base_in_hand.is_some() && !self.passes(previous, &q, is_free) {
                 last = SteppingError::Collision { index };
                 continue;
             }

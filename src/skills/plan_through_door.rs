@@ -31,6 +31,7 @@ pub const DEF: SkillDef = SkillDef {
         "robot_radius_m",
         "clearance_m",
         "edge_margin_m",
+        "push_to_rad",
     ],
     run,
 };
@@ -55,8 +56,14 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             ..PathParams::default()
         };
         let edge_margin: f64 = ctx.input("edge_margin_m")?;
+        // A pushed panel is planned around where the base will have pushed it.
+        let push_to: f64 = ctx.input("push_to_rad")?;
+        let planned_opening = match opens {
+            crate::learning::OpenDirection::Push => opening.max(push_to),
+            crate::learning::OpenDirection::Pull => opening,
+        };
         let doorway =
-            DoorwayEstimate::from_model(&model.model, &anchor, opening, opens, edge_margin)
+            DoorwayEstimate::from_model(&model.model, &anchor, planned_opening, opens, edge_margin)
                 .map_err(|why| fail("NotARoomDoor", why))?;
         let base = services
             .robot

@@ -49,6 +49,15 @@ impl ContactLog {
             events: Vec::new(),
         }
     }
+
+    /// The robot's collision shapes, posed at their last update.
+    pub fn model(&self) -> &CollisionModel {
+        &self.model
+    }
+
+    pub fn model_mut(&mut self) -> &mut CollisionModel {
+        &mut self.model
+    }
 }
 
 /// Tests the robot against the world now and logs the contacts that began.

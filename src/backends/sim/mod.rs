@@ -27,6 +27,7 @@ pub mod door;
 pub mod ground_truth;
 pub mod label_boxes;
 pub(crate) mod output;
+pub mod pushing;
 pub mod render;
 pub mod robot_model;
 pub mod scene;

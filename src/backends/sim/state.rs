@@ -14,6 +14,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::contacts::{self, ContactLog};
 use super::door::{DoorModel, DoorState, HANDLE_RETURN_SPRING};
+use super::pushing;
 use super::robot_model::SimRobotModel;
 use super::world::{DoorKind, WorldSpec};
 use crate::robot::collision::CollisionModel;
@@ -281,6 +282,9 @@ impl SimState {
             let dt_us = STEP_US.min(deadline_us - self.time_us);
             self.step(dt_us as f64 * 1e-6);
             self.time_us += dt_us;
+            if self.time_us.is_multiple_of(pushing::PERIOD_US) {
+                pushing::push_doors(self);
+            }
             if self.time_us.is_multiple_of(contacts::PERIOD_US) {
                 contacts::check_contacts(self);
             }
