@@ -168,6 +168,18 @@ impl CollisionModel {
         forward_kinematics_into(model, q, &mut self.link_poses)
     }
 
+    /// Takes link poses already computed for the robot's configuration (a simulator keeps
+    /// them every step), instead of running the forward kinematics again.
+    pub fn set_link_poses(&mut self, poses: &[Isometry3<f64>]) -> Result<(), ModelError> {
+        if poses.len() != self.link_poses.len() {
+            return Err(ModelError::BadConfiguration(
+                "link poses of another robot".into(),
+            ));
+        }
+        self.link_poses.copy_from_slice(poses);
+        Ok(())
+    }
+
     /// Poses of the links at the last [`Self::update`].
     pub fn link_poses(&self) -> &[Isometry3<f64>] {
         &self.link_poses

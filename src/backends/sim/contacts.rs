@@ -87,7 +87,7 @@ pub fn check_contacts(state: &mut SimState) {
     }
     let time = state.time();
     let log = &mut state.contacts;
-    if log.model.update(&state.robot.model, &state.q).is_err() {
+    if log.model.set_link_poses(&state.link_poses).is_err() {
         return;
     }
     let mut now = BTreeSet::new();

@@ -41,9 +41,12 @@ pub fn push_doors(state: &mut SimState) {
     if candidates.is_empty() {
         return;
     }
-    let model = &state.robot.model;
-    let q = state.q.clone();
-    if state.contacts.model_mut().update(model, &q).is_err() {
+    if state
+        .contacts
+        .model_mut()
+        .set_link_poses(&state.link_poses)
+        .is_err()
+    {
         return;
     }
     for i in candidates {
