@@ -239,13 +239,18 @@ async fn step_along(
         drift_to: keep_out.and_then(|k| k.drift_to),
         drift_per_waypoint: DRIFT_PER_WAYPOINT,
     }));
-    let planned = {
-        let check = planner.clone();
-        let mut is_free = |q: &[f64]| match (keep_out, check.base_and_hand(q)) {
-            (Some(k), Some((base, hand))) => k.allows(&flat(&base), &flat(&hand)),
-            _ => true,
-        };
-        planner.plan(&q0, &waypoints, &mut is_free)
+    let planned = match keep_out {
+        // The check reads poses from a copy of the planner, which `plan` holds mutably.
+        Some(k) => {
+            let check = planner.clone();
+            let mut is_free = |q: &[f64]| {
+                check
+                    .base_and_hand(q)
+                    .is_none_or(|(base, hand)| k.allows(&flat(&base), &flat(&hand)))
+            };
+            planner.plan(&q0, &waypoints, &mut is_free)
+        }
+        None => planner.plan(&q0, &waypoints, &mut |_| true),
     };
     planner.set_base_follow(None);
     let path = planned?;
