@@ -4,7 +4,8 @@ use std::sync::Arc;
 
 use crate::bt::{LeafContext, LeafFuture};
 
-use super::failures::{fail, robot_failure};
+use super::failures::fail;
+use super::motion::within_time;
 use super::run_scope::RunScope;
 use super::values::PoseValue;
 use super::SkillDef;
@@ -33,14 +34,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             }
             Ok(())
         };
-        let deadline = robot.clock.sleep(limit);
-        futures::pin_mut!(drive, deadline);
-        match futures::future::select(drive, deadline).await {
-            futures::future::Either::Left((result, _)) => result.map_err(robot_failure),
-            futures::future::Either::Right(_) => Err(fail(
-                "ControllerRejected",
-                format!("the base did not reach the path's end within {limit} s"),
-            )),
-        }
+        within_time(robot, limit, drive, || {
+            format!("the base did not reach the path's end within {limit} s")
+        })
+        .await
     })
 }

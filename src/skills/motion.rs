@@ -5,7 +5,7 @@ use nalgebra::Isometry3;
 
 use crate::bt::Failure;
 use crate::robot::ik::PoseTarget;
-use crate::robot::interface::{JointTrajectory, Robot, TrajectoryPoint};
+use crate::robot::interface::{JointTrajectory, Robot, RobotError, TrajectoryPoint};
 
 use super::failures::{fail, robot_failure};
 use super::run_scope::RunScope;
@@ -51,6 +51,25 @@ pub async fn move_hand(services: &RunScope, target: &Isometry3<f64>) -> Result<(
         (names, q0, solution.q)
     };
     follow(robot, names, &q0, q1).await
+}
+
+/// Awaits a base motion for at most `limit` seconds of robot time; past it the motion is
+/// dropped (which stops it) and the skill fails `ControllerRejected` with `late`'s message.
+pub async fn within_time<F>(
+    robot: &Robot,
+    limit: f64,
+    motion: F,
+    late: impl FnOnce() -> String,
+) -> Result<(), Failure>
+where
+    F: std::future::Future<Output = Result<(), RobotError>>,
+{
+    let deadline = robot.clock.sleep(limit);
+    futures::pin_mut!(motion, deadline);
+    match futures::future::select(motion, deadline).await {
+        futures::future::Either::Left((result, _)) => result.map_err(robot_failure),
+        futures::future::Either::Right(_) => Err(fail("ControllerRejected", late())),
+    }
 }
 
 /// Drives the named joints from `q0` to `q1` in one timed segment.

@@ -3,7 +3,7 @@
 use crate::bt::{LeafContext, LeafFuture};
 use std::sync::Arc;
 
-use super::failures::{fail, robot_failure};
+use super::motion::within_time;
 use super::run_scope::RunScope;
 use super::values::PoseValue;
 use super::SkillDef;
@@ -20,15 +20,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         let limit: f64 = ctx.input("max_duration_s")?;
         let goal = goal.to_isometry()?;
         let robot = &services.robot;
-        let motion = robot.base.move_to(goal);
-        let deadline = robot.clock.sleep(limit);
-        futures::pin_mut!(motion, deadline);
-        match futures::future::select(motion, deadline).await {
-            futures::future::Either::Left((result, _)) => result.map_err(robot_failure),
-            futures::future::Either::Right(_) => Err(fail(
-                "ControllerRejected",
-                format!("the base did not arrive within {limit} s"),
-            )),
-        }
+        within_time(robot, limit, robot.base.move_to(goal), || {
+            format!("the base did not arrive within {limit} s")
+        })
+        .await
     })
 }
