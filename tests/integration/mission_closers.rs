@@ -20,11 +20,15 @@ fn world(spring: f64) -> String {
 }
 
 fn run(exec: &Executive, tree: &str) -> MissionReport {
+    run_with(exec, tree, Params::new())
+}
+
+fn run_with(exec: &Executive, tree: &str, params: Params) -> MissionReport {
     tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .unwrap()
-        .block_on(exec.run_with(tree, Params::new(), RunOptions::default()))
+        .block_on(exec.run_with(tree, params, RunOptions::default()))
         .unwrap()
 }
 
@@ -91,12 +95,7 @@ fn a_self_closing_fridge_is_held_open() {
     let params: Params = [("door_class".to_string(), "refrigerator door".into())]
         .into_iter()
         .collect();
-    let report = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap()
-        .block_on(exec.run_with("open_door", params, RunOptions::default()))
-        .unwrap();
+    let report = run_with(&exec, "open_door", params);
     eprintln!("{}", report.summary());
     assert_eq!(report.outcome, Outcome::Success, "{}", report.summary());
     assert_eq!(report.self_closing, Some(true), "{}", report.summary());
