@@ -1,5 +1,8 @@
-# How `jamb run` and the mission layer set up a robot. Paths are relative to this file.
-# Every field is optional; the values below are the defaults.
+# How `jamb run` and the mission layer set up a robot. Paths are relative to this file;
+# `builtin:/...` names a file built into the binary (`builtin:/urdf/hsrb.urdf`).
+# Every field is optional; the values below are the defaults. Without --config, jamb uses
+# $JAMB_CONFIG, else ./config/default.yaml, else ~/.config/jamb/config.yaml, else this file
+# as built into the binary.
 
 # The robot backend: `sim` (the built-in door world) or `ros2` (the HSR over ROS 2, run by
 # `jamb serve`).
@@ -12,7 +15,8 @@ urdf: ../urdf/hsrb.urdf
 # geometric detector otherwise; `onnx` requires the model; `geometric` never loads it.
 detector: auto
 model: ../models/door_detector.onnx
-# Where the semantic map (semantic_map.sqlite) lives. JAMB_DATA_DIR overrides it.
+# Where the semantic map (semantic_map.sqlite) lives. JAMB_DATA_DIR overrides it; the
+# built-in configuration keeps it in the user's data directory (~/.local/share/jamb).
 data_dir: ../data
 # Directories searched for trees started by name (`open_door` is trees/open_door.yaml).
 trees: [../trees]

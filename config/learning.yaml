@@ -1,9 +1,7 @@
 # Learning of door kinematic models and the semantic map (src/learning, src/semantic_map).
 # Every field is optional; the values below are the defaults.
 
-# Directory of the semantic map database (semantic_map.sqlite), relative to the
-# working directory. The environment variable JAMB_DATA_DIR overrides it.
-data_dir: data
+# The semantic map's directory is the mission configuration's `data_dir` (default.yaml).
 
 # MLESAC + EM fitting (thesis 6.4) and the observation model.
 fit:

@@ -6,6 +6,7 @@
 pub mod backends;
 pub mod bt;
 pub mod cli;
+pub mod files;
 pub mod frontends;
 pub mod geometry;
 pub mod learning;

@@ -120,9 +120,9 @@ pub fn parse_manifest(text: &str, label: &str) -> Result<NodeSpec, ManifestError
 
 /// Reads every `*.yaml` manifest in a directory, sorted by file name.
 pub fn load_manifests(dir: &Path) -> Result<Vec<NodeSpec>, Vec<ManifestError>> {
-    let mut files: Vec<_> = match std::fs::read_dir(dir) {
+    let mut files: Vec<_> = match crate::files::list_files(dir) {
         Ok(entries) => entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
+            .into_iter()
             .filter(|p| p.extension().is_some_and(|e| e == "yaml" || e == "yml"))
             .collect(),
         Err(e) => {
@@ -137,7 +137,7 @@ pub fn load_manifests(dir: &Path) -> Result<Vec<NodeSpec>, Vec<ManifestError>> {
     let mut errors = Vec::new();
     for path in files {
         let label = path.display().to_string();
-        match std::fs::read_to_string(&path) {
+        match crate::files::read_to_string(&path) {
             Ok(text) => match parse_manifest(&text, &label) {
                 Ok(spec) => {
                     let stem = path

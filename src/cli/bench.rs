@@ -199,7 +199,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 println!("# class: {}, target: {}\n{}", e.class, e.target, e.world);
                 return Ok(ExitCode::SUCCESS);
             }
-            let config = super::run::mission_config(config.as_deref())?;
+            let config = crate::mission::MissionConfig::find(config.as_deref())?;
             let detector = std::sync::Arc::new(crate::mission::executive::load_detector(&config)?);
             eprintln!("detector: {}", detector.name());
             // The comparison first, so the primary tree's `success:` line ends the output.

@@ -7,7 +7,6 @@ use std::process::ExitCode;
 
 use anyhow::anyhow;
 
-use super::run::mission_config;
 use crate::backends::ros2::context::create_node;
 use crate::backends::ros2::msg::jamb::RunTreeGoal;
 use crate::backends::ros2::Ros2Config;
@@ -57,7 +56,7 @@ fn params_yaml(set: &[String]) -> anyhow::Result<String> {
 }
 
 pub fn run(args: CallArgs) -> anyhow::Result<ExitCode> {
-    let mission = mission_config(args.config.as_deref())?;
+    let mission = crate::mission::MissionConfig::find(args.config.as_deref())?;
     let ros2 = Ros2Config::load(&mission.ros2)?;
     let goal = RunTreeGoal {
         tree: args.tree.clone(),

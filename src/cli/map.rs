@@ -5,17 +5,17 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use crate::learning::config::LearningConfig;
+use crate::mission::MissionConfig;
 use crate::semantic_map::{DoorRecord, SemanticMap};
 
 /// Inspect, export and import the semantic map.
 #[derive(Debug, clap::Args)]
 pub struct MapArgs {
-    /// Database file (default: DATA_DIR/semantic_map.sqlite, DATA_DIR from the
-    /// settings or JAMB_DATA_DIR).
+    /// Database file (default: DATA_DIR/semantic_map.sqlite, DATA_DIR from the mission
+    /// configuration or JAMB_DATA_DIR: the map `jamb run` writes).
     #[arg(long, global = true)]
     pub db: Option<PathBuf>,
-    /// Settings file (default: config/learning.yaml if present).
+    /// The mission configuration (found as `jamb run` finds it when not given).
     #[arg(long, global = true)]
     pub config: Option<PathBuf>,
     #[command(subcommand)]
@@ -53,8 +53,11 @@ pub fn run(args: MapArgs) -> anyhow::Result<ExitCode> {
     let db = match args.db {
         Some(p) => p,
         None => {
-            let config = LearningConfig::resolve(args.config.as_deref())?;
-            config.data_dir.join(crate::semantic_map::DATABASE_FILE)
+            let config = MissionConfig::find(args.config.as_deref())?;
+            let dir = config.data_dir.ok_or_else(|| {
+                anyhow::anyhow!("the configuration names no data directory; pass --db")
+            })?;
+            dir.join(crate::semantic_map::DATABASE_FILE)
         }
     };
     let mut map = SemanticMap::open(&db)?;

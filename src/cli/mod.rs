@@ -8,6 +8,7 @@ mod detect;
 mod fk;
 mod ik;
 mod import_xml;
+mod init;
 mod learn;
 mod live;
 mod map;
@@ -44,6 +45,8 @@ pub enum Command {
     Validate(validate::ValidateArgs),
     /// Run a tree until it finishes.
     Run(run::RunArgs),
+    /// Write an editable copy of the built-in defaults (config, worlds, trees) to DIR.
+    Init(init::InitArgs),
     /// Run scenario files (tree tests with mocked leaves).
     Test(test::TestArgs),
     /// Print a tree as an indented outline.
@@ -88,6 +91,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Validate(args) => validate::run(args),
         Command::Run(args) => run::run(args),
+        Command::Init(args) => init::run(args),
         Command::Test(args) => test::run(args),
         Command::Tree(args) => tree::run(args),
         Command::Nodes(args) => nodes::run(args),

@@ -30,14 +30,7 @@ pub struct Ros2EchoArgs {
 pub fn run(args: Ros2EchoArgs) -> anyhow::Result<ExitCode> {
     let config = match &args.ros2_config {
         Some(p) => Ros2Config::load(p)?,
-        None if std::path::Path::new("config/hsr_ros2.yaml").is_file() => {
-            Ros2Config::load("config/hsr_ros2.yaml")?
-        }
-        None => {
-            let mut c = Ros2Config::default();
-            c.apply_environment()?;
-            c
-        }
+        None => Ros2Config::load(crate::mission::MissionConfig::find(None)?.ros2)?,
     };
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()

@@ -36,7 +36,8 @@ pub struct RunArgs {
     /// (success, failure[:Code], skipped, running[:N[:then]]).
     #[arg(long = "mock", value_name = "NAME=OUTCOMES")]
     pub mock: Vec<String>,
-    /// The mission configuration (default: config/default.yaml when it exists).
+    /// The mission configuration (default: $JAMB_CONFIG, ./config/default.yaml,
+    /// ~/.config/jamb/config.yaml, the built-in defaults; the first that exists).
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// The simulator's world file (overrides the configuration's).
@@ -76,18 +77,6 @@ fn key_value(text: &str, what: &str) -> anyhow::Result<(String, String)> {
     Ok((k.trim().to_string(), v.to_string()))
 }
 
-/// The configuration: the given file, else `config/default.yaml`, else defaults around the
-/// working directory.
-pub fn mission_config(path: Option<&std::path::Path>) -> anyhow::Result<MissionConfig> {
-    match path {
-        Some(p) => MissionConfig::load(p),
-        None if std::path::Path::new("config/default.yaml").is_file() => {
-            MissionConfig::load("config/default.yaml")
-        }
-        None => Ok(MissionConfig::defaults_in(std::path::Path::new("."))),
-    }
-}
-
 /// Progress on stderr: a spinner line on a terminal, event lines otherwise.
 fn progress_printer() -> EventSink {
     let tty = std::io::stderr().is_terminal();
@@ -120,7 +109,7 @@ fn progress_printer() -> EventSink {
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
-    let mut config = mission_config(args.config.as_deref())?;
+    let mut config = MissionConfig::find(args.config.as_deref())?;
     if let Some(world) = &args.world {
         config.world = Some(world.clone());
     }

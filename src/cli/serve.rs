@@ -9,7 +9,6 @@ use std::sync::Arc;
 
 use anyhow::Context;
 
-use super::run::mission_config;
 use super::serve_ros2;
 use crate::frontends::http::auth::check_bind;
 use crate::frontends::http::{HttpServer, Settings, Token};
@@ -66,7 +65,7 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         }
         return serve_ros2::run(args.config);
     };
-    let config = mission_config(args.config.as_deref())?;
+    let config = crate::mission::MissionConfig::find(args.config.as_deref())?;
     let mut settings = Settings::from_config(&config.http)?;
     settings.bind = addr;
     if let Some(path) = &args.token_file {

@@ -7,7 +7,6 @@ use std::sync::Arc;
 
 use anyhow::Context;
 
-use super::run::mission_config;
 use crate::backends::ros2::context::create_node;
 use crate::backends::ros2::{Ros2Backend, Ros2Config};
 use crate::frontends::ros2_action::server::{create_run_tree_server, serve_run_tree};
@@ -17,7 +16,7 @@ use crate::mission::Executive;
 
 /// Runs the node with the mission configuration at `config`.
 pub fn run(config: Option<PathBuf>) -> anyhow::Result<ExitCode> {
-    let mission = mission_config(config.as_deref())?;
+    let mission = crate::mission::MissionConfig::find(config.as_deref())?;
     if mission.backend != BackendChoice::Ros2 {
         anyhow::bail!(
             "jamb serve drives the robot over ROS 2: set `backend: ros2` in the mission \

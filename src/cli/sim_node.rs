@@ -33,14 +33,7 @@ pub struct SimNodeArgs {
 pub fn run(args: SimNodeArgs) -> anyhow::Result<ExitCode> {
     let mut config = match &args.ros2_config {
         Some(p) => Ros2Config::load(p)?,
-        None if std::path::Path::new("config/hsr_ros2.yaml").is_file() => {
-            Ros2Config::load("config/hsr_ros2.yaml")?
-        }
-        None => {
-            let mut c = Ros2Config::default();
-            c.apply_environment()?;
-            c
-        }
+        None => Ros2Config::load(crate::mission::MissionConfig::find(None)?.ros2)?,
     };
     config.use_sim_time = true;
     for (name, v) in [("--rate", args.rate), ("--camera-hz", args.camera_hz)] {

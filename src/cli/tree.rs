@@ -11,6 +11,7 @@ use super::palette;
 /// Print a tree as an indented outline, subtrees expanded.
 #[derive(Debug, clap::Args)]
 pub struct TreeArgs {
+    /// The tree file, or the name of a configured tree (`open_door`).
     pub tree: PathBuf,
     /// The tree to print (default: the file's main).
     #[arg(long)]
@@ -26,8 +27,9 @@ pub struct TreeArgs {
 }
 
 pub fn run(args: TreeArgs) -> anyhow::Result<ExitCode> {
-    let registry = palette::registry(args.skills.as_deref(), Some(&args.tree))?;
-    let set = match TreeSet::load_file(&args.tree, &registry, args.main.as_deref()) {
+    let tree = palette::tree_file(&args.tree)?;
+    let registry = palette::registry(args.skills.as_deref(), Some(&tree))?;
+    let set = match TreeSet::load_file(&tree, &registry, args.main.as_deref()) {
         Ok(set) => set,
         Err(errors) => {
             eprintln!("{errors}");

@@ -1,7 +1,7 @@
 //! Deployment settings of learning and the semantic map, read from
 //! `config/learning.yaml` (every field optional; defaults as in that file).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
@@ -12,29 +12,17 @@ use super::params::FitParams;
 pub const DEFAULT_CONFIG: &str = "config/learning.yaml";
 
 /// Settings of `config/learning.yaml`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct LearningConfig {
-    /// Directory of the semantic map database (`semantic_map.sqlite`).
-    pub data_dir: PathBuf,
     pub fit: FitParams,
     pub demonstration: DemonstrationParams,
-}
-
-impl Default for LearningConfig {
-    fn default() -> Self {
-        LearningConfig {
-            data_dir: PathBuf::from("data"),
-            fit: FitParams::default(),
-            demonstration: DemonstrationParams::default(),
-        }
-    }
 }
 
 impl LearningConfig {
     /// Reads a settings file.
     pub fn load(path: &Path) -> anyhow::Result<Self> {
-        let text = std::fs::read_to_string(path)
+        let text = crate::files::read_to_string(path)
             .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
         let config: LearningConfig = serde_saphyr::from_str(&text)
             .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
@@ -42,18 +30,13 @@ impl LearningConfig {
         Ok(config)
     }
 
-    /// Reads `path` if given, else [`DEFAULT_CONFIG`] if it exists, else defaults.
-    /// `JAMB_DATA_DIR`, when set, overrides `data_dir`.
+    /// Reads `path` if given, else [`DEFAULT_CONFIG`] if it exists, else the built-in one.
     pub fn resolve(path: Option<&Path>) -> anyhow::Result<Self> {
-        let mut config = match path {
-            Some(p) => Self::load(p)?,
-            None if Path::new(DEFAULT_CONFIG).exists() => Self::load(Path::new(DEFAULT_CONFIG))?,
-            None => Self::default(),
-        };
-        if let Some(dir) = std::env::var_os("JAMB_DATA_DIR") {
-            config.data_dir = PathBuf::from(dir);
+        match path {
+            Some(p) => Self::load(p),
+            None if Path::new(DEFAULT_CONFIG).exists() => Self::load(Path::new(DEFAULT_CONFIG)),
+            None => Self::load(&crate::files::builtin(DEFAULT_CONFIG)),
         }
-        Ok(config)
     }
 }
 

@@ -1,10 +1,54 @@
 //! `config/default.yaml`: which backend, world, robot model, detector, data directory and
-//! tree directories a mission uses. Relative paths are relative to the config file.
+//! tree directories a mission uses. Relative paths are relative to the config file; what
+//! a file leaves out comes from the defaults built into the binary ([`crate::files`]).
+//!
+//! Without `--config`, the first of these is used: `JAMB_CONFIG`, `config/default.yaml`
+//! in the working directory (a checkout), the user's `jamb/config.yaml` (on Linux
+//! `~/.config/jamb/config.yaml`), the built-in defaults.
 
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+
+use crate::files;
+
+/// The environment variable naming the configuration file.
+pub const CONFIG_ENV: &str = "JAMB_CONFIG";
+
+/// The configuration a checkout keeps, looked for in the working directory.
+pub const CHECKOUT_CONFIG: &str = "config/default.yaml";
+
+/// The user's configuration file (`~/.config/jamb/config.yaml` on Linux), if the
+/// platform has a configuration directory.
+pub fn user_config_file() -> Option<PathBuf> {
+    dirs::config_dir().map(|d| d.join("jamb").join("config.yaml"))
+}
+
+/// Where the semantic map lives when a configuration names none on disk: the user's
+/// data directory (`~/.local/share/jamb` on Linux).
+pub fn user_data_dir() -> Option<PathBuf> {
+    dirs::data_dir().map(|d| d.join("jamb"))
+}
+
+/// The configuration file a command uses: `explicit`, else [`CONFIG_ENV`], else
+/// [`CHECKOUT_CONFIG`] in the working directory, else [`user_config_file`], else the
+/// built-in one.
+pub fn config_file(explicit: Option<&Path>) -> PathBuf {
+    if let Some(path) = explicit {
+        return path.to_path_buf();
+    }
+    if let Some(path) = std::env::var_os(CONFIG_ENV).filter(|p| !p.is_empty()) {
+        return PathBuf::from(path);
+    }
+    if Path::new(CHECKOUT_CONFIG).is_file() {
+        return PathBuf::from(CHECKOUT_CONFIG);
+    }
+    if let Some(user) = user_config_file().filter(|p| p.is_file()) {
+        return user;
+    }
+    files::builtin(CHECKOUT_CONFIG)
+}
 
 /// Which door detector the skills use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -145,17 +189,29 @@ impl MissionConfig {
         }
     }
 
-    /// Reads a config file. `JAMB_DATA_DIR` overrides `data_dir`.
+    /// The configuration a command uses ([`config_file`]).
+    pub fn find(explicit: Option<&Path>) -> anyhow::Result<Self> {
+        Self::load(config_file(explicit))
+    }
+
+    /// Reads a config file (on disk or built in). What it leaves out is the built-in
+    /// default; a data directory that would lie inside the binary is the user's
+    /// ([`user_data_dir`]). `JAMB_DATA_DIR` overrides `data_dir`.
     pub fn load(path: impl AsRef<Path>) -> anyhow::Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        let text =
+            files::read_to_string(path).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
         let file: ConfigFile = serde_saphyr::from_str(&text)
             .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
         let dir = path.parent().unwrap_or(Path::new("."));
-        let root = dir.parent().unwrap_or(Path::new("."));
-        let at = |p: PathBuf| if p.is_absolute() { p } else { dir.join(p) };
-        let d = Self::defaults_in(root);
+        let at = |p: PathBuf| {
+            if p.is_absolute() {
+                p
+            } else {
+                files::tidy(dir.join(p))
+            }
+        };
+        let d = Self::defaults_in(&files::builtin(""));
         let mut config = MissionConfig {
             backend: file.backend.unwrap_or(d.backend),
             world: file.world.map(at),
@@ -181,6 +237,9 @@ impl MissionConfig {
                 None => d.http,
             },
         };
+        if config.data_dir.as_deref().is_some_and(files::is_builtin) {
+            config.data_dir = user_data_dir();
+        }
         if let Some(dir) = std::env::var_os("JAMB_DATA_DIR") {
             config.data_dir = Some(PathBuf::from(dir));
         }
@@ -195,7 +254,7 @@ impl MissionConfig {
         }
         for dir in &self.trees {
             let file = dir.join(format!("{name}.yaml"));
-            if file.is_file() {
+            if files::is_file(&file) {
                 return Ok(file);
             }
         }
@@ -213,12 +272,11 @@ impl MissionConfig {
     pub fn tree_names(&self) -> Vec<String> {
         let mut names = Vec::new();
         for dir in &self.trees {
-            let Ok(entries) = std::fs::read_dir(dir) else {
+            let Ok(entries) = files::list_files(dir) else {
                 continue;
             };
-            for entry in entries.flatten() {
-                let path = entry.path();
-                if path.extension().is_some_and(|e| e == "yaml") && path.is_file() {
+            for path in entries {
+                if path.extension().is_some_and(|e| e == "yaml") {
                     if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
                         if !names.iter().any(|n| n == stem) {
                             names.push(stem.to_string());

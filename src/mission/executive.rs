@@ -382,7 +382,7 @@ pub fn load_detector(config: &MissionConfig) -> anyhow::Result<DoorDetector> {
         DetectorChoice::Geometric => {
             Ok(DoorDetector::Geometric(GeometricDetectorParams::default()))
         }
-        DetectorChoice::Auto if config.model.is_file() => onnx(),
+        DetectorChoice::Auto if crate::files::is_file(&config.model) => onnx(),
         DetectorChoice::Auto => Ok(DoorDetector::Geometric(GeometricDetectorParams::default())),
     }
 }

@@ -48,9 +48,17 @@ impl Detector {
     /// Loads `model` with an explicit card.
     pub fn load_with_card(model: &Path, card: ModelCard) -> Result<Self> {
         let name = model.display().to_string();
-        let inference = tract_onnx::onnx()
-            .model_for_path(model)
-            .map_err(|e| PerceptionError::Detector(format!("{name}: {e:#}")))?;
+        // A model on disk loads by path, so tensors kept in files beside it are found.
+        let inference = if crate::files::is_builtin(model) {
+            let bytes = crate::files::read(model).map_err(|source| PerceptionError::Io {
+                path: name.clone(),
+                source,
+            })?;
+            tract_onnx::onnx().model_for_read(&mut bytes.as_ref())
+        } else {
+            tract_onnx::onnx().model_for_path(model)
+        }
+        .map_err(|e| PerceptionError::Detector(format!("{name}: {e:#}")))?;
         let declared = inference
             .input_fact(0)
             .ok()

@@ -58,7 +58,7 @@ impl ModelCard {
     /// Reads the card beside `model`.
     pub fn for_model(model: &Path) -> Result<Self> {
         let path = Self::path_for(model);
-        let text = std::fs::read_to_string(&path).map_err(|source| PerceptionError::Io {
+        let text = crate::files::read_to_string(&path).map_err(|source| PerceptionError::Io {
             path: path.display().to_string(),
             source,
         })?;

@@ -17,7 +17,7 @@ impl RobotModel {
     /// Loads a URDF file.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, ModelError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
+        let text = crate::files::read_to_string(path)
             .map_err(|e| ModelError::Parse(format!("{}: {e}", path.display())))?;
         Self::from_urdf_str(&text)
     }

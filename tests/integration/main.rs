@@ -6,6 +6,7 @@ mod sim_support;
 
 mod http_api;
 mod import_xml;
+mod installed_anywhere;
 mod learning_articulation_data;
 mod learning_cli;
 mod learning_synthetic;

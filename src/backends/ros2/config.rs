@@ -337,7 +337,7 @@ impl Ros2Config {
             path: path.display().to_string(),
             message,
         };
-        let text = std::fs::read_to_string(path).map_err(|e| read(e.to_string()))?;
+        let text = crate::files::read_to_string(path).map_err(|e| read(e.to_string()))?;
         let mut config: Ros2Config =
             serde_saphyr::from_str(&text).map_err(|e| read(e.to_string()))?;
         config.apply_environment()?;

@@ -384,7 +384,7 @@ impl WorldSpec {
     /// Reads and validates a world file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, WorldError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| WorldError::Io {
+        let text = crate::files::read_to_string(path).map_err(|source| WorldError::Io {
             path: path.display().to_string(),
             source,
         })?;

@@ -36,7 +36,7 @@ impl RawSet {
         if !self.seen.insert(canonical) {
             return;
         }
-        let text = match std::fs::read_to_string(path) {
+        let text = match crate::files::read_to_string(path) {
             Ok(t) => t,
             Err(e) => {
                 diag.error(&label, Mark::default(), format!("cannot read file: {e}"));
@@ -100,7 +100,7 @@ impl RawSet {
                         match item.as_str() {
                             Some(rel) if !item.is_null() => {
                                 let path = dir.join(rel);
-                                if !path.exists() {
+                                if !crate::files::is_file(&path) {
                                     diag.error(
                                         label,
                                         item.mark,
