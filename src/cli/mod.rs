@@ -17,6 +17,7 @@ pub mod palette;
 mod perceive;
 mod ros2_echo;
 mod run;
+mod run_progress;
 mod schema;
 mod serve;
 mod serve_ros2;

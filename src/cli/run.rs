@@ -1,7 +1,7 @@
 //! `jamb run`: load a tree, check it, and run it on the configured robot (the built-in
 //! simulator by default), showing progress, ending with a report.
 
-use std::io::{IsTerminal, Write as _};
+use std::io::Write as _;
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -10,14 +10,14 @@ use std::sync::Arc;
 use anyhow::{anyhow, Context};
 
 use super::live::{self, LiveState};
+use super::run_progress::RunProgress;
 use crate::bt::testing::parse_outcome_list;
 use crate::bt::trace::JsonLinesObserver;
 use crate::bt::visual::TRACE_HEADER_KEY;
-use crate::bt::{Observer, Status, Value};
+use crate::bt::{Observer, Value};
 use crate::mission::executive::load_detector;
-use crate::mission::progress::EventSink;
 use crate::mission::{
-    simulator_for, Executive, MissionConfig, MissionError, Outcome, Params, Progress, RunOptions,
+    simulator_for, Executive, MissionConfig, MissionError, Outcome, Params, RunOptions,
     SimulatorScorer,
 };
 
@@ -52,6 +52,9 @@ pub struct RunArgs {
     /// Print only the report, no progress.
     #[arg(long)]
     pub quiet: bool,
+    /// Print every status change of every node as well.
+    #[arg(short, long, conflicts_with = "quiet")]
+    pub verbose: bool,
     /// Serve a live picture of the run on 127.0.0.1 (see --live-port).
     #[arg(long)]
     pub live: bool,
@@ -75,37 +78,6 @@ fn key_value(text: &str, what: &str) -> anyhow::Result<(String, String)> {
         .split_once('=')
         .ok_or_else(|| anyhow!("--{what} expects KEY=VALUE, got '{text}'"))?;
     Ok((k.trim().to_string(), v.to_string()))
-}
-
-/// Progress on stderr: a spinner line on a terminal, event lines otherwise.
-fn progress_printer() -> EventSink {
-    let tty = std::io::stderr().is_terminal();
-    let frames = ['|', '/', '-', '\\'];
-    let mut n = 0usize;
-    Box::new(move |p: &Progress, e: &crate::bt::TraceEvent| {
-        if !e.node.is_leaf {
-            return;
-        }
-        let mut err = std::io::stderr();
-        if tty {
-            n += 1;
-            let line: String = format!(
-                "{} [{} recoveries] {}",
-                frames[n % frames.len()],
-                p.recoveries,
-                p.last_event
-            )
-            .chars()
-            .take(160)
-            .collect();
-            let _ = write!(err, "\r\x1b[2K{line}");
-            if e.to == Status::Failure {
-                let _ = writeln!(err);
-            }
-        } else if e.to != Status::Running || e.from == Status::Idle {
-            let _ = writeln!(err, "{}", p.last_event);
-        }
-    })
 }
 
 pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
@@ -159,9 +131,11 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
         writeln!(out, "{header}").with_context(|| format!("cannot write {}", path.display()))?;
         observers.push(Box::new(JsonLinesObserver::new(out)));
     }
-    if !args.quiet {
-        options.on_event = Some(progress_printer());
-    }
+    let progress = (!args.quiet).then(|| {
+        let (display, sink) = RunProgress::start(args.verbose);
+        options.on_event = Some(sink);
+        display
+    });
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
@@ -174,8 +148,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     options.observers = observers;
     let result = runtime.block_on(executive.run_with(&args.tree, params, options));
-    if !args.quiet && std::io::stderr().is_terminal() {
-        eprintln!();
+    if let Some(display) = &progress {
+        display.finish();
     }
     let report = match result {
         Ok(r) => r,

@@ -19,6 +19,26 @@ pub struct Progress {
     pub recoveries: u32,
     /// Root ticks so far.
     pub ticks: u64,
+    /// The main tree's top-level step the latest skill ran under ([`phase_of`]:
+    /// `OpenDoor/Sequence/GraspHandle`); empty before any skill.
+    pub phase: String,
+    /// Tree time of the latest event (s): the robot's time since the run started.
+    pub time_s: f64,
+}
+
+/// The phase a node path belongs to: the path down to the first node below the tree's
+/// root that is not an auto-named `wrapper` (a built-in control or decorator named by its
+/// kind, `Sequence` or `ForceSuccess#2`): a subtree, a named node or a skill.
+pub fn phase_of<'a>(path: &'a str, wrappers: &BTreeSet<String>) -> &'a str {
+    let mut end = 0;
+    for (i, segment) in path.split('/').enumerate() {
+        end += segment.len() + usize::from(i > 0);
+        let kind = segment.split_once('#').map_or(segment, |(kind, _)| kind);
+        if i >= 2 && !wrappers.contains(kind) {
+            break;
+        }
+    }
+    &path[..end.min(path.len())]
 }
 
 /// Called with the progress on every tree event.
@@ -50,6 +70,8 @@ pub struct Fault {
 pub struct MissionObserver {
     /// Leaf kinds whose failures count as faults.
     actions: BTreeSet<String>,
+    /// Built-in control and decorator kinds, skipped when naming a phase.
+    wrappers: BTreeSet<String>,
     pub progress: Progress,
     pub skills: BTreeMap<String, SkillCount>,
     pub faults: Vec<Fault>,
@@ -57,10 +79,16 @@ pub struct MissionObserver {
 }
 
 impl MissionObserver {
-    /// An observer; `actions` are the leaf kinds whose failures are faults.
-    pub fn new(actions: BTreeSet<String>, sink: Option<EventSink>) -> Self {
+    /// An observer; `actions` are the leaf kinds whose failures are faults, `wrappers` the
+    /// kinds [`phase_of`] looks through.
+    pub fn new(
+        actions: BTreeSet<String>,
+        wrappers: BTreeSet<String>,
+        sink: Option<EventSink>,
+    ) -> Self {
         MissionObserver {
             actions,
+            wrappers,
             progress: Progress::default(),
             skills: BTreeMap::new(),
             faults: Vec::new(),
@@ -72,6 +100,7 @@ impl MissionObserver {
 impl Observer for MissionObserver {
     fn on_event(&mut self, e: &TraceEvent) {
         self.progress.ticks = e.tick;
+        self.progress.time_s = e.time.as_secs_f64();
         if !e.node.is_leaf {
             return;
         }
@@ -87,6 +116,9 @@ impl Observer for MissionObserver {
         }
         if e.to == Status::Running {
             self.progress.active_path = e.node.path.clone();
+        }
+        if e.from == Status::Idle && self.actions.contains(&e.node.kind) {
+            self.progress.phase = phase_of(&e.node.path, &self.wrappers).to_string();
         }
         let reason = e.reason.as_ref().map(|r| r.code.clone());
         self.progress.last_event = format!(
@@ -116,5 +148,37 @@ impl Observer for MissionObserver {
         if let Some(sink) = self.sink.as_mut() {
             sink(&self.progress, e);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_phase_is_the_main_trees_first_named_step() {
+        let wrappers: BTreeSet<String> = ["Sequence", "Fallback", "ForceSuccess"]
+            .map(String::from)
+            .into();
+        let phase = |path| phase_of(path, &wrappers);
+        assert_eq!(
+            phase("OpenDoor/Sequence/GraspHandle/Sequence/retry_grasp/Grasp"),
+            "OpenDoor/Sequence/GraspHandle"
+        );
+        assert_eq!(
+            phase("OpenDoor/Sequence/ForceSuccess#2/FindDoor/Fallback/LookAt"),
+            "OpenDoor/Sequence/ForceSuccess#2/FindDoor"
+        );
+        assert_eq!(
+            phase("OpenDoor/Sequence/Fallback/Sequence/RecallDoor"),
+            "OpenDoor/Sequence/Fallback/Sequence/RecallDoor"
+        );
+        assert_eq!(
+            phase("OpenDoor/Sequence/FeelCloser"),
+            "OpenDoor/Sequence/FeelCloser"
+        );
+        assert_eq!(phase("T/Grasp"), "T/Grasp");
+        assert_eq!(phase("T/Sequence/Sequence"), "T/Sequence/Sequence");
+        assert_eq!(phase(""), "");
     }
 }

@@ -21,7 +21,9 @@ use super::scoring::Scorer;
 use super::slot::SlotClaim;
 use crate::bt::loader::LeafOverride;
 use crate::bt::testing::{mock_override, MockOutcome, MockScript};
-use crate::bt::{Blackboard, BuildOptions, Observer, Registry, Status, Tree, TreeSet, Value};
+use crate::bt::{
+    Blackboard, BuildOptions, Category, Observer, Registry, Status, Tree, TreeSet, Value,
+};
 use crate::robot::interface::MotionGuard;
 use crate::skills::values::ModelValue;
 use crate::skills::RunScope;
@@ -186,6 +188,7 @@ impl BuiltRun {
         });
         let observer = Arc::new(Mutex::new(MissionObserver::new(
             action_kinds(registry),
+            wrapper_kinds(),
             Some(sink),
         )));
         tree.add_observer(Box::new(observer.clone()));
@@ -296,6 +299,16 @@ fn action_kinds(registry: &Registry) -> BTreeSet<String> {
     registry
         .specs()
         .filter(|s| !s.condition && !builtins.contains(&s.kind))
+        .map(|s| s.kind.clone())
+        .collect()
+}
+
+/// The built-in control and decorator kinds: auto-named instances of them (`Sequence`,
+/// `ForceSuccess#2`) say nothing of a mission's phase.
+fn wrapper_kinds() -> BTreeSet<String> {
+    Registry::with_builtins()
+        .specs()
+        .filter(|s| matches!(s.category, Category::Control { .. } | Category::Decorator))
         .map(|s| s.kind.clone())
         .collect()
 }

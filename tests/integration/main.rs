@@ -34,6 +34,7 @@ mod robot_ik;
 mod robot_jacobian;
 mod robot_urdf_loader;
 mod ros2_run_tree;
+mod run_progress;
 mod scenarios;
 mod schema;
 mod semantic_map_cli;
