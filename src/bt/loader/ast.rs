@@ -1,6 +1,6 @@
 //! The parsed, not yet validated form of tree files.
 
-use crate::bt::ports::{PortType, Value};
+use crate::bt::ports::{PortDirection, PortType, Value};
 use crate::bt::yaml::{Mark, YamlNode};
 
 /// One `key: value` written in a node's body (a port or a parameter).
@@ -34,6 +34,9 @@ impl NodeDef {
 #[derive(Debug, Clone)]
 pub struct TreePort {
     pub name: String,
+    /// Whether the tree reads the entry, writes it back to its caller, or both
+    /// (documentation and exports; subtree entries are remapped either way).
+    pub direction: PortDirection,
     pub ty: PortType,
     pub default: Option<Value>,
     pub description: String,
@@ -45,6 +48,8 @@ pub struct TreePort {
 pub struct TreeDef {
     pub name: String,
     pub file: usize,
+    pub mark: Mark,
+    pub description: String,
     pub ports: Vec<TreePort>,
     pub root: NodeDef,
 }

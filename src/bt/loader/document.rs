@@ -3,7 +3,7 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
-use crate::bt::ports::PortType;
+use crate::bt::ports::{PortDirection, PortType};
 use crate::bt::yaml::{parse_documents, Mark, YamlKind, YamlNode};
 
 use super::ast::TreePort;
@@ -13,6 +13,9 @@ use super::error::{did_you_mean, Diagnostics};
 pub struct RawTree {
     pub name: String,
     pub file: usize,
+    /// Where the tree's name is written.
+    pub mark: Mark,
+    pub description: String,
     pub ports: Vec<TreePort>,
     pub root: YamlNode,
 }
@@ -165,11 +168,16 @@ impl RawSet {
             };
             let mut root = None;
             let mut ports = Vec::new();
+            let mut description = String::new();
             for (k, v) in fields {
                 match k.as_str() {
                     Some("root") => root = Some(v.clone()),
                     Some("ports") => ports = read_tree_ports(v, label, diag),
-                    Some("description") => {}
+                    Some("description") => match v.as_str() {
+                        Some(text) if !v.is_null() => description = text.to_string(),
+                        _ if v.is_null() => {}
+                        _ => diag.error(label, v.mark, "a tree's `description` is text"),
+                    },
                     Some(other) => diag.error(label, k.mark, format!(
                         "unknown key '{other}' in tree '{name}'{}; expected root, ports or description",
                         did_you_mean(other, ["root", "ports", "description"])
@@ -181,6 +189,8 @@ impl RawSet {
                 Some(root) => self.trees.push(RawTree {
                     name: name.to_string(),
                     file,
+                    mark: key.mark,
+                    description,
                     ports,
                     root,
                 }),
@@ -237,8 +247,26 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
                 .and_then(|d| d.as_str())
                 .unwrap_or_default()
                 .to_string();
+            let direction = match spec.get("direction").and_then(|d| d.as_str()) {
+                None => PortDirection::Input,
+                Some("input") => PortDirection::Input,
+                Some("output") => PortDirection::Output,
+                Some("inout" | "in_out") => PortDirection::Inout,
+                Some(other) => {
+                    let mark = spec.get("direction").map_or(key.mark, |d| d.mark);
+                    diag.error(
+                        label,
+                        mark,
+                        format!(
+                            "direction of port '{name}' is input, output or inout, not '{other}'"
+                        ),
+                    );
+                    PortDirection::Input
+                }
+            };
             TreePort {
                 name: name.to_string(),
+                direction,
                 ty,
                 default,
                 description,
@@ -255,6 +283,7 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
             };
             TreePort {
                 name: name.to_string(),
+                direction: PortDirection::Input,
                 ty,
                 default,
                 description: String::new(),

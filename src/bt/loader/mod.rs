@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
-pub use ast::TreePort;
+pub use ast::{Arg, TreePort};
 pub use build::{BuildError, LeafOverride, OverrideArgs};
 pub use error::{did_you_mean, suggest, LoadError, LoadErrors};
 pub use resolved::{ResolvedNode, ResolvedTree};
@@ -148,6 +148,8 @@ impl TreeSet {
                     TreeDef {
                         name: t.name.clone(),
                         file: t.file,
+                        mark: t.mark,
+                        description: t.description.clone(),
                         ports: t.ports.clone(),
                         root,
                     },

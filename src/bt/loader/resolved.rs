@@ -5,7 +5,7 @@ use crate::bt::leaf::PortBindings;
 use crate::bt::registry::Category;
 use crate::bt::script::Script;
 
-use super::ast::TreePort;
+use super::ast::{Arg, TreePort};
 
 /// A node ready to build.
 #[derive(Debug, Clone)]
@@ -20,6 +20,9 @@ pub struct ResolvedNode {
     pub subtree: Option<(String, bool)>,
     /// Pre- and post-condition scripts (`_skipIf`, `_onSuccess`, ...).
     pub conditions: Vec<(ConditionKind, Script)>,
+    /// Ports, parameters and conditions as written in the file, in order
+    /// (`ports` also holds the defaults): what a writer of the tree keeps.
+    pub written: Vec<Arg>,
     pub children: Vec<ResolvedNode>,
 }
 
@@ -44,6 +47,9 @@ impl ResolvedNode {
 pub struct ResolvedTree {
     pub name: String,
     pub file: String,
+    /// `file:line:column` of the tree's name.
+    pub location: String,
+    pub description: String,
     pub ports: Vec<TreePort>,
     pub root: ResolvedNode,
 }

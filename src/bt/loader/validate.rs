@@ -44,6 +44,8 @@ impl Validator<'_> {
         Some(ResolvedTree {
             name: def.name.clone(),
             file: self.files[def.file].clone(),
+            location: format!("{}:{}", self.files[def.file], def.mark),
+            description: def.description.clone(),
             ports: def.ports.clone(),
             root: root?,
         })
@@ -205,6 +207,7 @@ impl Validator<'_> {
             ports,
             subtree: None,
             conditions,
+            written: def.args.clone(),
             children,
         })
     }
@@ -285,6 +288,7 @@ impl Validator<'_> {
             ports,
             subtree: Some((id.to_string(), auto_remap)),
             conditions,
+            written: def.args.clone(),
             children: Vec::new(),
         })
     }
