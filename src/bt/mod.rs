@@ -4,6 +4,7 @@
 //! Semantics follow BehaviorTree.CPP v4 (names, parameters, halting).
 
 pub mod blackboard;
+pub mod btcpp;
 mod builtins;
 pub mod clock;
 pub mod conditions;
@@ -24,6 +25,7 @@ pub mod testing;
 pub mod trace;
 pub mod tree;
 pub mod visual;
+pub mod xml_writer;
 pub mod yaml;
 
 pub use blackboard::Blackboard;

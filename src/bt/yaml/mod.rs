@@ -3,8 +3,10 @@
 
 mod node;
 mod parse;
+mod source;
 mod to_value;
 
 pub use node::{Mark, YamlKind, YamlNode};
 pub use parse::{parse_documents, YamlSyntaxError};
+pub use source::{source_notes, Comment, SourceNotes};
 pub use to_value::plain_scalar_value;
