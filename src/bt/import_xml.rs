@@ -5,13 +5,21 @@
 //! `<SubTree ID>` with port remapping and `_autoremap`, pre/post conditions,
 //! scripts, and custom leaves (`<Name/>` or `<Action ID="Name"/>`) are
 //! converted. Subtree ports come from `<TreeNodesModel>` when present and
-//! otherwise from the remappings written at the call sites. Anything that
-//! cannot be converted is reported with its XML line; the rest is kept.
+//! otherwise from the remappings written at the call sites; a model's port
+//! types, defaults, directions and descriptions, and its metadata
+//! description, become the tree's declarations. Attribute values are typed
+//! as [`super::btcpp`] says (`json:` values become YAML values), and XML
+//! comments become YAML comments, so jamb's own export comes back whole.
+//! Anything that cannot be converted is reported with its XML line; the
+//! rest is kept.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 use roxmltree::{Document, Node};
+
+use super::btcpp::{reads_as_scalar, text_value, type_from_btcpp, types_by_text, JSON_PREFIX};
+use super::ports::{PortType, Value};
 
 /// Something in the XML that was not converted.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -81,7 +89,22 @@ struct Converter<'a> {
     doc: &'a Document<'a>,
     issues: Vec<ImportIssue>,
     /// Ports of each subtree: from the model, or from call-site remappings.
-    subtree_ports: BTreeMap<String, BTreeSet<String>>,
+    subtree_ports: BTreeMap<String, Vec<ModelPort>>,
+    /// Tree descriptions from the model's metadata.
+    descriptions: BTreeMap<String, String>,
+}
+
+/// A subtree port as the model declares it (only a name when it comes
+/// from a call site).
+#[derive(Debug, Clone, Default)]
+struct ModelPort {
+    name: String,
+    direction: Option<&'static str>,
+    ty: Option<String>,
+    default: Option<String>,
+    description: Option<String>,
+    /// The model element, for reporting a bad default.
+    line: u32,
 }
 
 /// Converts a BehaviorTree.CPP XML document.
@@ -101,6 +124,7 @@ pub fn import_xml(text: &str) -> Result<Imported, ImportIssue> {
         doc: &doc,
         issues: Vec::new(),
         subtree_ports: BTreeMap::new(),
+        descriptions: BTreeMap::new(),
     };
     c.collect_subtree_ports(root);
     let trees: Vec<Node> = root
@@ -127,11 +151,17 @@ pub fn import_xml(text: &str) -> Result<Imported, ImportIssue> {
     out.push_str("trees:\n");
     for tree in &trees {
         let id = tree.attribute("ID").unwrap_or("Main");
+        comments_before(*tree, 2, &mut out);
         let _ = writeln!(out, "  {}:", scalar(id));
-        if let Some(ports) = self_ports(&c, id) {
+        if let Some(text) = c.descriptions.get(id) {
+            let _ = writeln!(out, "    description: {}", quoted(text));
+        }
+        let ports = c.subtree_ports.get(id).cloned().unwrap_or_default();
+        if !ports.is_empty() {
             out.push_str("    ports:\n");
-            for p in ports {
-                let _ = writeln!(out, "      {}: null", scalar(p));
+            for p in &ports {
+                let spec = c.port_spec(p);
+                let _ = writeln!(out, "      {}: {spec}", scalar(&p.name));
             }
         }
         let children: Vec<Node> = tree.children().filter(|n| n.is_element()).collect();
@@ -139,6 +169,7 @@ pub fn import_xml(text: &str) -> Result<Imported, ImportIssue> {
             [only] => {
                 out.push_str("    root:\n");
                 c.node(*only, 6, false, &mut out);
+                comments_after(*tree, 4, &mut out);
             }
             _ => {
                 c.issue(
@@ -152,6 +183,7 @@ pub fn import_xml(text: &str) -> Result<Imported, ImportIssue> {
             }
         }
     }
+    comments_after(root, 0, &mut out);
     for other in root.children().filter(|n| n.is_element()) {
         let name = other.tag_name().name();
         if !matches!(name, "BehaviorTree" | "TreeNodesModel" | "include") {
@@ -167,10 +199,6 @@ pub fn import_xml(text: &str) -> Result<Imported, ImportIssue> {
     })
 }
 
-fn self_ports<'b>(c: &'b Converter<'_>, id: &str) -> Option<&'b BTreeSet<String>> {
-    c.subtree_ports.get(id).filter(|p| !p.is_empty())
-}
-
 const SPECIAL_ATTRIBUTES: [&str; 3] = ["ID", "name", "_autoremap"];
 
 impl Converter<'_> {
@@ -179,14 +207,108 @@ impl Converter<'_> {
         self.issues.push(ImportIssue { line, message });
     }
 
+    /// A tree port's YAML: `null` when only its name is known, else
+    /// `{type, default, description, direction}`.
+    fn port_spec(&mut self, p: &ModelPort) -> String {
+        let mut fields = Vec::new();
+        let ty = p.ty.as_deref().map(type_from_btcpp);
+        if let Some(ty) = &ty {
+            fields.push(format!("type: {}", quoted(ty.name())));
+        }
+        if let Some(d) = &p.default {
+            let text = match &ty {
+                Some(t) if types_by_text(t) && *t != PortType::String => d.clone(),
+                Some(PortType::String) => quoted(d),
+                _ => match yaml_value(d) {
+                    Ok(v) => v,
+                    Err(e) => {
+                        self.issues.push(ImportIssue {
+                            line: p.line,
+                            message: format!("default of port '{}': {e}; kept as text", p.name),
+                        });
+                        quoted(d)
+                    }
+                },
+            };
+            fields.push(format!("default: {text}"));
+        }
+        if let Some(d) = &p.description {
+            fields.push(format!("description: {}", quoted(d)));
+        }
+        if let Some(d) = p.direction {
+            fields.push(format!("direction: {d}"));
+        }
+        if fields.is_empty() {
+            "null".into()
+        } else {
+            format!("{{ {} }}", fields.join(", "))
+        }
+    }
+
+    /// An attribute's YAML value; a `json:` value that is not JSON is
+    /// reported and kept as text.
+    fn value(&mut self, node: Node, text: &str) -> String {
+        match yaml_value(text) {
+            Ok(v) => v,
+            Err(e) => {
+                self.issue(node, format!("{e}; kept as text"));
+                quoted(text)
+            }
+        }
+    }
+
+    fn flow_map(&mut self, node: Node, attrs: &[(String, String)]) -> String {
+        if attrs.is_empty() {
+            return "{}".into();
+        }
+        let parts: Vec<String> = attrs
+            .iter()
+            .map(|(k, v)| format!("{}: {}", scalar(k), self.value(node, v)))
+            .collect();
+        format!("{{ {} }}", parts.join(", "))
+    }
+
     fn collect_subtree_ports(&mut self, root: Node) {
         for model in root.children().filter(|n| n.has_tag_name("TreeNodesModel")) {
             for decl in model.children().filter(|n| n.has_tag_name("SubTree")) {
                 if let Some(id) = decl.attribute("ID") {
-                    let ports = self.subtree_ports.entry(id.to_string()).or_default();
+                    let mut found = Vec::new();
                     for p in decl.children().filter(|n| n.is_element()) {
-                        if let Some(name) = p.attribute("name") {
-                            ports.insert(name.to_string());
+                        let direction = match p.tag_name().name() {
+                            "input_port" => None,
+                            "output_port" => Some("output"),
+                            "inout_port" => Some("inout"),
+                            "MetadataFields" => {
+                                let text = p
+                                    .children()
+                                    .filter_map(|m| m.attribute("description"))
+                                    .next();
+                                if let Some(text) = text {
+                                    self.descriptions.insert(id.to_string(), text.to_string());
+                                }
+                                continue;
+                            }
+                            _ => continue,
+                        };
+                        let Some(name) = p.attribute("name") else {
+                            continue;
+                        };
+                        // BehaviorTree.CPP reads a subtree port's description as an
+                        // attribute and writes a node port's as text: take either.
+                        let text = p.text().map(str::trim).filter(|t| !t.is_empty());
+                        found.push(ModelPort {
+                            name: name.to_string(),
+                            direction,
+                            ty: p.attribute("type").map(str::to_string),
+                            default: p.attribute("default").map(str::to_string),
+                            description: p.attribute("description").or(text).map(str::to_string),
+                            line: self.doc.text_pos_at(p.range().start).row,
+                        });
+                    }
+                    let ports = self.subtree_ports.entry(id.to_string()).or_default();
+                    for p in found {
+                        if ports.iter().all(|q| q.name != p.name) {
+                            ports.push(p);
                         }
                     }
                 }
@@ -202,8 +324,15 @@ impl Converter<'_> {
             if let Some(id) = node.attribute("ID") {
                 let ports = self.subtree_ports.entry(id.to_string()).or_default();
                 for a in node.attributes() {
-                    if !SPECIAL_ATTRIBUTES.contains(&a.name()) && !a.name().starts_with('_') {
-                        ports.insert(a.name().to_string());
+                    let named = ports.iter().any(|p| p.name == a.name());
+                    if !SPECIAL_ATTRIBUTES.contains(&a.name())
+                        && !a.name().starts_with('_')
+                        && !named
+                    {
+                        ports.push(ModelPort {
+                            name: a.name().to_string(),
+                            ..ModelPort::default()
+                        });
                     }
                 }
             }
@@ -219,6 +348,7 @@ impl Converter<'_> {
             pad.clone()
         };
         let inner = if item { indent + 2 } else { indent };
+        comments_before(node, indent, out);
         let tag = node.tag_name().name();
         // v3 generic wrappers: <Action ID="X"/>, <Condition ID="X"/>, ...
         let kind = match tag {
@@ -257,7 +387,8 @@ impl Converter<'_> {
                 .map(|(_, v)| v.clone())
                 .unwrap_or_default();
             attrs.retain(|(k, _)| k != "ID");
-            let _ = writeln!(out, "{lead}{}: {}", scalar(&id), flow_map(&attrs));
+            let map = self.flow_map(node, &attrs);
+            let _ = writeln!(out, "{lead}{}: {map}", scalar(&id));
             return;
         }
         if let Some((_, jamb)) = CONTROLS.iter().find(|(x, _)| *x == kind) {
@@ -266,7 +397,8 @@ impl Converter<'_> {
             } else {
                 let _ = writeln!(out, "{lead}{jamb}:");
                 for (k, v) in &attrs {
-                    let _ = writeln!(out, "{}  {}: {}", " ".repeat(inner), scalar(k), value(v));
+                    let v = self.value(node, v);
+                    let _ = writeln!(out, "{}  {}: {v}", " ".repeat(inner), scalar(k));
                 }
                 let _ = writeln!(out, "{}  children:", " ".repeat(inner));
             }
@@ -281,12 +413,14 @@ impl Converter<'_> {
             for child in children {
                 self.node(child, child_indent, true, out);
             }
+            comments_after(node, child_indent, out);
             return;
         }
         if let Some((_, jamb)) = DECORATORS.iter().find(|(x, _)| *x == kind) {
             let _ = writeln!(out, "{lead}{jamb}:");
             for (k, v) in &attrs {
-                let _ = writeln!(out, "{}  {}: {}", " ".repeat(inner), scalar(k), value(v));
+                let v = self.value(node, v);
+                let _ = writeln!(out, "{}  {}: {v}", " ".repeat(inner), scalar(k));
             }
             let _ = writeln!(out, "{}  child:", " ".repeat(inner));
             match children.as_slice() {
@@ -315,31 +449,83 @@ impl Converter<'_> {
         if attrs.is_empty() {
             let _ = writeln!(out, "{lead}{}", scalar(kind));
         } else {
-            let _ = writeln!(out, "{lead}{}: {}", scalar(kind), flow_map(&attrs));
+            let map = self.flow_map(node, &attrs);
+            let _ = writeln!(out, "{lead}{}: {map}", scalar(kind));
         }
     }
 }
 
-fn flow_map(attrs: &[(String, String)]) -> String {
-    if attrs.is_empty() {
-        return "{}".into();
+/// An attribute's text as YAML: `json:` values as YAML values, numbers and
+/// booleans plain, everything else quoted text.
+fn yaml_value(text: &str) -> Result<String, String> {
+    if text.starts_with(JSON_PREFIX) {
+        return text_value(text).map(|v| yaml_flow(&v));
     }
-    let parts: Vec<String> = attrs
-        .iter()
-        .map(|(k, v)| format!("{}: {}", scalar(k), value(v)))
-        .collect();
-    format!("{{ {} }}", parts.join(", "))
-}
-
-/// An attribute value: numbers and booleans stay plain, everything else is quoted.
-fn value(text: &str) -> String {
-    let plain = !text.is_empty()
-        && (text.parse::<f64>().is_ok_and(|f| f.is_finite()) || matches!(text, "true" | "false"))
-        && !text.starts_with(['+', '.']);
-    if plain {
+    Ok(if reads_as_scalar(text) {
         text.to_string()
     } else {
         quoted(text)
+    })
+}
+
+/// A value in YAML flow style (strings always quoted).
+fn yaml_flow(value: &Value) -> String {
+    match value {
+        Value::Null => "null".into(),
+        Value::Bool(_) | Value::Number(_) => value.to_string(),
+        Value::String(s) => quoted(s),
+        Value::Array(items) => {
+            let parts: Vec<String> = items.iter().map(yaml_flow).collect();
+            format!("[{}]", parts.join(", "))
+        }
+        Value::Object(map) => {
+            let parts: Vec<String> = map
+                .iter()
+                .map(|(k, v)| format!("{}: {}", quoted(k), yaml_flow(v)))
+                .collect();
+            format!("{{{}}}", parts.join(", "))
+        }
+    }
+}
+
+/// The XML comments right before `node` (after the previous element), as
+/// YAML comment lines at `indent`.
+fn comments_before(node: Node, indent: usize, out: &mut String) {
+    let mut texts: Vec<&str> = node
+        .prev_siblings()
+        .skip(1)
+        .take_while(|n| !n.is_element())
+        .filter(|n| n.is_comment())
+        .filter_map(|n| n.text())
+        .collect();
+    texts.reverse();
+    write_comments(&texts, indent, out);
+}
+
+/// The XML comments after the last element child of `node`.
+fn comments_after(node: Node, indent: usize, out: &mut String) {
+    let mut texts: Vec<&str> = node
+        .children()
+        .rev()
+        .take_while(|n| !n.is_element())
+        .filter(|n| n.is_comment())
+        .filter_map(|n| n.text())
+        .collect();
+    texts.reverse();
+    write_comments(&texts, indent, out);
+}
+
+/// `<!-- text -->` becomes `# text`: the space the export adds before
+/// `-->` is taken off again.
+fn write_comments(texts: &[&str], indent: usize, out: &mut String) {
+    for text in texts {
+        let text = text.strip_suffix(' ').unwrap_or(text);
+        for line in text.lines() {
+            let _ = writeln!(out, "{}#{}", " ".repeat(indent), line);
+        }
+        if text.is_empty() {
+            let _ = writeln!(out, "{}#", " ".repeat(indent));
+        }
     }
 }
 
@@ -364,6 +550,10 @@ fn quoted(text: &str) -> String {
             '\\' => s.push_str("\\\\"),
             '\n' => s.push_str("\\n"),
             '\t' => s.push_str("\\t"),
+            '\r' => s.push_str("\\r"),
+            c if c.is_control() => {
+                let _ = write!(s, "\\u{:04X}", c as u32);
+            }
             c => s.push(c),
         }
     }

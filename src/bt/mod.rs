@@ -10,6 +10,7 @@ pub mod clock;
 pub mod conditions;
 pub mod control;
 pub mod decorator;
+pub mod export_xml;
 pub mod import_xml;
 pub mod leaf;
 pub mod loader;
