@@ -31,6 +31,10 @@ use crate::bt::yaml::YamlNode;
 use super::mock::{declare_mock, mock_override, MockOutcome, MockScript};
 use super::stats::RunStats;
 
+/// Turns a loaded tree set into the one to run, for example its XML
+/// round trip, so a test can check that the conversion keeps behaviour.
+pub type TreeConvert = Arc<dyn Fn(&TreeSet) -> Result<TreeSet, String> + Send + Sync>;
+
 /// Sets up a [`TreeTest`].
 pub struct TreeTestBuilder {
     registry: Registry,
@@ -38,6 +42,7 @@ pub struct TreeTestBuilder {
     entries: Vec<(String, Value)>,
     main: Option<String>,
     tick: Duration,
+    convert: Option<TreeConvert>,
 }
 
 impl TreeTestBuilder {
@@ -63,6 +68,12 @@ impl TreeTestBuilder {
     /// Virtual time per root tick (default 10 ms).
     pub fn tick_duration(mut self, tick: Duration) -> Self {
         self.tick = tick;
+        self
+    }
+
+    /// Runs the tree `convert` makes of the loaded one (with the mocks declared).
+    pub fn convert(mut self, convert: TreeConvert) -> Self {
+        self.convert = Some(convert);
         self
     }
 
@@ -102,8 +113,17 @@ impl TreeTestBuilder {
         self.build(&set)
     }
 
-    /// Builds the tree from a loaded set, with the mocks in place.
+    /// Builds the tree from a loaded set (converted first, when asked),
+    /// with the mocks in place.
     pub fn build(self, set: &TreeSet) -> Result<TreeTest, String> {
+        let converted;
+        let set = match &self.convert {
+            Some(convert) => {
+                converted = convert(set)?;
+                &converted
+            }
+            None => set,
+        };
         let scripts: HashMap<String, Arc<Mutex<MockScript>>> = self
             .mocks
             .into_iter()
@@ -152,6 +172,7 @@ impl TreeTest {
             entries: Vec::new(),
             main: None,
             tick: Duration::from_millis(10),
+            convert: None,
         }
     }
 

@@ -6,9 +6,11 @@ mod mock;
 mod scenario;
 mod stats;
 
-pub use harness::{TreeTest, TreeTestBuilder};
+pub use harness::{TreeConvert, TreeTest, TreeTestBuilder};
 pub use mock::{
     declare_mock, mock_override, parse_outcome_list, MockLeaf, MockOutcome, MockScript,
 };
-pub use scenario::{run_scenario_file, run_scenarios, scenario_files, ScenarioReport};
+pub use scenario::{
+    run_scenario_file, run_scenarios, run_scenarios_converted, scenario_files, ScenarioReport,
+};
 pub use stats::RunStats;

@@ -8,7 +8,7 @@ use crate::bt::registry::Registry;
 use crate::bt::status::Status;
 use crate::bt::yaml::{parse_documents, YamlNode};
 
-use super::harness::TreeTest;
+use super::harness::{TreeConvert, TreeTest};
 use super::mock::MockOutcome;
 
 /// The result of one scenario.
@@ -79,6 +79,19 @@ pub fn run_scenarios(paths: &[PathBuf], registry: &Registry) -> Vec<ScenarioRepo
         .collect()
 }
 
+/// Runs every scenario file under the paths on the tree `convert` makes of
+/// each scenario's tree (for example its XML round trip).
+pub fn run_scenarios_converted(
+    paths: &[PathBuf],
+    registry: &Registry,
+    convert: TreeConvert,
+) -> Vec<ScenarioReport> {
+    scenario_files(paths)
+        .iter()
+        .map(|f| run_scenario_file_with(f, registry, Some(convert.clone())))
+        .collect()
+}
+
 fn fail(file: &str, problem: String) -> ScenarioReport {
     ScenarioReport {
         file: file.to_string(),
@@ -90,6 +103,14 @@ fn fail(file: &str, problem: String) -> ScenarioReport {
 
 /// Runs one scenario file.
 pub fn run_scenario_file(path: &Path, registry: &Registry) -> ScenarioReport {
+    run_scenario_file_with(path, registry, None)
+}
+
+fn run_scenario_file_with(
+    path: &Path,
+    registry: &Registry,
+    convert: Option<TreeConvert>,
+) -> ScenarioReport {
     let label = path.display().to_string();
     let text = match std::fs::read_to_string(path) {
         Ok(t) => t,
@@ -100,7 +121,7 @@ pub fn run_scenario_file(path: &Path, registry: &Registry) -> ScenarioReport {
         Ok(_) => return fail(&label, "the file is empty".into()),
         Err(e) => return fail(&label, format!("{label}:{e}")),
     };
-    match Scenario::read(&doc, &label) {
+    match Scenario::read(&doc, &label, convert) {
         Ok(s) => s.run(path, &label, registry),
         Err(e) => fail(&label, e),
     }
@@ -110,6 +131,7 @@ struct Scenario<'a> {
     doc: &'a YamlNode,
     tick_ms: u64,
     max_ticks: u64,
+    convert: Option<TreeConvert>,
 }
 
 fn at(label: &str, node: &YamlNode, message: impl std::fmt::Display) -> String {
@@ -123,7 +145,7 @@ fn number(label: &str, node: &YamlNode, what: &str) -> Result<u64, String> {
 }
 
 impl<'a> Scenario<'a> {
-    fn read(doc: &'a YamlNode, label: &str) -> Result<Self, String> {
+    fn read(doc: &'a YamlNode, label: &str, convert: Option<TreeConvert>) -> Result<Self, String> {
         let entries = doc
             .as_map()
             .ok_or_else(|| at(label, doc, "a scenario is a mapping"))?;
@@ -152,6 +174,7 @@ impl<'a> Scenario<'a> {
             doc,
             tick_ms,
             max_ticks,
+            convert,
         })
     }
 
@@ -171,6 +194,9 @@ impl<'a> Scenario<'a> {
         let dir = path.parent().unwrap_or(Path::new("."));
         let mut builder = TreeTest::builder(registry.clone())
             .tick_duration(std::time::Duration::from_millis(self.tick_ms));
+        if let Some(convert) = &self.convert {
+            builder = builder.convert(convert.clone());
+        }
         if let Some(main) = self.doc.get("main") {
             builder = builder.main(
                 main.as_str()
