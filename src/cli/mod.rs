@@ -5,6 +5,7 @@ mod bench;
 mod bench_ros2;
 mod call;
 mod detect;
+mod export_xml;
 mod fk;
 mod ik;
 mod import_xml;
@@ -56,6 +57,8 @@ pub enum Command {
     Schema(schema::SchemaArgs),
     /// Convert a BehaviorTree.CPP v4 XML tree file to jamb YAML.
     ImportXml(import_xml::ImportXmlArgs),
+    /// Write a tree file as BehaviorTree.CPP v4 XML for Groot2 (reports what XML cannot say).
+    ExportXml(export_xml::ExportXmlArgs),
     /// Draw a run's trace as a self-contained HTML page.
     Show(show::ShowArgs),
     /// The built-in door world (render what the robot sees).
@@ -94,6 +97,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Bench(args) => bench::run(args),
         Command::Schema(args) => schema::run(args),
         Command::ImportXml(args) => import_xml::run(args),
+        Command::ExportXml(args) => export_xml::run(args),
         Command::Show(args) => show::run(args),
         Command::Ik(args) => ik::run(args),
         Command::Fk(args) => fk::run(args),

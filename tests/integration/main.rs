@@ -4,6 +4,7 @@
 mod ros2_support;
 mod sim_support;
 
+mod export_xml;
 mod http_api;
 mod import_xml;
 mod learning_articulation_data;
