@@ -4,11 +4,13 @@
 //! Semantics follow BehaviorTree.CPP v4 (names, parameters, halting).
 
 pub mod blackboard;
+pub mod btcpp;
 mod builtins;
 pub mod clock;
 pub mod conditions;
 pub mod control;
 pub mod decorator;
+pub mod export_xml;
 pub mod import_xml;
 pub mod leaf;
 pub mod loader;
@@ -24,6 +26,7 @@ pub mod testing;
 pub mod trace;
 pub mod tree;
 pub mod visual;
+pub mod xml_writer;
 pub mod yaml;
 
 pub use blackboard::Blackboard;
