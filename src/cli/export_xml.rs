@@ -16,6 +16,7 @@ use super::palette;
 /// with its YAML position; the exit status is 3 when something is not kept.
 #[derive(Debug, clap::Args)]
 pub struct ExportXmlArgs {
+    /// The tree file, or the name of a configured tree (`open_door`).
     pub tree: PathBuf,
     /// Write the XML to this file instead of standard output.
     #[arg(short, long)]
@@ -23,21 +24,25 @@ pub struct ExportXmlArgs {
     /// The tree to mark as main_tree_to_execute (default: the file's `main`).
     #[arg(long)]
     pub main: Option<String>,
-    /// The skill manifests directory (default: ./skills or beside the tree's directory).
+    /// The skill manifests directory (default: ./skills, beside the tree's directory, or
+    /// the built-in manifests).
     #[arg(long)]
     pub skills: Option<PathBuf>,
 }
 
 pub fn run(args: ExportXmlArgs) -> anyhow::Result<ExitCode> {
-    let registry = palette::registry(args.skills.as_deref(), Some(&args.tree))?;
-    let set = match TreeSet::load_file(&args.tree, &registry, args.main.as_deref()) {
+    let tree = palette::tree_file(&args.tree)?;
+    let registry = palette::registry(args.skills.as_deref(), Some(&tree))?;
+    let set = match TreeSet::load_file(&tree, &registry, args.main.as_deref()) {
         Ok(set) => set,
         Err(errors) => {
             eprintln!("{errors}");
             return Ok(ExitCode::FAILURE);
         }
     };
-    let exported = export_xml(&set, &|label| std::fs::read_to_string(label).ok());
+    let exported = export_xml(&set, &|label| {
+        crate::files::read_to_string(std::path::Path::new(label)).ok()
+    });
     match &args.output {
         Some(path) => std::fs::write(path, &exported.xml)
             .with_context(|| format!("cannot write {}", path.display()))?,
