@@ -39,3 +39,26 @@ http:
   allow_preempt: false
   # The largest request body accepted (bytes).
   body_limit_bytes: 16384
+# Home Assistant over MQTT discovery (`jamb serve --mqtt mqtt://HOST:PORT`; --mqtt
+# overrides `url`). Home Assistant's MQTT integration then shows the robot as a device: a
+# button per runnable tree, a mission sensor, a cancel button.
+mqtt:
+  # The broker; mqtts:// connects with TLS.
+  # url: mqtt://homeassistant.local:1883
+  # username: jamb
+  # The password: read from `password_file` when set, else from `password_env`.
+  # password_file: /etc/jamb/mqtt_password
+  password_env: JAMB_MQTT_PASSWORD
+  # TLS: the broker's CA (PEM; default: the system's roots) and an optional client
+  # certificate and key (PEM).
+  # ca_file: /etc/jamb/mqtt_ca.pem
+  # client_cert_file: /etc/jamb/mqtt_client.pem
+  # client_key_file: /etc/jamb/mqtt_client.key
+  discovery_prefix: homeassistant
+  # jamb's own topics: BASE/availability, BASE/mission, BASE/report, BASE/start,
+  # BASE/cancel, BASE/response.
+  base_topic: jamb
+  device_id: jamb_hsr
+  device_name: HSR
+  # Progress messages per second at most while a mission runs.
+  progress_hz: 2

@@ -1,6 +1,7 @@
 //! `jamb serve`: serve missions to a mission layer. With `--http ADDR`, the HTTP mission
-//! API (see `jamb::frontends::http`); without, the ROS 2 node with the `/jamb/run_tree` action
-//! server driving the HSR (see `serve_ros2`).
+//! API (see `jamb::frontends::http`); with `--mqtt URL`, Home Assistant over MQTT (see
+//! `jamb::frontends::mqtt`), both on one robot when both are given; with neither, the ROS 2
+//! node with the `/jamb/run_tree` action server driving the HSR (see `serve_ros2`).
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -12,6 +13,7 @@ use anyhow::Context;
 use super::serve_ros2;
 use crate::frontends::http::auth::check_bind;
 use crate::frontends::http::{HttpServer, Settings, Token};
+use crate::frontends::mqtt::{MqttBridge, MqttSettings};
 use crate::mission::executive::load_detector;
 use crate::mission::{simulator_for, Executive};
 
@@ -26,6 +28,11 @@ pub struct ServeArgs {
     /// configuration's http.bind.
     #[arg(long, value_name = "ADDR")]
     pub http: Option<SocketAddr>,
+    /// Link to Home Assistant through this MQTT broker (mqtt://HOST:PORT, mqtts:// for
+    /// TLS); overrides the configuration's mqtt.url. Credentials and TLS files come from
+    /// the configuration's `mqtt` section.
+    #[arg(long, value_name = "URL")]
+    pub mqtt: Option<String>,
     /// Read the bearer token from this file (overrides http.token_file / http.token_env).
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
@@ -54,7 +61,7 @@ async fn stop_requested() -> anyhow::Result<()> {
 }
 
 pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
-    let Some(addr) = args.http else {
+    if args.http.is_none() && args.mqtt.is_none() {
         if args.token_file.is_some() {
             anyhow::bail!("--token-file belongs to the HTTP API: add --http ADDR");
         }
@@ -64,18 +71,31 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
             );
         }
         return serve_ros2::run(args.config);
-    };
+    }
     let config = crate::mission::MissionConfig::find(args.config.as_deref())?;
-    let mut settings = Settings::from_config(&config.http)?;
-    settings.bind = addr;
-    if let Some(path) = &args.token_file {
-        settings.token = Some(Token::from_file(path)?);
-    }
-    // Refused before the robot is set up.
-    check_bind(settings.bind, settings.token.as_ref())?;
-    if settings.token.is_none() {
-        eprintln!("no token configured: serving loopback only, without authentication");
-    }
+    // Both front-ends' settings are checked before the robot is set up.
+    let http = match args.http {
+        Some(addr) => {
+            let mut settings = Settings::from_config(&config.http)?;
+            settings.bind = addr;
+            if let Some(path) = &args.token_file {
+                settings.token = Some(Token::from_file(path)?);
+            }
+            check_bind(settings.bind, settings.token.as_ref())?;
+            if settings.token.is_none() {
+                eprintln!("no token configured: serving loopback only, without authentication");
+            }
+            Some(settings)
+        }
+        None if args.token_file.is_some() => {
+            anyhow::bail!("--token-file belongs to the HTTP API: add --http ADDR")
+        }
+        None => None,
+    };
+    let mqtt = match &args.mqtt {
+        Some(url) => Some(MqttSettings::from_config(&config.mqtt, Some(url))?),
+        None => None,
+    };
     let sim = simulator_for(&config)?;
     if args.realtime {
         sim.pace_at_wall_speed();
@@ -86,14 +106,32 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         .enable_all()
         .build()?;
     runtime.block_on(async move {
-        let server = HttpServer::start(executive, settings).await?;
-        eprintln!(
-            "mission API on http://{}/ (Ctrl-C or SIGTERM stops)",
-            server.addr()
-        );
+        let server = match http {
+            Some(settings) => {
+                let server = HttpServer::start(executive.clone(), settings).await?;
+                eprintln!("mission API on http://{}/", server.addr());
+                Some(server)
+            }
+            None => None,
+        };
+        let bridge = mqtt.map(|settings| {
+            eprintln!(
+                "Home Assistant over MQTT: broker {}:{}, topics under {}/",
+                settings.host,
+                settings.port,
+                settings.topics.base()
+            );
+            MqttBridge::start(executive.clone(), settings)
+        });
+        eprintln!("serving (Ctrl-C or SIGTERM stops)");
         stop_requested().await?;
         eprintln!("stopping: cancelling any running mission");
-        server.shutdown().await;
+        if let Some(bridge) = bridge {
+            bridge.shutdown().await;
+        }
+        if let Some(server) = server {
+            server.shutdown().await;
+        }
         anyhow::Ok(())
     })?;
     Ok(ExitCode::SUCCESS)

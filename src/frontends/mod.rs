@@ -3,4 +3,5 @@
 //! mission slot; none holds robot state of its own.
 
 pub mod http;
+pub mod mqtt;
 pub mod ros2_action;

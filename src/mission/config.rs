@@ -97,6 +97,83 @@ struct ConfigFile {
     ros2: Option<PathBuf>,
     #[serde(default)]
     http: Option<HttpFile>,
+    #[serde(default)]
+    mqtt: Option<MqttFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MqttFile {
+    #[serde(default)]
+    url: Option<String>,
+    #[serde(default)]
+    username: Option<String>,
+    #[serde(default)]
+    password_file: Option<PathBuf>,
+    #[serde(default)]
+    password_env: Option<String>,
+    #[serde(default)]
+    ca_file: Option<PathBuf>,
+    #[serde(default)]
+    client_cert_file: Option<PathBuf>,
+    #[serde(default)]
+    client_key_file: Option<PathBuf>,
+    #[serde(default)]
+    discovery_prefix: Option<String>,
+    #[serde(default)]
+    base_topic: Option<String>,
+    #[serde(default)]
+    device_id: Option<String>,
+    #[serde(default)]
+    device_name: Option<String>,
+    #[serde(default)]
+    progress_hz: Option<f64>,
+}
+
+/// The MQTT link to Home Assistant (`jamb serve --mqtt URL`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MqttConfig {
+    /// The broker: `mqtt://HOST:PORT`, or `mqtts://HOST:PORT` for TLS; `None` until given.
+    pub url: Option<String>,
+    pub username: Option<String>,
+    /// A file holding the password (surrounding whitespace ignored).
+    pub password_file: Option<PathBuf>,
+    /// The environment variable holding the password, when no file is given.
+    pub password_env: Option<String>,
+    /// TLS: the broker's CA certificates (PEM); the system's roots when `None`.
+    pub ca_file: Option<PathBuf>,
+    /// TLS: a client certificate chain and its key (PEM), for brokers that ask for one.
+    pub client_cert_file: Option<PathBuf>,
+    pub client_key_file: Option<PathBuf>,
+    /// Where Home Assistant listens for discovery configurations.
+    pub discovery_prefix: String,
+    /// The prefix of jamb's own topics (`jamb/mission`, `jamb/start`, ...).
+    pub base_topic: String,
+    /// The device's id in Home Assistant (unique per robot).
+    pub device_id: String,
+    /// The device's name as Home Assistant shows it.
+    pub device_name: String,
+    /// How often a running mission's progress is published at most (per second).
+    pub progress_hz: f64,
+}
+
+impl Default for MqttConfig {
+    fn default() -> Self {
+        MqttConfig {
+            url: None,
+            username: None,
+            password_file: None,
+            password_env: Some("JAMB_MQTT_PASSWORD".into()),
+            ca_file: None,
+            client_cert_file: None,
+            client_key_file: None,
+            discovery_prefix: "homeassistant".into(),
+            base_topic: "jamb".into(),
+            device_id: "jamb_hsr".into(),
+            device_name: "HSR".into(),
+            progress_hz: 2.0,
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -169,6 +246,8 @@ pub struct MissionConfig {
     pub ros2: PathBuf,
     /// The HTTP mission API.
     pub http: HttpConfig,
+    /// The MQTT link to Home Assistant.
+    pub mqtt: MqttConfig,
 }
 
 impl MissionConfig {
@@ -186,6 +265,7 @@ impl MissionConfig {
             learning: None,
             ros2: root.join("config/hsr_ros2.yaml"),
             http: HttpConfig::default(),
+            mqtt: MqttConfig::default(),
         }
     }
 
@@ -235,6 +315,26 @@ impl MissionConfig {
                     body_limit_bytes: h.body_limit_bytes.unwrap_or(d.http.body_limit_bytes),
                 },
                 None => d.http,
+            },
+            mqtt: match file.mqtt {
+                Some(m) => {
+                    let d = d.mqtt;
+                    MqttConfig {
+                        url: m.url.or(d.url),
+                        username: m.username.or(d.username),
+                        password_file: m.password_file.map(at),
+                        password_env: m.password_env.or(d.password_env),
+                        ca_file: m.ca_file.map(at),
+                        client_cert_file: m.client_cert_file.map(at),
+                        client_key_file: m.client_key_file.map(at),
+                        discovery_prefix: m.discovery_prefix.unwrap_or(d.discovery_prefix),
+                        base_topic: m.base_topic.unwrap_or(d.base_topic),
+                        device_id: m.device_id.unwrap_or(d.device_id),
+                        device_name: m.device_name.unwrap_or(d.device_name),
+                        progress_hz: m.progress_hz.unwrap_or(d.progress_hz),
+                    }
+                }
+                None => d.mqtt,
             },
         };
         if config.data_dir.as_deref().is_some_and(files::is_builtin) {
@@ -303,12 +403,11 @@ mod tests {
     }
 
     #[test]
-    fn the_shipped_config_has_the_default_http_settings() {
+    fn the_shipped_config_has_the_default_http_and_mqtt_settings() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("config/default.yaml");
-        assert_eq!(
-            MissionConfig::load(path).unwrap().http,
-            HttpConfig::default()
-        );
+        let config = MissionConfig::load(path).unwrap();
+        assert_eq!(config.http, HttpConfig::default());
+        assert_eq!(config.mqtt, MqttConfig::default());
     }
 
     #[test]

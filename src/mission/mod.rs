@@ -14,6 +14,7 @@
 
 pub mod bench;
 pub mod cancel;
+pub mod catalogue;
 pub mod config;
 pub mod episodes;
 pub mod executive;
@@ -25,7 +26,7 @@ pub mod scoring;
 pub mod slot;
 
 pub use cancel::CancelToken;
-pub use config::{DetectorChoice, HttpConfig, MissionConfig};
+pub use config::{DetectorChoice, HttpConfig, MissionConfig, MqttConfig};
 pub use executive::{simulator_for, Executive, MissionError, Params, RunOptions};
 pub use progress::Progress;
 pub use report::{MissionReport, Outcome};

@@ -22,6 +22,7 @@ mod mission_go_through;
 mod mission_push_doors;
 mod mission_sim;
 mod motion_guard;
+mod mqtt_home_assistant;
 mod perception_cli;
 mod perception_detector;
 mod perception_filters;

@@ -1,0 +1,150 @@
+//! What jamb publishes about missions and accepts as commands, as JSON.
+
+use serde::{Deserialize, Serialize};
+
+use crate::mission::{MissionReport, Outcome, Params, Progress};
+
+/// A start command: the tree by name, its parameters, optionally the tree inside the file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StartCommand {
+    pub tree: String,
+    #[serde(default)]
+    pub main: Option<String>,
+    #[serde(default)]
+    pub params: Params,
+}
+
+impl StartCommand {
+    /// Reads a command payload; the error says what is wrong with it.
+    pub fn parse(payload: &[u8]) -> Result<Self, String> {
+        let text = std::str::from_utf8(payload)
+            .map_err(|_| "the start command is not UTF-8 text".to_string())?;
+        serde_json::from_str(text).map_err(|e| {
+            format!(
+                "malformed start command (expected {{\"tree\": NAME, \"params\": {{...}}}}): {e}"
+            )
+        })
+    }
+}
+
+/// The answer to one command on the response topic.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Response {
+    pub command: &'static str,
+    pub accepted: bool,
+    /// The started mission's id.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub id: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tree: Option<String>,
+    /// Why the command was refused.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// The tree port a parameter error is about.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub port: Option<String>,
+}
+
+impl Response {
+    pub fn refused(command: &'static str, tree: Option<&str>, error: impl Into<String>) -> Self {
+        Response {
+            command,
+            accepted: false,
+            id: None,
+            tree: tree.map(String::from),
+            error: Some(error.into()),
+            port: None,
+        }
+    }
+}
+
+/// The mission sensor's state and attributes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MissionMessage {
+    /// `idle`, `running`, `succeeded`, `failed` or `cancelled`.
+    pub state: &'static str,
+    pub id: Option<String>,
+    pub tree: Option<String>,
+    pub active_node: Option<String>,
+    pub phase: Option<String>,
+    pub recoveries: u32,
+    pub robot_time_s: Option<f64>,
+    pub failure_reason: Option<String>,
+    pub failure_message: Option<String>,
+}
+
+impl MissionMessage {
+    /// Nothing has run since jamb started.
+    pub fn idle() -> Self {
+        MissionMessage {
+            state: "idle",
+            id: None,
+            tree: None,
+            active_node: None,
+            phase: None,
+            recoveries: 0,
+            robot_time_s: None,
+            failure_reason: None,
+            failure_message: None,
+        }
+    }
+
+    /// A mission running now.
+    pub fn running(id: &str, tree: &str, progress: &Progress) -> Self {
+        let some = |s: &str| (!s.is_empty()).then(|| s.to_string());
+        MissionMessage {
+            state: "running",
+            id: Some(id.to_string()),
+            tree: Some(tree.to_string()),
+            active_node: some(&progress.active_path),
+            phase: some(&progress.phase),
+            recoveries: progress.recoveries,
+            robot_time_s: Some(progress.time_s),
+            failure_reason: None,
+            failure_message: None,
+        }
+    }
+
+    /// A mission that has ended with `report`.
+    pub fn finished(id: &str, tree: &str, report: &MissionReport) -> Self {
+        MissionMessage {
+            state: match report.outcome {
+                Outcome::Success => "succeeded",
+                Outcome::Failure => "failed",
+                Outcome::Cancelled => "cancelled",
+            },
+            id: Some(id.to_string()),
+            tree: Some(tree.to_string()),
+            active_node: report.failed_at.clone(),
+            phase: None,
+            recoveries: report.recoveries.len() as u32,
+            robot_time_s: Some(report.robot_time_s),
+            failure_reason: report.failure_reason.clone(),
+            failure_message: report.failure_message.clone(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_commands_are_read_strictly() {
+        let c =
+            StartCommand::parse(br#"{"tree": "open_door", "params": {"target": 1.2}}"#).unwrap();
+        assert_eq!(c.tree, "open_door");
+        assert_eq!(c.params["target"], serde_json::json!(1.2));
+        assert!(StartCommand::parse(br#"{"tree": "open_door"}"#).is_ok());
+        for bad in [
+            &b"open_door"[..],
+            b"{}",
+            br#"{"tree": 3}"#,
+            br#"{"tree":"a","x":1}"#,
+            b"\xff",
+        ] {
+            assert!(StartCommand::parse(bad).is_err(), "{bad:?}");
+        }
+    }
+}

@@ -1,0 +1,383 @@
+//! Home Assistant over MQTT against a real mosquitto started by the test: discovery and
+//! availability on connect, a door opened from a start command with progress and report,
+//! malformed and refused commands (nothing starts), a start while a mission runs, cancel,
+//! a broker restart (jamb reconnects and republishes discovery), and the last will.
+//! Skips with a message when mosquitto is not installed (`apt-get install mosquitto`).
+
+use std::net::TcpListener;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use jamb::backends::sim::SimBackend;
+use jamb::frontends::mqtt::{MqttBridge, MqttSettings};
+use jamb::mission::{DetectorChoice, Executive, MissionConfig, MqttConfig};
+use jamb::perception::geometric_detector::GeometricDetectorParams;
+use jamb::skills::DoorDetector;
+use rumqttc::{AsyncClient, Event, MqttOptions, Packet, QoS};
+use serde_json::Value;
+use tokio::sync::mpsc;
+
+/// A tree that keeps the head and base moving until cancelled.
+const KEEP_MOVING: &str = "
+main: KeepMoving
+trees:
+  KeepMoving:
+    root:
+      Repeat:
+        num_cycles: 100000
+        child:
+          ForceSuccess:
+            Sequence:
+              - LookAt: { pan_rad: 0.6 }
+              - Retreat: { distance_m: 0.1 }
+              - LookAt: { pan_rad: -0.6 }
+";
+
+fn mosquitto() -> Option<PathBuf> {
+    [
+        "/usr/sbin/mosquitto",
+        "/usr/bin/mosquitto",
+        "/usr/local/sbin/mosquitto",
+    ]
+    .iter()
+    .map(PathBuf::from)
+    .find(|p| p.is_file())
+}
+
+fn tempdir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("jamb-mqtt-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+/// A mosquitto on loopback that forgets everything when stopped (no persistence), so a
+/// restart shows whether jamb republishes.
+struct Broker {
+    binary: PathBuf,
+    config: PathBuf,
+    port: u16,
+    child: Option<Child>,
+}
+
+impl Broker {
+    fn start(binary: PathBuf, dir: &Path) -> Broker {
+        let port = free_port();
+        let config = dir.join("mosquitto.conf");
+        std::fs::write(
+            &config,
+            format!("listener {port} 127.0.0.1\nallow_anonymous true\npersistence false\n"),
+        )
+        .unwrap();
+        let mut broker = Broker {
+            binary,
+            config,
+            port,
+            child: None,
+        };
+        broker.restart();
+        broker
+    }
+
+    fn restart(&mut self) {
+        self.stop();
+        let child = Command::new(&self.binary)
+            .arg("-c")
+            .arg(&self.config)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("mosquitto starts");
+        self.child = Some(child);
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while std::net::TcpStream::connect(("127.0.0.1", self.port)).is_err() {
+            assert!(Instant::now() < deadline, "mosquitto did not listen");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    fn stop(&mut self) {
+        if let Some(mut child) = self.child.take() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+
+    fn url(&self) -> String {
+        format!("mqtt://127.0.0.1:{}", self.port)
+    }
+}
+
+impl Drop for Broker {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+/// A Home Assistant stand-in: subscribed to everything, it records what arrives.
+struct Watcher {
+    client: AsyncClient,
+    messages: mpsc::UnboundedReceiver<(String, Vec<u8>, bool)>,
+    seen: Vec<(String, Vec<u8>, bool)>,
+}
+
+impl Watcher {
+    async fn connect(port: u16, name: &str) -> Watcher {
+        let mut options = MqttOptions::new(name, "127.0.0.1", port);
+        options.set_keep_alive(Duration::from_secs(5));
+        let (client, mut events) = AsyncClient::new(options, 64);
+        client.subscribe("#", QoS::AtLeastOnce).await.unwrap();
+        let (tx, rx) = mpsc::unbounded_channel();
+        tokio::spawn(async move {
+            loop {
+                match events.poll().await {
+                    Ok(Event::Incoming(Packet::Publish(p))) => {
+                        if tx.send((p.topic, p.payload.to_vec(), p.retain)).is_err() {
+                            return;
+                        }
+                    }
+                    Ok(_) => {}
+                    Err(_) => tokio::time::sleep(Duration::from_millis(200)).await,
+                }
+            }
+        });
+        Watcher {
+            client,
+            messages: rx,
+            seen: Vec::new(),
+        }
+    }
+
+    /// Waits for a message on `topic` whose JSON (or text) `accept` takes; fails after
+    /// `seconds`.
+    async fn wait_for(
+        &mut self,
+        topic: &str,
+        seconds: u64,
+        accept: impl Fn(&Value, &str) -> bool,
+    ) -> Value {
+        let deadline = tokio::time::Instant::now() + Duration::from_secs(seconds);
+        loop {
+            let next = tokio::time::timeout_at(deadline, self.messages.recv()).await;
+            let Ok(Some((t, payload, retain))) = next else {
+                let topics: Vec<&str> = self.seen.iter().map(|(t, _, _)| t.as_str()).collect();
+                panic!("no matching message on {topic} within {seconds} s; seen: {topics:?}");
+            };
+            self.seen.push((t.clone(), payload.clone(), retain));
+            if t != topic {
+                continue;
+            }
+            let text = String::from_utf8_lossy(&payload).into_owned();
+            let json = serde_json::from_str(&text).unwrap_or(Value::Null);
+            if accept(&json, &text) {
+                return json;
+            }
+        }
+    }
+
+    async fn send(&self, topic: &str, payload: &[u8]) {
+        self.client
+            .publish(topic, QoS::AtLeastOnce, false, payload.to_vec())
+            .await
+            .unwrap();
+    }
+}
+
+/// An executive on a fresh default home with the geometric detector, the project's
+/// trees and `keep_moving`.
+fn executive(dir: &Path) -> Arc<Executive> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let extra = dir.join("trees");
+    std::fs::create_dir_all(&extra).unwrap();
+    std::fs::write(extra.join("keep_moving.yaml"), KEEP_MOVING).unwrap();
+    let mut config = MissionConfig::defaults_in(root);
+    config.detector = DetectorChoice::Geometric;
+    config.data_dir = Some(dir.join("data"));
+    config.trees.push(extra);
+    let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
+    let sim = SimBackend::default_home().unwrap();
+    Arc::new(Executive::with_robot(config, sim.robot(), detector).unwrap())
+}
+
+fn settings(url: &str) -> MqttSettings {
+    let config = MqttConfig {
+        progress_hz: 20.0,
+        ..MqttConfig::default()
+    };
+    MqttSettings::from_config(&config, Some(url)).unwrap()
+}
+
+fn refused_with(says: &'static str) -> impl Fn(&Value, &str) -> bool {
+    move |v, _| v["accepted"] == false && v["error"].as_str().is_some_and(|e| e.contains(says))
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn home_assistant_drives_missions_over_a_real_broker() {
+    let Some(binary) = mosquitto() else {
+        eprintln!("skipped: mosquitto is not installed (apt-get install mosquitto)");
+        return;
+    };
+    let dir = tempdir("cycle");
+    let mut broker = Broker::start(binary, &dir);
+    let mut ha = Watcher::connect(broker.port, "home-assistant").await;
+    let bridge = MqttBridge::start(executive(&dir), settings(&broker.url()));
+
+    // Discovery: a button per tree, the mission sensor, the cancel button; online.
+    let button = ha
+        .wait_for(
+            "homeassistant/button/jamb_hsr/open_fridge/config",
+            30,
+            |_, _| true,
+        )
+        .await;
+    assert_eq!(button["name"], "Open fridge");
+    assert_eq!(button["command_topic"], "jamb/start");
+    assert_eq!(button["availability_topic"], "jamb/availability");
+    ha.wait_for(
+        "homeassistant/sensor/jamb_hsr/mission/config",
+        10,
+        |v, _| v["state_topic"] == "jamb/mission",
+    )
+    .await;
+    ha.wait_for("jamb/availability", 10, |_, t| t == "online")
+        .await;
+    ha.wait_for("jamb/mission", 10, |v, _| v["state"] == "idle")
+        .await;
+
+    // Malformed and refused commands start nothing.
+    for (payload, says) in [
+        (&b"open the door"[..], "malformed"),
+        (br#"{"tree": "open_door", "speed": 3}"#, "malformed"),
+        (br#"{"tree": "../trees/open_door"}"#, "plain name"),
+        (br#"{"tree": "open_garage"}"#, "no tree 'open_garage'"),
+    ] {
+        ha.send("jamb/start", payload).await;
+        ha.wait_for("jamb/response", 10, refused_with(says)).await;
+    }
+    ha.send(
+        "jamb/start",
+        br#"{"tree": "open_door", "params": {"target": "wide"}}"#,
+    )
+    .await;
+    let bad_param = ha
+        .wait_for("jamb/response", 10, |v, _| v["accepted"] == false)
+        .await;
+    assert_eq!(bad_param["port"], "target", "{bad_param}");
+    ha.send("jamb/cancel", b"cancel").await;
+    ha.wait_for("jamb/response", 10, refused_with("no mission is running"))
+        .await;
+    let started_before = ha
+        .seen
+        .iter()
+        .any(|(t, p, _)| t == "jamb/mission" && String::from_utf8_lossy(p).contains("running"));
+    assert!(!started_before, "a refused command started a mission");
+
+    // A door opened from the button's payload: accepted, progress, then the report.
+    ha.send("jamb/start", br#"{"tree":"open_door"}"#).await;
+    let accepted = ha
+        .wait_for("jamb/response", 10, |v, _| v["accepted"] == true)
+        .await;
+    let id = accepted["id"].as_str().unwrap().to_string();
+    // A second start while it runs is refused: the robot does one mission at a time.
+    ha.send("jamb/start", br#"{"tree":"open_fridge"}"#).await;
+    ha.wait_for("jamb/response", 10, refused_with("running"))
+        .await;
+    let running = ha
+        .wait_for("jamb/mission", 30, |v, _| {
+            v["state"] == "running" && v["active_node"].is_string()
+        })
+        .await;
+    assert_eq!(running["id"], id.as_str());
+    // The report comes first, then the sensor's final state.
+    let report = ha.wait_for("jamb/report", 180, |_, _| true).await;
+    assert_eq!(report["outcome"], "success", "{report}");
+    assert_eq!(report["tree"], "OpenDoor");
+    let done = ha
+        .wait_for("jamb/mission", 10, |v, _| v["state"] != "running")
+        .await;
+    assert_eq!(done["state"], "succeeded", "{done}");
+    assert_eq!(done["id"], id.as_str());
+
+    // Cancel from the cancel button's payload.
+    ha.send("jamb/start", br#"{"tree":"keep_moving"}"#).await;
+    ha.wait_for("jamb/response", 10, |v, _| v["accepted"] == true)
+        .await;
+    ha.wait_for("jamb/mission", 30, |v, _| v["state"] == "running")
+        .await;
+    ha.send("jamb/cancel", b"cancel").await;
+    ha.wait_for("jamb/response", 10, |v, _| {
+        v["command"] == "cancel" && v["accepted"] == true
+    })
+    .await;
+    ha.wait_for("jamb/mission", 30, |v, _| v["state"] == "cancelled")
+        .await;
+
+    // The broker restarts and forgets everything; jamb reconnects and republishes.
+    broker.restart();
+    let mut fresh = Watcher::connect(broker.port, "home-assistant-2").await;
+    fresh
+        .wait_for(
+            "homeassistant/button/jamb_hsr/open_door/config",
+            60,
+            |_, _| true,
+        )
+        .await;
+    fresh
+        .wait_for("jamb/availability", 10, |_, t| t == "online")
+        .await;
+    fresh
+        .wait_for("jamb/mission", 10, |v, _| v["state"] == "cancelled")
+        .await;
+
+    // Stopping marks the robot unavailable.
+    bridge.shutdown().await;
+    fresh
+        .wait_for("jamb/availability", 10, |_, t| t == "offline")
+        .await;
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_killed_jamb_is_marked_offline_by_its_last_will() {
+    let Some(binary) = mosquitto() else {
+        eprintln!("skipped: mosquitto is not installed (apt-get install mosquitto)");
+        return;
+    };
+    let dir = tempdir("will");
+    let broker = Broker::start(binary, &dir);
+    let mut ha = Watcher::connect(broker.port, "home-assistant").await;
+    let mut jamb = Command::new(env!("CARGO_BIN_EXE_jamb"))
+        .current_dir(&dir)
+        .env("JAMB_DATA_DIR", dir.join("data"))
+        .env_remove("JAMB_CONFIG")
+        .args(["serve", "--mqtt", &broker.url()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    // Discovery comes before availability.
+    ha.wait_for(
+        "homeassistant/button/jamb_hsr/go_through/config",
+        60,
+        |_, _| true,
+    )
+    .await;
+    ha.wait_for("jamb/availability", 10, |_, t| t == "online")
+        .await;
+    jamb.kill().unwrap();
+    let _ = jamb.wait();
+    // The broker notices the dropped connection within 1.5 keep-alives (10 s).
+    ha.wait_for("jamb/availability", 30, |_, t| t == "offline")
+        .await;
+    let _ = std::fs::remove_dir_all(&dir);
+}
