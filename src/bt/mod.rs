@@ -35,7 +35,7 @@ pub use leaf::{FnSkill, LeafContext, LeafFuture, LeafResult, Skill};
 pub use loader::{BuildOptions, LoadErrors, TreeSet};
 pub use node::{Behavior, NodeInfo, TickContext, TreeNode};
 pub use ports::{PortDirection, PortSpec, PortType, PortValue, Value};
-pub use registry::{Category, NodeSpec, Registry};
+pub use registry::{Category, NodeSpec, Registry, Role};
 pub use status::{Failure, Status};
 pub use trace::{Observer, TraceEvent};
 pub use tree::Tree;

@@ -8,6 +8,7 @@ use std::time::Duration;
 use super::blackboard::Blackboard;
 use super::conditions::{Conditions, Pre};
 use super::ports::Value;
+use super::registry::Role;
 use super::status::{Failure, Status};
 use super::trace::{Observer, TraceEvent};
 
@@ -30,6 +31,8 @@ pub struct NodeInfo {
     pub named: bool,
     /// True for leaves (skills, conditions, actions, mocks).
     pub is_leaf: bool,
+    /// Control, decorator, action, condition or subtree (for pictures).
+    pub role: Role,
     /// `file:line:column` of the node in its tree file, when loaded from one.
     pub location: Option<String>,
 }

@@ -36,6 +36,49 @@ impl Category {
     }
 }
 
+/// The part a node plays in a tree, as a reader tells nodes apart: a
+/// category, with leaves split into conditions (questions) and actions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Role {
+    Control,
+    Decorator,
+    Action,
+    Condition,
+    SubTree,
+}
+
+impl Role {
+    pub const ALL: [Role; 5] = [
+        Role::Control,
+        Role::Decorator,
+        Role::Action,
+        Role::Condition,
+        Role::SubTree,
+    ];
+
+    pub fn of(category: Category, condition: bool) -> Role {
+        match category {
+            Category::Control { .. } => Role::Control,
+            Category::Decorator => Role::Decorator,
+            Category::Leaf if condition => Role::Condition,
+            Category::Leaf => Role::Action,
+            Category::SubTree => Role::SubTree,
+        }
+    }
+
+    /// The lowercase name, as in trace files and CSS classes.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Role::Control => "control",
+            Role::Decorator => "decorator",
+            Role::Action => "action",
+            Role::Condition => "condition",
+            Role::SubTree => "subtree",
+        }
+    }
+}
+
 /// The declaration of a node kind.
 #[derive(Debug, Clone)]
 pub struct NodeSpec {

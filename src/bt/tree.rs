@@ -10,6 +10,7 @@ use tokio::sync::Notify;
 use super::blackboard::Blackboard;
 use super::clock::Clock;
 use super::node::{TickContext, TreeNode};
+use super::registry::Role;
 use super::status::{Failure, Status};
 use super::trace::Observer;
 
@@ -39,6 +40,9 @@ pub struct OutlineNode {
     pub kind: String,
     pub name: String,
     pub is_leaf: bool,
+    /// Absent from traces written before roles were recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub role: Option<Role>,
 }
 
 /// A tree ready to tick.
@@ -189,6 +193,7 @@ impl Tree {
                 kind: info.kind.clone(),
                 name: info.name.clone(),
                 is_leaf: info.is_leaf,
+                role: Some(info.role),
             });
             stack.push(info.id);
         });

@@ -10,7 +10,7 @@ use crate::bt::decorator::SubTree;
 use crate::bt::leaf::PortBindings;
 use crate::bt::node::{Behavior, NodeInfo, TreeNode};
 use crate::bt::ports::PortValue;
-use crate::bt::registry::{BuildArgs, Category, Registry};
+use crate::bt::registry::{BuildArgs, Category, Registry, Role};
 use crate::bt::script::Enums;
 
 use super::resolved::{ResolvedNode, ResolvedTree};
@@ -93,6 +93,10 @@ impl Builder<'_> {
             name,
             named: def.name.is_some(),
             is_leaf: matches!(def.category, Category::Leaf),
+            role: Role::of(
+                def.category,
+                self.registry.spec(&def.kind).is_some_and(|s| s.condition),
+            ),
             location: Some(def.location.clone()),
         };
         self.next_id += 1;

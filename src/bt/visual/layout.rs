@@ -67,6 +67,7 @@ mod tests {
             kind: "K".into(),
             name: "K".into(),
             is_leaf: false,
+            role: None,
         }
     }
 

@@ -104,6 +104,7 @@ fn outline_from_paths(events: &[TraceLine]) -> Vec<OutlineNode> {
                 && !events
                     .iter()
                     .any(|o| o.path.starts_with(&format!("{}/", e.path))),
+            role: None,
         });
     }
     nodes
