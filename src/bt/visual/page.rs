@@ -7,7 +7,9 @@ use std::fmt::Write as _;
 use crate::bt::status::Status;
 use crate::bt::tree::OutlineNode;
 
-use super::svg::{escape, tree_svg};
+use super::figure::from_outline;
+use super::palette;
+use super::svg::{escape, figure_svg};
 use super::trace_file::TraceFile;
 
 const STYLE: &str = r#"
@@ -17,19 +19,10 @@ header h1 { font-size: 18px; margin: 0 0 4px 0; }
 #controls { padding: 8px 16px; background: #eceff1; position: sticky; top: 0; z-index: 2; }
 #controls input[type=range] { width: 60%; vertical-align: middle; }
 .scroll { overflow: auto; padding: 8px 16px; }
-svg.tree .edge { fill: none; stroke: #90a4ae; stroke-width: 1.5; }
-svg.tree .node rect { stroke: #455a64; stroke-width: 1.2; fill: #eceff1; }
-svg.tree .node text.kind { font-size: 12px; font-weight: bold; }
-svg.tree .node text.name { font-size: 11px; fill: #37474f; }
-svg.tree .node text.label { font-size: 10px; fill: #263238; }
-.status-success rect { fill: #a5d6a7 !important; }
-.status-failure rect { fill: #ef9a9a !important; }
-.status-running rect { fill: #fff59d !important; }
-.status-skipped rect { fill: #cfd8dc !important; stroke-dasharray: 4 2; }
-.status-halted rect { fill: #ffcc80 !important; }
-.status-idle rect { fill: #eceff1 !important; }
+svg.tree g.node[data-children] { cursor: pointer; }
+svg.tree g.node.folded rect.box { stroke-width: 2.5; }
 .faded { opacity: 0.8; }
-svg.tree.fit { width: 100%; height: auto; }
+svg.tree.fit { max-width: 100%; height: auto; }
 #controls button { margin-left: 12px; }
 svg.timeline text { font-size: 11px; }
 svg.timeline .bar-success { fill: #66bb6a; }
@@ -168,7 +161,12 @@ function render(tick) {
     const g = document.getElementById('n' + n.id);
     if (!g) continue;
     const s = state[n.id] || { shown: 'idle', faded: false };
-    g.setAttribute('class', 'node status-' + s.shown + (s.faded ? ' faded' : ''));
+    // Keep the role and fold classes; only the status changes with the tick.
+    for (const c of [...g.classList]) {
+      if (c.startsWith('status-') || c === 'faded') g.classList.remove(c);
+    }
+    g.classList.add('status-' + s.shown);
+    if (s.faded) g.classList.add('faded');
   }
   tickLabel.textContent = 'tick ' + tick + ' / ' + slider.max;
   const tl = document.querySelector('svg.timeline');
@@ -185,6 +183,46 @@ treeSvg.classList.add('fit');
 fitButton.addEventListener('click', () => {
   treeSvg.classList.toggle('fit');
   fitButton.textContent = treeSvg.classList.contains('fit') ? 'actual size' : 'fit to width';
+});
+// Folding: a click on a box with children hides them and moves the rows
+// below up; the edges to the moved rows are redrawn.
+function relayout() {
+  const d = treeSvg.dataset;
+  const rowH = Number(d.rowHeight), boxH = Number(d.boxHeight), indent = Number(d.indent);
+  let bottom = 0;
+  for (const section of treeSvg.querySelectorAll('g.section')) {
+    let y = Number(section.dataset.top);
+    let hiddenBelow = Infinity;
+    const tops = [];
+    for (const g of section.querySelectorAll('g.node')) {
+      const depth = Number(g.dataset.depth);
+      if (depth > hiddenBelow) { g.style.display = 'none'; continue; }
+      hiddenBelow = Infinity;
+      g.style.display = '';
+      g.setAttribute('transform', 'translate(' + g.dataset.x + ',' + y + ')');
+      tops[depth] = y;
+      const edge = g.querySelector('path.edge');
+      if (edge && depth > 0) {
+        const up = y - tops[depth - 1];
+        edge.setAttribute('d', 'M' + (8 - indent) + ',' + (boxH - up) + ' V' + (boxH / 2) + ' H0');
+      }
+      if (g.classList.contains('folded')) hiddenBelow = depth;
+      y += rowH;
+    }
+    bottom = y - (rowH - boxH);
+  }
+  const height = Math.ceil(bottom + Number(d.margin));
+  const width = treeSvg.viewBox.baseVal.width;
+  treeSvg.setAttribute('height', height);
+  treeSvg.setAttribute('viewBox', '0 0 ' + width + ' ' + height);
+}
+treeSvg.addEventListener('click', (event) => {
+  const g = event.target.closest('g.node[data-children]');
+  if (!g) return;
+  const folded = g.classList.toggle('folded');
+  const mark = g.querySelector('text.fold');
+  if (mark) mark.textContent = folded ? '+' : '−';
+  relayout();
 });
 render(Number(slider.value));
 document.body.dataset.ready = String(document.querySelectorAll('svg.tree g.node').length);
@@ -231,7 +269,7 @@ fn page(title: &str, subtitle: &str, trace: &TraceFile, live_url: Option<&str>) 
     };
     let last_tick = trace.events.last().map_or(0, |e| e.tick);
     let mut html = String::new();
-    let _ = write!(html, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title><style>{STYLE}</style></head><body>\n", escape(title));
+    let _ = write!(html, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title><style>{STYLE}{}</style></head><body>\n", escape(title), palette::page_css());
     let _ = writeln!(
         html,
         "<header><h1>{}</h1><div>{}</div></header>",
@@ -242,7 +280,7 @@ fn page(title: &str, subtitle: &str, trace: &TraceFile, live_url: Option<&str>) 
     let _ = writeln!(
         html,
         "<div class=\"scroll\">{}</div>",
-        tree_svg(&trace.nodes, &class, &label)
+        figure_svg(&from_outline(&trace.nodes, &class, &label))
     );
     let _ = writeln!(
         html,
