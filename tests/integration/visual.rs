@@ -1,5 +1,5 @@
-//! The run page and the live view, from the command line, checked in a real
-//! headless browser when Debian's chromium is installed.
+//! The run page, the live view and `jamb tree --svg`, from the command line,
+//! checked in a real headless browser when Debian's chromium is installed.
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
@@ -153,6 +153,157 @@ fn a_real_browser_renders_every_node() {
     if let Ok(keep) = std::env::var("JAMB_KEEP_SCREENSHOT") {
         std::fs::copy(&shot, keep).unwrap();
     }
+}
+
+/// Opens `url` in the headless browser and gives back the DOM after its scripts ran.
+fn dump_dom(browser: &str, dir: &Path, url: &str) -> String {
+    let out = Command::new(browser)
+        .args(BROWSER_FLAGS)
+        .arg(format!("--user-data-dir={}", dir.join("profile").display()))
+        .arg("--window-size=1200,1000")
+        .arg("--dump-dom")
+        .arg(url)
+        .output()
+        .unwrap();
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The text of `<pre id="result">` in a dumped DOM.
+fn result_json(dom: &str) -> serde_json::Value {
+    let start = dom
+        .find("<pre id=\"result\">")
+        .unwrap_or_else(|| panic!("no result in {}", &dom[..dom.len().min(300)]));
+    let text = &dom[start + "<pre id=\"result\">".len()..];
+    let text = &text[..text.find("</pre>").unwrap()];
+    let text = text
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&");
+    serde_json::from_str(&text).unwrap()
+}
+
+/// What the browser drew of an SVG file opened on its own: every text with
+/// its contrast against what is painted behind it (see svg_probe.js).
+fn drawn_svg(browser: &str, dir: &Path, svg: &Path) -> serde_json::Value {
+    let page = dir.join("probe.html");
+    let svg = std::fs::read_to_string(svg).unwrap();
+    std::fs::write(
+        &page,
+        format!(
+            "<!DOCTYPE html><html><head><meta charset=\"utf-8\"></head><body style=\"margin:0\">\n{svg}\n<script>{}</script></body></html>\n",
+            include_str!("svg_probe.js")
+        ),
+    )
+    .unwrap();
+    result_json(&dump_dom(
+        browser,
+        dir,
+        &format!("file://{}", page.display()),
+    ))
+}
+
+#[test]
+fn the_tree_svg_opened_alone_in_a_browser_shows_coloured_readable_labels() {
+    let Some(browser) = chromium() else {
+        eprintln!("skipped: chromium is not installed (apt-get install chromium)");
+        return;
+    };
+    let dir = scratch("svg");
+    let svg = dir.join("tree.svg");
+    let status = Command::new(JAMB)
+        .current_dir(&dir)
+        .args(["tree"])
+        .arg(root().join("trees/open_door.yaml"))
+        .args(["--svg", "--out"])
+        .arg(&svg)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let drawn = drawn_svg(browser, &dir, &svg);
+    let texts: Vec<&serde_json::Value> = drawn["texts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| t["text"].as_str().is_some_and(|t| !t.is_empty()))
+        .collect();
+    for t in &texts {
+        assert!(
+            t["contrast"].as_f64().unwrap() >= 4.5,
+            "legible against what is behind it: {t}"
+        );
+        assert!(t["height"].as_f64().unwrap() >= 8.0, "not too small: {t}");
+        assert_eq!(t["inside"], true, "stays inside its box: {t}");
+    }
+    let shown: Vec<&str> = texts.iter().filter_map(|t| t["text"].as_str()).collect();
+    for label in [
+        "OpenDoor — main tree",
+        "→ GraspHandle",
+        "RecallDoor",
+        "Unlatch",
+        "IsHolding",
+        "hold: {hold}, opens: {opens}, turn: {turn}, trajectory: {trajectory}",
+    ] {
+        assert!(shown.contains(&label), "{label} is drawn: {shown:?}");
+    }
+    let paints: std::collections::BTreeSet<&str> =
+        texts.iter().filter_map(|t| t["behind"].as_str()).collect();
+    assert!(
+        paints.len() >= 6,
+        "boxes coloured by role, on a white ground: {paints:?}"
+    );
+    let (w, h) = (
+        drawn["width"].as_f64().unwrap(),
+        drawn["height"].as_f64().unwrap(),
+    );
+    assert!(w <= 2000.0 && h <= 4000.0, "drawn {w} x {h} px");
+}
+
+#[test]
+fn a_click_folds_a_subtree_on_the_page() {
+    let Some(browser) = chromium() else {
+        eprintln!("skipped: chromium is not installed (apt-get install chromium)");
+        return;
+    };
+    let dir = scratch("fold");
+    let (page, _) = mocked_run(&dir);
+    let html = std::fs::read_to_string(&page).unwrap();
+    // What a user does: click the first subtree's box, note, click it again.
+    let clicks = r#"<script>
+window.addEventListener('load', () => {
+  const svg = document.querySelector('svg.tree');
+  const visible = () => [...svg.querySelectorAll('g.node')].filter((g) => g.style.display !== 'none').length;
+  const g = svg.querySelector('g.node.role-subtree[data-children]');
+  const click = () => g.dispatchEvent(new MouseEvent('click', { bubbles: true }));
+  const open = [visible(), Number(svg.getAttribute('height'))];
+  click();
+  const folded = [visible(), Number(svg.getAttribute('height'))];
+  click();
+  const reopened = [visible(), Number(svg.getAttribute('height'))];
+  const pre = document.createElement('pre');
+  pre.id = 'result';
+  pre.textContent = JSON.stringify({ children: Number(g.dataset.children), open, folded, reopened });
+  document.body.appendChild(pre);
+});
+</script></body>"#;
+    let probe = dir.join("fold.html");
+    std::fs::write(&probe, html.replace("</body>", clicks)).unwrap();
+    let r = result_json(&dump_dom(
+        browser,
+        &dir,
+        &format!("file://{}", probe.display()),
+    ));
+    let children = r["children"].as_u64().unwrap();
+    let count = |k: &str| r[k][0].as_u64().unwrap();
+    let height = |k: &str| r[k][1].as_f64().unwrap();
+    assert!(children > 0, "{r}");
+    assert_eq!(count("folded"), count("open") - children, "{r}");
+    assert!(
+        height("folded") < height("open"),
+        "the rows below move up: {r}"
+    );
+    assert_eq!(count("reopened"), count("open"), "{r}");
+    assert_eq!(height("reopened"), height("open"), "{r}");
 }
 
 #[test]
