@@ -72,11 +72,16 @@ struct Broker {
 
 impl Broker {
     fn start(binary: PathBuf, dir: &Path) -> Broker {
+        Self::with_config(binary, dir, "allow_anonymous true\n")
+    }
+
+    /// A broker with a plain listener on `port` and `extra` configuration after it.
+    fn with_config(binary: PathBuf, dir: &Path, extra: &str) -> Broker {
         let port = free_port();
         let config = dir.join("mosquitto.conf");
         std::fs::write(
             &config,
-            format!("listener {port} 127.0.0.1\nallow_anonymous true\npersistence false\n"),
+            format!("per_listener_settings false\npersistence false\nlistener {port} 127.0.0.1\n{extra}"),
         )
         .unwrap();
         let mut broker = Broker {
@@ -133,8 +138,15 @@ struct Watcher {
 
 impl Watcher {
     async fn connect(port: u16, name: &str) -> Watcher {
+        Self::connect_as(port, name, None).await
+    }
+
+    async fn connect_as(port: u16, name: &str, login: Option<(&str, &str)>) -> Watcher {
         let mut options = MqttOptions::new(name, "127.0.0.1", port);
         options.set_keep_alive(Duration::from_secs(5));
+        if let Some((user, password)) = login {
+            options.set_credentials(user, password);
+        }
         let (client, mut events) = AsyncClient::new(options, 64);
         client.subscribe("#", QoS::AtLeastOnce).await.unwrap();
         let (tx, rx) = mpsc::unbounded_channel();
@@ -210,11 +222,38 @@ fn executive(dir: &Path) -> Arc<Executive> {
 }
 
 fn settings(url: &str) -> MqttSettings {
+    settings_with(url, MqttConfig::default())
+}
+
+fn settings_with(url: &str, config: MqttConfig) -> MqttSettings {
     let config = MqttConfig {
         progress_hz: 20.0,
-        ..MqttConfig::default()
+        ..config
     };
     MqttSettings::from_config(&config, Some(url)).unwrap()
+}
+
+/// Runs a tool of the test's, failing the test with its output when it fails.
+fn run_tool(program: &str, args: &[&str], dir: &Path) {
+    let output = Command::new(program)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap_or_else(|e| panic!("{program}: {e}"));
+    assert!(
+        output.status.success(),
+        "{program} {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+fn tool_exists(program: &str) -> bool {
+    Command::new(program)
+        .arg("--help")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok()
 }
 
 fn refused_with(says: &'static str) -> impl Fn(&Value, &str) -> bool {
@@ -379,5 +418,206 @@ async fn a_killed_jamb_is_marked_offline_by_its_last_will() {
     // The broker notices the dropped connection within 1.5 keep-alives (10 s).
     ha.wait_for("jamb/availability", 30, |_, t| t == "offline")
         .await;
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_broker_with_passwords_admits_jamb_with_its_own_and_not_with_a_wrong_one() {
+    let Some(binary) = mosquitto() else {
+        eprintln!("skipped: mosquitto is not installed (apt-get install mosquitto)");
+        return;
+    };
+    if !tool_exists("mosquitto_passwd") {
+        eprintln!("skipped: mosquitto_passwd is not installed");
+        return;
+    }
+    let dir = tempdir("password");
+    run_tool(
+        "mosquitto_passwd",
+        &["-c", "-b", "passwords", "jamb", "door-s3cret"],
+        &dir,
+    );
+    run_tool(
+        "mosquitto_passwd",
+        &["-b", "passwords", "ha", "ha-s3cret"],
+        &dir,
+    );
+    let broker = Broker::with_config(
+        binary,
+        &dir,
+        &format!(
+            "allow_anonymous false\npassword_file {}\n",
+            dir.join("passwords").display()
+        ),
+    );
+    let mut ha =
+        Watcher::connect_as(broker.port, "home-assistant", Some(("ha", "ha-s3cret"))).await;
+    std::fs::write(dir.join("wrong"), "guess\n").unwrap();
+    let wrong = MqttBridge::start(
+        executive(&dir),
+        settings_with(
+            &broker.url(),
+            MqttConfig {
+                username: Some("jamb".into()),
+                password_file: Some(dir.join("wrong")),
+                ..MqttConfig::default()
+            },
+        ),
+    );
+    tokio::time::sleep(Duration::from_secs(2)).await;
+    wrong.shutdown().await;
+    while let Ok((topic, payload, _)) = ha.messages.try_recv() {
+        assert!(
+            topic != "jamb/availability" || payload != b"online",
+            "a wrong password got in"
+        );
+    }
+    std::fs::write(dir.join("right"), "door-s3cret\n").unwrap();
+    let bridge = MqttBridge::start(
+        executive(&dir),
+        settings_with(
+            &broker.url(),
+            MqttConfig {
+                username: Some("jamb".into()),
+                password_file: Some(dir.join("right")),
+                ..MqttConfig::default()
+            },
+        ),
+    );
+    ha.wait_for("jamb/availability", 30, |_, t| t == "online")
+        .await;
+    bridge.shutdown().await;
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn jamb_connects_over_tls_to_a_broker_it_trusts_and_not_to_one_it_does_not() {
+    let Some(binary) = mosquitto() else {
+        eprintln!("skipped: mosquitto is not installed (apt-get install mosquitto)");
+        return;
+    };
+    if !tool_exists("openssl") {
+        eprintln!("skipped: openssl is not installed");
+        return;
+    }
+    let dir = tempdir("tls");
+    // A CA, a server certificate for 127.0.0.1 signed by it, and a CA nobody signed with.
+    let tools: [&[&str]; 4] = [
+        &[
+            "req",
+            "-x509",
+            "-newkey",
+            "rsa:2048",
+            "-nodes",
+            "-keyout",
+            "ca.key",
+            "-out",
+            "ca.pem",
+            "-days",
+            "2",
+            "-subj",
+            "/CN=jamb test CA",
+        ],
+        &[
+            "req",
+            "-newkey",
+            "rsa:2048",
+            "-nodes",
+            "-keyout",
+            "server.key",
+            "-out",
+            "server.csr",
+            "-subj",
+            "/CN=127.0.0.1",
+        ],
+        &[
+            "x509",
+            "-req",
+            "-in",
+            "server.csr",
+            "-CA",
+            "ca.pem",
+            "-CAkey",
+            "ca.key",
+            "-CAcreateserial",
+            "-out",
+            "server.pem",
+            "-days",
+            "2",
+            "-extfile",
+            "san.cnf",
+        ],
+        &[
+            "req",
+            "-x509",
+            "-newkey",
+            "rsa:2048",
+            "-nodes",
+            "-keyout",
+            "other.key",
+            "-out",
+            "other.pem",
+            "-days",
+            "2",
+            "-subj",
+            "/CN=someone else",
+        ],
+    ];
+    std::fs::write(dir.join("san.cnf"), "subjectAltName=IP:127.0.0.1\n").unwrap();
+    for args in tools {
+        run_tool("openssl", args, &dir);
+    }
+    // A broker started as root reads its key as the user it drops to.
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let key = dir.join("server.key");
+        std::fs::set_permissions(&key, std::fs::Permissions::from_mode(0o644)).unwrap();
+    }
+    let tls_port = free_port();
+    let broker = Broker::with_config(
+        binary,
+        &dir,
+        &format!(
+            "allow_anonymous true\nlistener {tls_port} 127.0.0.1\ncafile {}\ncertfile {}\nkeyfile {}\n",
+            dir.join("ca.pem").display(),
+            dir.join("server.pem").display(),
+            dir.join("server.key").display()
+        ),
+    );
+    let url = format!("mqtts://127.0.0.1:{tls_port}");
+    let mut ha = Watcher::connect(broker.port, "home-assistant").await;
+    let untrusting = MqttBridge::start(
+        executive(&dir),
+        settings_with(
+            &url,
+            MqttConfig {
+                ca_file: Some(dir.join("other.pem")),
+                ..MqttConfig::default()
+            },
+        ),
+    );
+    tokio::time::sleep(Duration::from_secs(2)).await;
+    untrusting.shutdown().await;
+    while let Ok((topic, payload, _)) = ha.messages.try_recv() {
+        assert!(
+            topic != "jamb/availability" || payload != b"online",
+            "jamb trusted a broker its CA did not sign"
+        );
+    }
+    let bridge = MqttBridge::start(
+        executive(&dir),
+        settings_with(
+            &url,
+            MqttConfig {
+                ca_file: Some(dir.join("ca.pem")),
+                ..MqttConfig::default()
+            },
+        ),
+    );
+    ha.wait_for("jamb/availability", 30, |_, t| t == "online")
+        .await;
+    ha.wait_for("jamb/mission", 10, |v, _| v["state"] == "idle")
+        .await;
+    bridge.shutdown().await;
     let _ = std::fs::remove_dir_all(&dir);
 }
