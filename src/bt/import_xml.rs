@@ -217,7 +217,12 @@ impl Converter<'_> {
         }
         if let Some(d) = &p.default {
             let text = match &ty {
-                Some(t) if types_by_text(t) && *t != PortType::String => d.clone(),
+                // A number or bool as it is; anything else (`{key}`, empty, text) quoted, so
+                // the YAML stays well formed and the loader checks the value.
+                Some(t) if types_by_text(t) && *t != PortType::String && reads_as_scalar(d) => {
+                    d.clone()
+                }
+                Some(t) if types_by_text(t) && *t != PortType::String => quoted(d),
                 Some(PortType::String) => quoted(d),
                 _ => match yaml_value(d) {
                     Ok(v) => v,

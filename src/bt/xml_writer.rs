@@ -47,10 +47,13 @@ impl Element {
 
 /// Whether `name` is an XML name (element or attribute) without a
 /// namespace prefix: a letter or `_` first, then letters, digits, `_`, `-`, `.`.
+/// (ASCII only: every name XML allows beyond it is also refused here, never the reverse.)
 pub fn is_xml_name(name: &str) -> bool {
     let mut chars = name.chars();
-    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_')
-        && chars.all(|c| c.is_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
 }
 
 /// The first character XML 1.0 cannot hold at all, even escaped.
@@ -72,6 +75,14 @@ pub fn comment_text(text: &str) -> (String, bool) {
     }
     let changed = out != text;
     (out, changed)
+}
+
+/// `text` escaped for XML: as an attribute value when `attribute`, else as element
+/// text; characters XML cannot hold become U+FFFD.
+pub fn escaped(text: &str, attribute: bool) -> String {
+    let mut out = String::with_capacity(text.len());
+    escape(text, attribute, &mut out);
+    out
 }
 
 fn escape(text: &str, attribute: bool, out: &mut String) {

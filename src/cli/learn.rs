@@ -200,7 +200,15 @@ fn fit(
 }
 
 pub fn run(args: LearnArgs) -> anyhow::Result<ExitCode> {
-    let config = LearningConfig::resolve(args.config.as_deref())?;
+    // The settings the missions use unless a file is given.
+    let configured = match &args.config {
+        Some(_) => None,
+        None => crate::mission::MissionConfig::find(None)?.learning,
+    };
+    let config = match configured {
+        Some(path) => LearningConfig::load(&path)?,
+        None => LearningConfig::resolve(args.config.as_deref())?,
+    };
     let mut params = config.fit;
     if let Some(s) = args.sigma {
         params.sigma = s;

@@ -9,7 +9,8 @@ use crate::bt::manifest::load_manifests;
 use crate::bt::Registry;
 
 /// The `skills/` directory: the one given, else `./skills`, else the one
-/// beside the tree file's directory (`trees/../skills`), else the built-in manifests.
+/// beside the tree file's directory (`trees/../skills`), else the configuration's
+/// (`jamb run`'s), else the built-in manifests.
 pub fn skills_dir(given: Option<&Path>, tree: Option<&Path>) -> PathBuf {
     if let Some(dir) = given {
         return dir.to_path_buf();
@@ -21,7 +22,13 @@ pub fn skills_dir(given: Option<&Path>, tree: Option<&Path>) -> PathBuf {
     let beside = tree
         .and_then(|t| Some(t.parent()?.parent()?.join("skills")))
         .filter(|dir| crate::files::is_dir(dir));
-    beside.unwrap_or_else(|| crate::files::builtin("skills"))
+    beside
+        .or_else(|| {
+            crate::mission::MissionConfig::find(None)
+                .ok()
+                .map(|c| c.skills)
+        })
+        .unwrap_or_else(|| crate::files::builtin("skills"))
 }
 
 /// A tree argument: a path when it looks like one (`trees/open_door.yaml`), else the

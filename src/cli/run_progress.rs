@@ -43,6 +43,8 @@ impl RunProgress {
             phase: String::new(),
             recoveries: 0,
             burst: None,
+            width: 80,
+            updates: 0,
         }));
         let fed = lines.clone();
         let sink: EventSink = Box::new(move |p: &Progress, e: &TraceEvent| {
@@ -80,6 +82,9 @@ struct Lines {
     phase: String,
     recoveries: u32,
     burst: Option<Burst>,
+    /// The terminal's width, read again every few hundred updates (a resize shows soon).
+    width: usize,
+    updates: u64,
 }
 
 impl Lines {
@@ -150,6 +155,12 @@ impl Lines {
                 }
             }
         }
+        if self.bar.is_some() && e.node.is_leaf {
+            if self.updates.is_multiple_of(256) {
+                self.width = console::Term::stderr().size().1 as usize;
+            }
+            self.updates += 1;
+        }
         if let Some(bar) = &self.bar {
             if e.node.is_leaf {
                 let head = format!(
@@ -162,7 +173,7 @@ impl Lines {
                         "recoveries"
                     }
                 );
-                let width = console::Term::stderr().size().1 as usize;
+                let width = self.width;
                 let room = width.saturating_sub(head.chars().count() + 3);
                 bar.set_message(format!("{head}{}", shorten_path(&p.active_path, room)));
             }

@@ -17,26 +17,29 @@ use crate::frontends::mqtt::{MqttBridge, MqttSettings};
 use crate::mission::executive::load_detector;
 use crate::mission::{simulator_for, Executive};
 
-/// Serve missions to a mission layer: the HTTP API with --http, else the ROS 2 node.
+/// Serve missions to a mission layer: the HTTP API with --http and/or Home Assistant over
+/// MQTT with --mqtt (both on the built-in simulator), else the ROS 2 node.
 #[derive(Debug, clap::Args)]
 pub struct ServeArgs {
-    /// The mission configuration (default: config/default.yaml when it exists); for the
-    /// ROS 2 node its `ros2` file names the topics, actions and timeouts.
+    /// The mission configuration (default: $JAMB_CONFIG, ./config/default.yaml,
+    /// ~/.config/jamb/config.yaml, the built-in defaults); for the ROS 2 node its `ros2`
+    /// file names the topics, actions and timeouts.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Serve the HTTP mission API on this address (e.g. 127.0.0.1:8470); overrides the
     /// configuration's http.bind.
     #[arg(long, value_name = "ADDR")]
     pub http: Option<SocketAddr>,
-    /// Link to Home Assistant through this MQTT broker (mqtt://HOST:PORT, mqtts:// for
-    /// TLS); overrides the configuration's mqtt.url. Credentials and TLS files come from
-    /// the configuration's `mqtt` section.
-    #[arg(long, value_name = "URL")]
+    /// Link to Home Assistant through an MQTT broker: this URL (mqtt://HOST:PORT,
+    /// mqtts:// for TLS), or the configuration's mqtt.url when given without one.
+    /// Credentials and TLS files come from the configuration's `mqtt` section; put
+    /// passwords there rather than in the URL, which other users can see in `ps`.
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "")]
     pub mqtt: Option<String>,
     /// Read the bearer token from this file (overrides http.token_file / http.token_env).
     #[arg(long, value_name = "FILE")]
     pub token_file: Option<PathBuf>,
-    /// With the built-in simulator (HTTP only): pace it at wall-clock speed, for people
+    /// With the built-in simulator (--http, --mqtt): pace it at wall-clock speed, for people
     /// watching. The ROS 2 simulator node paces itself (`jamb sim-node --rate`).
     #[arg(long)]
     pub realtime: bool,
@@ -67,7 +70,7 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         }
         if args.realtime {
             anyhow::bail!(
-                "--realtime paces the built-in simulator behind --http; the ROS 2 robot runs on its own time (`jamb sim-node --rate 1` paces the simulator node)"
+                "--realtime paces the built-in simulator behind --http or --mqtt; the ROS 2 robot runs on its own time (`jamb sim-node --rate 1` paces the simulator node)"
             );
         }
         return serve_ros2::run(args.config);

@@ -17,6 +17,8 @@ pub struct TreeArgs {
     /// The tree to print (default: the file's main).
     #[arg(long)]
     pub main: Option<String>,
+    /// The skill manifests directory (default: ./skills, beside the tree's directory, the
+    /// configuration's, or the built-in manifests).
     #[arg(long)]
     pub skills: Option<PathBuf>,
     /// Draw the tree as a self-contained SVG instead of printing an outline:
@@ -28,7 +30,7 @@ pub struct TreeArgs {
     #[arg(long, requires = "svg")]
     pub expand: bool,
     /// With --svg: the file to write (default: standard output).
-    #[arg(long)]
+    #[arg(long, requires = "svg")]
     pub out: Option<PathBuf>,
 }
 
@@ -45,7 +47,8 @@ pub fn run(args: TreeArgs) -> anyhow::Result<ExitCode> {
     if args.svg {
         let svg = figure_svg(&from_tree_set(&set, args.expand));
         match &args.out {
-            Some(path) => std::fs::write(path, svg)?,
+            Some(path) => std::fs::write(path, svg)
+                .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", path.display()))?,
             None => print!("{svg}"),
         }
         return Ok(ExitCode::SUCCESS);

@@ -126,11 +126,6 @@ pub fn list_files(dir: &Path) -> io::Result<Vec<PathBuf>> {
     Ok(files)
 }
 
-/// Every bundled file, relative to the bundle's root (`config/default.yaml`, ...).
-pub fn builtin_files() -> Vec<String> {
-    builtin::all()
-}
-
 /// Writes the bundle under `dir` as a checkout has it (`config/`, `trees/`, `skills/`,
 /// `urdf/`, `models/`), refusing to replace a file unless `overwrite`. Returns the files
 /// written.
@@ -197,9 +192,7 @@ mod tests {
             let on_disk = std::fs::read(root.join(needed)).unwrap();
             assert!(bundled.as_ref() == on_disk.as_slice(), "{needed} differs");
         }
-        assert!(!builtin_files()
-            .iter()
-            .any(|f| f.starts_with("models/tools")));
+        assert!(!builtin::all().iter().any(|f| f.starts_with("models/tools")));
     }
 
     #[test]

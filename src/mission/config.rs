@@ -285,8 +285,8 @@ impl MissionConfig {
             .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
         let dir = path.parent().unwrap_or(Path::new("."));
         let at = |p: PathBuf| {
-            if p.is_absolute() {
-                p
+            if p.is_absolute() || files::is_builtin(&p) {
+                files::tidy(p)
             } else {
                 files::tidy(dir.join(p))
             }
@@ -368,7 +368,8 @@ impl MissionConfig {
         )
     }
 
-    /// Every runnable tree: the names of the `.yaml` files in the tree directories.
+    /// Every runnable tree: the names of the `.yaml` files in the tree directories (files
+    /// whose names are not plain tree names cannot be started by name and are left out).
     pub fn tree_names(&self) -> Vec<String> {
         let mut names = Vec::new();
         for dir in &self.trees {
@@ -377,7 +378,11 @@ impl MissionConfig {
             };
             for path in entries {
                 if path.extension().is_some_and(|e| e == "yaml") {
-                    if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
+                    if let Some(stem) = path
+                        .file_stem()
+                        .and_then(|s| s.to_str())
+                        .filter(|s| is_plain_tree_name(s))
+                    {
                         if !names.iter().any(|n| n == stem) {
                             names.push(stem.to_string());
                         }
@@ -431,6 +436,22 @@ mod tests {
         assert!(MissionConfig::load(typo).is_err());
         let bad = write("http-bad", "http:\n  bind: not-an-address\n");
         assert!(MissionConfig::load(bad).is_err());
+    }
+
+    #[test]
+    fn a_config_on_disk_may_name_built_in_files() {
+        let path = write(
+            "builtin",
+            "urdf: builtin:/urdf/hsrb.urdf\ntrees: [builtin:/trees, mine]\n",
+        );
+        let config = MissionConfig::load(&path).unwrap();
+        assert_eq!(config.urdf, files::builtin("urdf/hsrb.urdf"));
+        assert!(files::is_file(&config.urdf));
+        assert_eq!(
+            config.trees,
+            [files::builtin("trees"), path.parent().unwrap().join("mine")]
+        );
+        assert!(config.tree_file("open_door").is_ok());
     }
 
     #[test]

@@ -102,6 +102,10 @@ impl Observer for MissionObserver {
         self.progress.ticks = e.tick;
         self.progress.time_s = e.time.as_secs_f64();
         if !e.node.is_leaf {
+            // Counts and the active path are the leaves'; watchers still see every change.
+            if let Some(sink) = self.sink.as_mut() {
+                sink(&self.progress, e);
+            }
             return;
         }
         let count = self.skills.entry(e.node.kind.clone()).or_default();

@@ -102,7 +102,12 @@ impl RawSet {
                     for item in items {
                         match item.as_str() {
                             Some(rel) if !item.is_null() => {
-                                let path = dir.join(rel);
+                                let rel = Path::new(rel);
+                                let path = if crate::files::is_builtin(rel) {
+                                    crate::files::tidy(rel.to_path_buf())
+                                } else {
+                                    crate::files::tidy(dir.join(rel))
+                                };
                                 if !crate::files::is_file(&path) {
                                     diag.error(
                                         label,

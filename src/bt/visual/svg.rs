@@ -15,11 +15,9 @@ use super::layout::{
 use super::palette;
 use crate::bt::registry::Role;
 
+/// Text or an attribute value made safe for the SVG (and the page holding it).
 pub fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    crate::bt::xml_writer::escaped(text, true)
 }
 
 const FONTS: &str = "DejaVu Sans, Verdana, Helvetica, Arial, sans-serif";

@@ -20,6 +20,8 @@ use crate::mission::{Executive, Mission, MissionReport, RunOptions};
 const RECONNECT_WAIT: Duration = Duration::from_secs(1);
 /// How long a stop waits for the running mission to end.
 const STOP_WAIT: Duration = Duration::from_secs(10);
+/// How long an answer or a report waits for room in the queue to the broker.
+const SEND_WAIT: Duration = Duration::from_secs(5);
 
 /// A running bridge between the broker and the executive.
 pub struct MqttBridge {
@@ -35,6 +37,9 @@ struct Shared {
     /// The latest mission message: republished on every connection.
     last: Mutex<MissionMessage>,
     stopping: AtomicBool,
+    /// Start commands being handled or missions running from them: a stop waits for them
+    /// to publish their end.
+    in_flight: watch::Sender<usize>,
 }
 
 impl MqttBridge {
@@ -47,25 +52,34 @@ impl MqttBridge {
             client,
             last: Mutex::new(MissionMessage::idle()),
             stopping: AtomicBool::new(false),
+            in_flight: watch::Sender::new(0),
         });
         let (stop, stopped) = watch::channel(false);
         let task = tokio::spawn(poll(shared.clone(), events, stopped));
         MqttBridge { shared, stop, task }
     }
 
-    /// Cancels a running mission (waiting for it to end), marks the robot unavailable and
-    /// disconnects.
+    /// Refuses new starts, cancels a running mission and waits (at most [`STOP_WAIT`]) for
+    /// its report to be published, marks the robot unavailable and disconnects. Never
+    /// waits on a broker that is gone: what cannot be sent is dropped.
     pub async fn shutdown(self) {
         self.shared.stopping.store(true, Ordering::SeqCst);
-        if let Some(running) = self.shared.executive.running() {
-            running.stop(STOP_WAIT).await;
+        // A start already past its check may take the robot a moment later: cancel
+        // whatever runs until every start in flight has published its end.
+        let deadline = tokio::time::Instant::now() + STOP_WAIT;
+        while *self.shared.in_flight.borrow() > 0 || self.shared.executive.running().is_some() {
+            if let Some(running) = self.shared.executive.running() {
+                running.cancel();
+            }
+            if tokio::time::Instant::now() > deadline {
+                break;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
         }
         let topics = &self.shared.settings.topics;
         let client = &self.shared.client;
-        let _ = client
-            .publish(topics.availability(), QoS::AtLeastOnce, true, "offline")
-            .await;
-        let _ = client.disconnect().await;
+        let _ = client.try_publish(topics.availability(), QoS::AtLeastOnce, true, "offline");
+        let _ = client.try_disconnect();
         let _ = tokio::time::timeout(Duration::from_secs(2), async {
             while !self.task.is_finished() {
                 tokio::time::sleep(Duration::from_millis(20)).await;
@@ -74,6 +88,22 @@ impl MqttBridge {
         .await;
         let _ = self.stop.send(true);
         let _ = self.task.await;
+    }
+}
+
+/// Counts a start command in flight until dropped.
+struct InFlight(Arc<Shared>);
+
+impl InFlight {
+    fn new(shared: &Arc<Shared>) -> Self {
+        shared.in_flight.send_modify(|n| *n += 1);
+        InFlight(shared.clone())
+    }
+}
+
+impl Drop for InFlight {
+    fn drop(&mut self) {
+        self.0.in_flight.send_modify(|n| *n = n.saturating_sub(1));
     }
 }
 
@@ -94,7 +124,18 @@ async fn poll(shared: Arc<Shared>, mut events: EventLoop, mut stopped: watch::Re
                 tokio::spawn(announce(shared.clone()));
             }
             Ok(Event::Incoming(Packet::Publish(publish))) => {
-                on_command(&shared, &publish.topic, publish.payload.to_vec());
+                if publish.retain {
+                    // A retained command would be obeyed again on every reconnection.
+                    let refusal = Response::refused(
+                        "retained",
+                        None,
+                        format!("retained commands on {} are ignored", publish.topic),
+                    );
+                    let shared = shared.clone();
+                    tokio::spawn(async move { respond(&shared, &refusal).await });
+                } else {
+                    on_command(&shared, &publish.topic, publish.payload.to_vec());
+                }
             }
             Ok(Event::Outgoing(rumqttc::Outgoing::Disconnect)) => {
                 if shared.stopping.load(Ordering::SeqCst) {
@@ -150,9 +191,10 @@ async fn announce(shared: Arc<Shared>) {
     let _ = client
         .publish(topics.availability(), QoS::AtLeastOnce, true, "online")
         .await;
-    let last = shared.last.lock().map(|m| m.clone()).ok();
-    if let Some(message) = last {
-        publish_mission(&shared, &message).await;
+    // Under the lock, so a mission ending meanwhile cannot be overtaken by this copy.
+    if let Ok(last) = shared.last.lock() {
+        let payload = serde_json::to_string(&*last).unwrap_or_default();
+        let _ = client.try_publish(topics.mission(), QoS::AtLeastOnce, true, payload);
     }
 }
 
@@ -182,42 +224,41 @@ fn on_command(shared: &Arc<Shared>, topic: &str, payload: Vec<u8>) {
 
 async fn respond(shared: &Shared, response: &Response) {
     let payload = serde_json::to_string(response).unwrap_or_default();
-    let _ = shared
-        .client
-        .publish(
-            shared.settings.topics.response(),
-            QoS::AtLeastOnce,
-            false,
-            payload,
-        )
-        .await;
+    let sent = shared.client.publish(
+        shared.settings.topics.response(),
+        QoS::AtLeastOnce,
+        false,
+        payload,
+    );
+    let _ = tokio::time::timeout(SEND_WAIT, sent).await;
 }
 
-async fn publish_mission(shared: &Shared, message: &MissionMessage) {
+/// Records and publishes the mission's state. Never waits: while the broker is away the
+/// message is dropped when the queue is full, and the latest is sent on reconnection.
+fn publish_mission(shared: &Shared, message: &MissionMessage) {
     if let Ok(mut last) = shared.last.lock() {
         *last = message.clone();
-    }
-    let payload = serde_json::to_string(message).unwrap_or_default();
-    let _ = shared
-        .client
-        .publish(
+        let payload = serde_json::to_string(message).unwrap_or_default();
+        let _ = shared.client.try_publish(
             shared.settings.topics.mission(),
             QoS::AtLeastOnce,
             true,
             payload,
-        )
-        .await;
+        );
+    }
 }
 
 /// Checks a start command exactly as the HTTP API does, takes the robot for it (refused
 /// while another mission runs), runs it and publishes its progress and report.
 async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
+    let _in_flight = InFlight::new(&shared);
     let command = match StartCommand::parse(&payload) {
         Ok(c) => c,
         Err(e) => return respond(&shared, &Response::refused("start", None, e)).await,
     };
     let executive = shared.executive.clone();
     let tree = command.tree.clone();
+    let stopping = shared.clone();
     let started = tokio::task::spawn_blocking(move || -> Result<Mission, Response> {
         let refuse = |e: String, port: Option<String>| Response {
             port,
@@ -239,6 +280,9 @@ async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
             main: command.main.clone(),
             ..RunOptions::default()
         };
+        if stopping.stopping.load(Ordering::SeqCst) {
+            return Err(refuse("jamb is stopping".into(), None));
+        }
         executive
             .start(&command.tree, command.params, options)
             .map_err(|e| refuse(e.to_string(), None))
@@ -266,37 +310,34 @@ async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
     publish_mission(
         &shared,
         &MissionMessage::running(&id, &tree, &handle.progress()),
-    )
-    .await;
+    );
     let mut run = tokio::task::spawn_blocking(move || run_to_end(mission));
     let report = loop {
         tokio::select! {
             ended = &mut run => break ended.ok().flatten(),
             _ = tokio::time::sleep(shared.settings.progress_period) => {
                 let message = MissionMessage::running(&id, &tree, &handle.progress());
-                publish_mission(&shared, &message).await;
+                publish_mission(&shared, &message);
             }
         }
     };
     match report {
         Some(report) => {
             let payload = serde_json::to_string(&report).unwrap_or_default();
-            let _ = shared
-                .client
-                .publish(
-                    shared.settings.topics.report(),
-                    QoS::AtLeastOnce,
-                    true,
-                    payload,
-                )
-                .await;
-            publish_mission(&shared, &MissionMessage::finished(&id, &tree, &report)).await;
+            let sent = shared.client.publish(
+                shared.settings.topics.report(),
+                QoS::AtLeastOnce,
+                true,
+                payload,
+            );
+            let _ = tokio::time::timeout(SEND_WAIT, sent).await;
+            publish_mission(&shared, &MissionMessage::finished(&id, &tree, &report));
         }
         None => {
             let mut message = MissionMessage::running(&id, &tree, &handle.progress());
             message.state = "failed";
             message.failure_message = Some("the mission runner stopped".into());
-            publish_mission(&shared, &message).await;
+            publish_mission(&shared, &message);
         }
     }
 }

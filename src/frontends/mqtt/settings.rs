@@ -54,10 +54,12 @@ impl MqttSettings {
     /// The settings of `config`, its broker URL replaced by `url` when given.
     pub fn from_config(config: &MqttConfig, url: Option<&str>) -> Result<Self, SettingsError> {
         let text = url
+            .filter(|u| !u.is_empty())
             .or(config.url.as_deref())
             .ok_or_else(|| error("no broker: pass --mqtt mqtt://HOST:PORT or set mqtt.url"))?;
-        let parsed =
-            url::Url::parse(text).map_err(|e| error(format!("broker URL '{text}': {e}")))?;
+        let parsed = url::Url::parse(text)
+            .map_err(|e| error(format!("broker URL '{}': {e}", redacted(text))))?;
+        let text = &redacted(text);
         let tls = match parsed.scheme() {
             "mqtt" | "tcp" => false,
             "mqtts" | "ssl" => true,
@@ -75,20 +77,30 @@ impl MqttSettings {
             .trim_end_matches(']')
             .to_string();
         let port = parsed.port().unwrap_or(if tls { 8883 } else { 1883 });
-        let url_user = (!parsed.username().is_empty()).then(|| parsed.username().to_string());
+        let decode = |part: &str| {
+            percent_encoding::percent_decode_str(part)
+                .decode_utf8()
+                .map(|p| p.into_owned())
+                .map_err(|_| error("the broker URL's user or password is not UTF-8"))
+        };
+        let url_user = match parsed.username() {
+            "" => None,
+            user => Some(decode(user)?),
+        };
+        let url_password = parsed.password().map(decode).transpose()?;
         let username = config.username.clone().or(url_user);
         let password = match (&config.password_file, &config.password_env) {
             (Some(file), _) => Some(read_secret(file)?),
             (None, Some(var)) => std::env::var(var).ok().filter(|p| !p.is_empty()),
             (None, None) => None,
         }
-        .or_else(|| parsed.password().map(String::from));
+        .or(url_password);
         if password.is_some() && username.is_none() {
             return Err(error("a password is configured but no mqtt.username"));
         }
-        if !(config.progress_hz.is_finite() && config.progress_hz > 0.0) {
+        if !(MIN_PROGRESS_HZ..=MAX_PROGRESS_HZ).contains(&config.progress_hz) {
             return Err(error(format!(
-                "mqtt.progress_hz must be positive, got {}",
+                "mqtt.progress_hz must be within {MIN_PROGRESS_HZ}..={MAX_PROGRESS_HZ}, got {}",
                 config.progress_hz
             )));
         }
@@ -140,6 +152,21 @@ impl MqttSettings {
             ));
         }
         options
+    }
+}
+
+/// The slowest and fastest progress rates accepted (messages per second).
+const MIN_PROGRESS_HZ: f64 = 0.01;
+const MAX_PROGRESS_HZ: f64 = 20.0;
+
+/// A broker URL fit for error messages: any `user:password@` is left out.
+fn redacted(url: &str) -> String {
+    match url.split_once("://") {
+        Some((scheme, rest)) => {
+            let host = rest.rsplit_once('@').map_or(rest, |(_, host)| host);
+            format!("{scheme}://{host}")
+        }
+        None => url.rsplit_once('@').map_or(url, |(_, h)| h).to_string(),
     }
 }
 
@@ -252,14 +279,28 @@ mod tests {
     }
 
     #[test]
+    fn errors_never_show_the_password() {
+        let config = MqttConfig::default();
+        for url in ["http://ha:hunter2@h:1", "mqtt://ha:hunter2@:1883"] {
+            let e = MqttSettings::from_config(&config, Some(url)).unwrap_err();
+            assert!(!e.to_string().contains("hunter2"), "{e}");
+        }
+        let fast = MqttConfig {
+            progress_hz: 1e6,
+            ..MqttConfig::default()
+        };
+        assert!(MqttSettings::from_config(&fast, Some("mqtt://h")).is_err());
+    }
+
+    #[test]
     fn credentials_come_from_the_config_or_the_url() {
         let config = MqttConfig {
             password_env: None,
             ..MqttConfig::default()
         };
-        let s = MqttSettings::from_config(&config, Some("mqtt://ha:secret@h")).unwrap();
+        let s = MqttSettings::from_config(&config, Some("mqtt://ha:p%40ss@h")).unwrap();
         assert_eq!(s.username.as_deref(), Some("ha"));
-        assert_eq!(s.password.as_deref(), Some("secret"));
-        assert!(!format!("{s:?}").contains("secret"));
+        assert_eq!(s.password.as_deref(), Some("p@ss"));
+        assert!(!format!("{s:?}").contains("p@ss"));
     }
 }
