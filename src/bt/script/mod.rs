@@ -1,17 +1,24 @@
 //! The scripting language of `Script`, `ScriptCondition` and the pre/post
 //! conditions (BehaviorTree.CPP v4 semantics).
 //!
-//! Statements are separated by `;`. Expressions: numbers, strings (`'text'`
-//! or `"text"`), `true`/`false`, blackboard entries by name, named enums
+//! Statements are separated by `;`. Expressions: numbers (`3`, `0x100`,
+//! `3.14e-2`), strings (`'text'` or `"text"`), `true`/`false` (the numbers 1
+//! and 0 to every operator), blackboard entries by name, named enums
 //! (failure reasons and statuses, e.g. `GripperSlipped`, `SUCCESS`),
 //! `:=` (create or overwrite an entry), `=` (assign an existing entry),
-//! `+= -= *= /=`, `+ - * /` (`+` also joins strings), `== != < <= > >=`,
-//! `&& || !`, `cond ? a : b`, and parentheses.
+//! `+= -= *= /=`, `+ - * /` (`+` also joins strings), `..` (joins strings),
+//! `& | ^ ~` (on integers), `== != < <= > >=` (chained: `1 < x < 3`),
+//! `&& || !`, `cond ? a : b`, and parentheses. The values are
+//! BehaviorTree.CPP 4.10's; see `eval` for where jamb's representation
+//! differs.
 
 mod ast;
+#[cfg(test)]
+mod btcpp_tests;
 mod eval;
 mod lexer;
 mod parser;
+mod values;
 
 pub use ast::Expr;
 pub use eval::{eval_script, Enums, ScriptError};
@@ -52,7 +59,7 @@ impl Script {
     /// Runs the script and reads its result as a condition.
     pub fn test(&self, blackboard: &Blackboard, enums: &Enums) -> Result<bool, ScriptError> {
         let value = self.run(blackboard, enums)?;
-        eval::truthy(&value)
+        values::truthy(&value)
             .ok_or_else(|| ScriptError(format!("'{}' is {value}, not true or false", self.source)))
     }
 }

@@ -1,9 +1,10 @@
-//! Recursive-descent parser. Precedence, lowest first: assignment, `?:`,
-//! `||`, `&&`, equality, comparison, `+ -`, `* /`, unary `! -`.
+//! Recursive-descent parser. Precedence, lowest first, as in BehaviorTree.CPP
+//! 4.10: assignment, `?:`, `||`, `&&`, comparisons (one level, chained),
+//! `| ^`, `&`, `+ - ..`, `* /`, prefix `! - ~`.
 
 use crate::bt::ports::Value;
 
-use super::ast::{AssignOp, BinOp, Expr};
+use super::ast::{AssignOp, BinOp, CmpOp, Expr, UnaryOp};
 use super::lexer::{lex, Token};
 
 /// A syntax error at a character offset of the script.
@@ -13,6 +14,9 @@ pub struct SyntaxError {
     pub offset: usize,
     pub message: String,
 }
+
+/// The level of [`Parser::binary`] that parses comparisons.
+const COMPARISON: usize = 2;
 
 struct Parser {
     tokens: Vec<(Token, usize)>,
@@ -130,26 +134,26 @@ impl Parser {
         const LEVELS: [&[(&str, BinOp)]; 6] = [
             &[("||", BinOp::Or)],
             &[("&&", BinOp::And)],
-            &[("==", BinOp::Eq), ("!=", BinOp::Ne)],
-            &[
-                ("<", BinOp::Lt),
-                ("<=", BinOp::Le),
-                (">", BinOp::Gt),
-                (">=", BinOp::Ge),
-            ],
-            &[("+", BinOp::Add), ("-", BinOp::Sub)],
+            &[("|", BinOp::BitOr), ("^", BinOp::BitXor)],
+            &[("&", BinOp::BitAnd)],
+            &[("+", BinOp::Add), ("-", BinOp::Sub), ("..", BinOp::Concat)],
             &[("*", BinOp::Mul), ("/", BinOp::Div)],
         ];
-        if level == LEVELS.len() {
+        // Comparisons sit between `&&` and the bitwise operators.
+        if level == COMPARISON {
+            return self.comparison();
+        }
+        let index = if level > COMPARISON { level - 1 } else { level };
+        if index == LEVELS.len() {
             return self.unary();
         }
         let mut left = self.binary(level + 1)?;
         loop {
-            let ops: Vec<&'static str> = LEVELS[level].iter().map(|(o, _)| *o).collect();
+            let ops: Vec<&'static str> = LEVELS[index].iter().map(|(o, _)| *o).collect();
             let Some(op) = self.eat_op(&ops) else {
                 return Ok(left);
             };
-            let bin = LEVELS[level]
+            let bin = LEVELS[index]
                 .iter()
                 .find(|(o, _)| *o == op)
                 .map(|(_, b)| *b)
@@ -159,14 +163,41 @@ impl Parser {
         }
     }
 
+    /// `a == b`, `a < b < c`: one comparison or a chain of them.
+    fn comparison(&mut self) -> Result<Expr, SyntaxError> {
+        const OPS: [(&str, CmpOp); 6] = [
+            ("==", CmpOp::Eq),
+            ("!=", CmpOp::Ne),
+            ("<", CmpOp::Lt),
+            ("<=", CmpOp::Le),
+            (">", CmpOp::Gt),
+            (">=", CmpOp::Ge),
+        ];
+        let first = self.binary(COMPARISON + 1)?;
+        let mut rest = Vec::new();
+        let names: Vec<&'static str> = OPS.iter().map(|(o, _)| *o).collect();
+        while let Some(op) = self.eat_op(&names) {
+            let cmp = OPS
+                .iter()
+                .find(|(o, _)| *o == op)
+                .map(|(_, c)| *c)
+                .unwrap_or(CmpOp::Eq);
+            rest.push((cmp, self.binary(COMPARISON + 1)?));
+        }
+        if rest.is_empty() {
+            return Ok(first);
+        }
+        Ok(Expr::Compare(Box::new(first), rest))
+    }
+
     fn unary(&mut self) -> Result<Expr, SyntaxError> {
-        if self.eat_op(&["!"]).is_some() {
-            return Ok(Expr::Not(Box::new(self.unary()?)));
-        }
-        if self.eat_op(&["-"]).is_some() {
-            return Ok(Expr::Neg(Box::new(self.unary()?)));
-        }
-        self.primary()
+        let op = match self.eat_op(&["!", "-", "~"]) {
+            Some("!") => UnaryOp::Not,
+            Some("-") => UnaryOp::Neg,
+            Some(_) => UnaryOp::Complement,
+            None => return self.primary(),
+        };
+        Ok(Expr::Unary(op, Box::new(self.unary()?)))
     }
 
     fn primary(&mut self) -> Result<Expr, SyntaxError> {
@@ -174,8 +205,8 @@ impl Parser {
             return Err(self.error("expected a value"));
         };
         let expr = match token {
-            Token::Number(n, true) if n.abs() < 9.0e15 => Expr::Literal(Value::from(n as i64)),
-            Token::Number(n, _) => Expr::Literal(Value::from(n)),
+            Token::Int(n) => Expr::Literal(Value::from(n)),
+            Token::Real(f) => Expr::Literal(Value::from(f)),
             Token::Str(s) => Expr::Literal(Value::String(s)),
             Token::Ident(name) if name == "true" => Expr::Literal(Value::Bool(true)),
             Token::Ident(name) if name == "false" => Expr::Literal(Value::Bool(false)),
@@ -197,7 +228,8 @@ impl Parser {
 
 fn describe(token: &Token) -> String {
     match token {
-        Token::Number(n, _) => format!("number {n}"),
+        Token::Int(n) => format!("number {n}"),
+        Token::Real(f) => format!("number {f}"),
         Token::Str(s) => format!("string '{s}'"),
         Token::Ident(i) => format!("'{i}'"),
         Token::Op(o) => format!("'{o}'"),
