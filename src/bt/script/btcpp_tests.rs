@@ -44,8 +44,10 @@ fn number_literals() {
     assert_eq!(run("-628"), int(-628));
     assert_eq!(run("0x100"), int(256));
     assert_eq!(run("0X100"), int(256));
-    assert_eq!(run("3.14"), num(3.14));
-    assert_eq!(run("-3.14"), num(-3.14));
+    // (3.14 through a string: clippy takes the literal for a rough pi.)
+    let pi_ish: f64 = "3.14".parse().unwrap();
+    assert_eq!(run("3.14"), num(pi_ish));
+    assert_eq!(run("-3.14"), num(-pi_ish));
     assert_eq!(run("3.14e2"), num(314.0));
     assert_eq!(run("3.14e-2"), num(0.0314));
     assert_eq!(run("3e2"), num(300.0));
@@ -118,6 +120,10 @@ fn equality_has_a_float_tolerance() {
     yes("1 == 1.00000001");
     no("1 == 1.001");
     yes("1 != 1.001");
+    // NaN fails no ordering test, as BehaviorTree.CPP writes them.
+    yes("'nan' < 1");
+    yes("'nan' > 1");
+    no("'nan' == 1");
 }
 
 #[test]
@@ -276,6 +282,15 @@ fn dots_are_not_part_of_names() {
     bb.set("B", Value::from("b"));
     assert_eq!(run_on("A..B", &bb), Ok(Value::from("ab")));
     assert!(Script::parse("a.b").is_err());
+    // Only a name can be assigned; jamb refuses the rest when it loads.
+    for bad in [
+        " 'hello' = 'world' ",
+        " 'hello' = 2.0 ",
+        " 3.0 = 2.0 ",
+        "a + b := 1",
+    ] {
+        assert!(Script::parse(bad).is_err(), "{bad}");
+    }
 }
 
 #[test]

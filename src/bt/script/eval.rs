@@ -215,16 +215,18 @@ fn compare(op: CmpOp, a: &Value, b: &Value) -> Result<bool, ScriptError> {
     Ok(holds(op, &x, &y, |p, q| (p - q).abs() <= epsilon))
 }
 
-/// BehaviorTree.CPP's comparison, written as it writes it (so NaN behaves
-/// the same): each operator fails on the opposite test.
+/// BehaviorTree.CPP's comparison: each operator fails on the opposite test
+/// (so a NaN, read from the string `nan`, behaves as it does there).
 fn holds<T: PartialOrd + ?Sized>(op: CmpOp, x: &T, y: &T, same: impl Fn(&T, &T) -> bool) -> bool {
+    use std::cmp::Ordering::{Equal, Greater, Less};
+    let order = x.partial_cmp(y);
     match op {
         CmpOp::Eq => same(x, y),
         CmpOp::Ne => !same(x, y),
-        CmpOp::Lt => !(x >= y),
-        CmpOp::Gt => !(x <= y),
-        CmpOp::Le => !(x > y),
-        CmpOp::Ge => !(x < y),
+        CmpOp::Lt => !matches!(order, Some(Greater | Equal)),
+        CmpOp::Gt => !matches!(order, Some(Less | Equal)),
+        CmpOp::Le => order != Some(Greater),
+        CmpOp::Ge => order != Some(Less),
     }
 }
 
