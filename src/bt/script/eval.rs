@@ -175,10 +175,10 @@ fn unary(op: UnaryOp, v: &Value) -> Result<Value, ScriptError> {
         UnaryOp::Neg => numeric_value(-x, !v.is_f64()),
         UnaryOp::Complement => {
             // BehaviorTree.CPP truncates a real towards zero here.
-            if !(-9.223_372_036_854_775_808e18..9.223_372_036_854_775_808e18).contains(&x) {
+            let Some(i) = integer(x.trunc()) else {
                 return err(format!("'~' needs a number in the integer range, got {v}"));
-            }
-            numeric_value(!(x.trunc() as i64) as f64, true)
+            };
+            numeric_value(!i as f64, true)
         }
     }
 }

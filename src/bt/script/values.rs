@@ -32,7 +32,9 @@ pub fn number(v: &Value) -> Result<f64, ScriptError> {
 
 /// A double as an integer, when it is a whole number in the integer range.
 pub fn integer(f: f64) -> Option<i64> {
-    let in_range = (-9.223_372_036_854_775_808e18..9.223_372_036_854_775_808e18).contains(&f);
+    // -2^63 ..< 2^63, both exact as doubles.
+    let bound = -(i64::MIN as f64);
+    let in_range = (-bound..bound).contains(&f);
     (in_range && f.fract() == 0.0).then_some(f as i64)
 }
 
