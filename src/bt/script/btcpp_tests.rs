@@ -82,6 +82,21 @@ fn garbage_never_panics() {
 }
 
 #[test]
+fn deep_nesting_is_a_syntax_error_not_a_stack_overflow() {
+    for deep in [
+        "(".repeat(100_000),
+        "!".repeat(100_000) + "true",
+        "1".to_string() + &" + 1".repeat(100_000),
+        "x := ".repeat(100_000) + "1",
+    ] {
+        let e = Script::parse(&deep).unwrap_err();
+        assert!(e.message.contains("nests too deeply"), "{e}");
+    }
+    let sum = "1".to_string() + &" + 1".repeat(200);
+    assert_eq!(run(&sum), int(201));
+}
+
+#[test]
 fn booleans_are_numbers() {
     yes("true == 1");
     yes("false == 0");

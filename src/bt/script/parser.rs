@@ -22,7 +22,14 @@ struct Parser {
     tokens: Vec<(Token, usize)>,
     pos: usize,
     end: usize,
+    /// How deeply the expression being parsed nests (parentheses, prefix
+    /// operators, operator chains), bounded so that evaluating it cannot
+    /// overflow the stack.
+    depth: usize,
 }
+
+/// The deepest expression a script may hold.
+const MAX_DEPTH: usize = 256;
 
 /// Parses a script into its statements.
 pub fn parse_script(source: &str) -> Result<Vec<Expr>, SyntaxError> {
@@ -31,6 +38,7 @@ pub fn parse_script(source: &str) -> Result<Vec<Expr>, SyntaxError> {
         tokens,
         pos: 0,
         end: source.chars().count(),
+        depth: 0,
     };
     let mut statements = Vec::new();
     while p.pos < p.tokens.len() {
@@ -90,7 +98,23 @@ impl Parser {
         None
     }
 
+    /// One level deeper, or an error past [`MAX_DEPTH`].
+    fn deeper(&mut self) -> Result<(), SyntaxError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(self.error("the expression nests too deeply"));
+        }
+        Ok(())
+    }
+
     fn assignment(&mut self) -> Result<Expr, SyntaxError> {
+        self.deeper()?;
+        let expr = self.assignment_or_ternary()?;
+        self.depth -= 1;
+        Ok(expr)
+    }
+
+    fn assignment_or_ternary(&mut self) -> Result<Expr, SyntaxError> {
         if let (Some((Token::Ident(name), _)), Some((Token::Op(op), _))) =
             (self.tokens.get(self.pos), self.tokens.get(self.pos + 1))
         {
@@ -148,9 +172,11 @@ impl Parser {
             return self.unary();
         }
         let mut left = self.binary(level + 1)?;
+        let mut chain = 0;
         loop {
             let ops: Vec<&'static str> = LEVELS[index].iter().map(|(o, _)| *o).collect();
             let Some(op) = self.eat_op(&ops) else {
+                self.depth -= chain;
                 return Ok(left);
             };
             let bin = LEVELS[index]
@@ -160,6 +186,8 @@ impl Parser {
                 .unwrap_or(BinOp::Add);
             let right = self.binary(level + 1)?;
             left = Expr::Binary(bin, Box::new(left), Box::new(right));
+            chain += 1;
+            self.deeper()?;
         }
     }
 
@@ -197,7 +225,10 @@ impl Parser {
             Some(_) => UnaryOp::Complement,
             None => return self.primary(),
         };
-        Ok(Expr::Unary(op, Box::new(self.unary()?)))
+        self.deeper()?;
+        let inner = self.unary()?;
+        self.depth -= 1;
+        Ok(Expr::Unary(op, Box::new(inner)))
     }
 
     fn primary(&mut self) -> Result<Expr, SyntaxError> {
