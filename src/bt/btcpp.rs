@@ -17,7 +17,7 @@ pub const JSON_PREFIX: &str = "json:";
 
 /// Built-in kinds that BehaviorTree.CPP v4 has under the same name, with the
 /// same ports: written without a `TreeNodesModel` entry.
-pub const SHARED_BUILTINS: [&str; 25] = [
+pub const SHARED_BUILTINS: [&str; 36] = [
     "Sequence",
     "SequenceWithMemory",
     "ReactiveSequence",
@@ -27,6 +27,12 @@ pub const SHARED_BUILTINS: [&str; 25] = [
     "ParallelAll",
     "IfThenElse",
     "WhileDoElse",
+    "Switch2",
+    "Switch3",
+    "Switch4",
+    "Switch5",
+    "Switch6",
+    "TryCatch",
     "Inverter",
     "ForceSuccess",
     "ForceFailure",
@@ -36,6 +42,11 @@ pub const SHARED_BUILTINS: [&str; 25] = [
     "Delay",
     "RunOnce",
     "KeepRunningUntilFailure",
+    "Precondition",
+    "LoopInt",
+    "LoopDouble",
+    "LoopString",
+    "LoopBool",
     "AlwaysSuccess",
     "AlwaysFailure",
     "Sleep",

@@ -5,18 +5,18 @@ use std::sync::Arc;
 
 use super::control::{
     Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback, ReactiveSequence, Sequence,
-    SequenceWithMemory, WhileDoElse,
+    SequenceWithMemory, Switch, TryCatch, WhileDoElse,
 };
 use super::decorator::{
-    Delay, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Repeat,
-    RetryUntilSuccessful, RunOnce, Timeout,
+    Delay, Element, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Loop,
+    Precondition, QueueSource, Repeat, RetryUntilSuccessful, RunOnce, Timeout,
 };
 use super::leaf::{
     AlwaysFailure, AlwaysSuccess, Fail, PortBindings, ScriptCondition, ScriptLeaf, SetBlackboard,
     Sleep,
 };
 use super::node::{Behavior, TreeNode};
-use super::param::Param;
+use super::param::{Param, StatusParam};
 use super::ports::{entry_reference, PortSpec, PortType, PortValue, Value};
 use super::registry::{BuildArgs, Builder, Category, NodeSpec, Registry};
 use super::script::Script;
@@ -44,6 +44,9 @@ fn only_child(mut args: BuildArgs) -> Result<(TreeNode, BuildArgs), String> {
     Ok((child, args))
 }
 
+/// What makes one node kind's behaviour.
+type Build = fn(BuildArgs) -> Result<Box<dyn Behavior>, String>;
+
 fn boxed<B: Behavior + 'static>(b: B) -> Result<Box<dyn Behavior>, String> {
     Ok(Box::new(b))
 }
@@ -57,6 +60,18 @@ fn control(
     build: fn(BuildArgs) -> Result<Box<dyn Behavior>, String>,
 ) {
     let min = if max.is_some() { 2 } else { 1 };
+    counted_control(registry, kind, (min, max), description, ports, build);
+}
+
+/// A control whose child count is `min..=max` (`max` None: no limit).
+fn counted_control(
+    registry: &mut Registry,
+    kind: &str,
+    (min, max): (usize, Option<usize>),
+    description: &str,
+    ports: Vec<PortSpec>,
+    build: fn(BuildArgs) -> Result<Box<dyn Behavior>, String>,
+) {
     let mut spec = NodeSpec::new(kind, Category::Control { min, max }, description);
     spec.ports = ports;
     registry.register(spec, Arc::new(build) as Builder);
@@ -90,18 +105,106 @@ fn int(name: &str, description: &str) -> PortSpec {
     PortSpec::input(name, PortType::Int).describe(description)
 }
 
-/// A `code` port's script (checked for syntax at load time).
-fn literal_script(ports: &PortBindings) -> Result<Script, String> {
-    match ports.values.get("code") {
+/// A script port's script (`code`, `if`; checked for syntax at load time).
+fn literal_script(ports: &PortBindings, name: &str) -> Result<Script, String> {
+    match ports.values.get(name) {
         Some(PortValue::Literal(Value::String(code))) => {
             Script::parse(code).map_err(|e| e.to_string())
         }
-        _ => Err("code must be a literal script".into()),
+        _ => Err(format!("{name} must be a literal script")),
     }
+}
+
+/// A status port (`else`, `if_empty`) and its default.
+fn status_port(name: &str, default: &str, description: &str) -> PortSpec {
+    PortSpec::input(name, PortType::String)
+        .with_default(default)
+        .describe(description)
+}
+
+fn status_param(ports: &PortBindings, name: &str) -> Result<StatusParam, String> {
+    let value = ports
+        .values
+        .get(name)
+        .ok_or_else(|| format!("parameter '{name}' is missing"))?;
+    StatusParam::from_port(name, value)
+}
+
+/// `SwitchN`: N cases and a default, so exactly N + 1 children.
+fn switch<const N: usize>(a: BuildArgs) -> Result<Box<dyn Behavior>, String> {
+    if a.children.len() != N + 1 {
+        return Err(format!(
+            "needs {} children (one per case and a default), has {}",
+            N + 1,
+            a.children.len()
+        ));
+    }
+    let variable = a
+        .ports
+        .values
+        .get("variable")
+        .cloned()
+        .ok_or("variable is missing")?;
+    let cases = (1..=N)
+        .map(|i| match a.ports.values.get(&format!("case_{i}")) {
+            None | Some(PortValue::Literal(Value::Null)) => None,
+            Some(v) => Some(v.clone()),
+        })
+        .collect();
+    boxed(Switch::new(a.children, variable, cases, a.blackboard))
+}
+
+fn switch_ports(n: usize) -> Vec<PortSpec> {
+    let mut ports = vec![PortSpec::input("variable", PortType::Any)
+        .describe("the value to match: an entry {key} (text, number or boolean)")];
+    for i in 1..=n {
+        ports.push(
+            PortSpec::input(&format!("case_{i}"), PortType::String)
+                .with_default(Value::Null)
+                .describe(&format!(
+                    "the value that selects child {i} (same text, or the same number)"
+                )),
+        );
+    }
+    ports
+}
+
+/// A loop over elements of one type, from a literal queue or an entry.
+fn queue_loop(a: BuildArgs, element: Element) -> Result<Box<dyn Behavior>, String> {
+    let source = match a.ports.values.get("queue") {
+        Some(PortValue::Entry(key)) => QueueSource::Entry(key.clone()),
+        Some(PortValue::Literal(v)) => QueueSource::Literal(element.queue(v)?),
+        None => return Err("queue is missing".into()),
+    };
+    let if_empty = status_param(&a.ports, "if_empty")?;
+    let value = a.ports.values.get("value").cloned();
+    let (c, a) = only_child(a)?;
+    boxed(Loop::new(
+        c,
+        element,
+        source,
+        value.as_ref(),
+        if_empty,
+        a.blackboard,
+    ))
+}
+
+fn loop_ports(ty: PortType) -> Vec<PortSpec> {
+    vec![
+        PortSpec::input("queue", PortType::Any)
+            .describe("the elements: a list, text like '1;2;3', or an entry {key} holding either"),
+        status_port(
+            "if_empty",
+            "SUCCESS",
+            "status when no element is left: SUCCESS, FAILURE or SKIPPED",
+        ),
+        PortSpec::output("value", ty).describe("the element the child is ticked with"),
+    ]
 }
 
 /// Registers every built-in kind.
 pub fn register(r: &mut Registry) {
+    register_btcpp_extras(r);
     control(
         r,
         "Sequence",
@@ -368,7 +471,7 @@ pub fn register(r: &mut Registry) {
     leaf(r, "Script", "Runs a script over the blackboard, then succeeds (fails with ScriptError on a run-time error).",
         vec![PortSpec::input("code", PortType::Named("script".into())).describe("statements separated by ';'")],
         |a| {
-            let script = literal_script(&a.ports)?;
+            let script = literal_script(&a.ports, "code")?;
             boxed(ScriptLeaf::new(script, a.blackboard, a.enums))
         });
     leaf(
@@ -378,7 +481,7 @@ pub fn register(r: &mut Registry) {
         vec![PortSpec::input("code", PortType::Named("script".into()))
             .describe("a boolean expression")],
         |a| {
-            let script = literal_script(&a.ports)?;
+            let script = literal_script(&a.ports, "code")?;
             boxed(ScriptCondition::new(script, a.blackboard, a.enums))
         },
     );
@@ -395,4 +498,95 @@ pub fn register(r: &mut Registry) {
         subtree,
         Arc::new(|_| Err("SubTree nodes are built by the loader".to_string())) as Builder,
     );
+}
+
+/// The built-ins BehaviorTree.CPP added beyond the classic set: switches,
+/// loops over queues, `Precondition` and `TryCatch`.
+fn register_btcpp_extras(r: &mut Registry) {
+    let switches: [(usize, Build); 5] = [
+        (2, switch::<2>),
+        (3, switch::<3>),
+        (4, switch::<4>),
+        (5, switch::<5>),
+        (6, switch::<6>),
+    ];
+    for (n, build) in switches {
+        counted_control(
+            r,
+            &format!("Switch{n}"),
+            (n + 1, Some(n + 1)),
+            &format!(
+                "[case_1 .. case_{n}, default]: ticks the child of the first case equal to variable, \
+                 else the last; a running child is halted when the match changes."
+            ),
+            switch_ports(n),
+            build,
+        );
+    }
+    counted_control(
+        r,
+        "TryCatch",
+        (2, None),
+        "[try..., catch]: runs the try children as a Sequence; when one fails, runs the last \
+         child as cleanup and fails.",
+        vec![PortSpec::input("catch_on_halt", PortType::Bool)
+            .with_default(false)
+            .describe("also run the catch child when halted during the try block")],
+        |a| {
+            if a.children.len() < 2 {
+                return Err("needs at least 2 children (try and catch)".into());
+            }
+            let catch_on_halt = param(&a.ports, "catch_on_halt")?;
+            boxed(TryCatch::new(a.children, catch_on_halt, a.blackboard))
+        },
+    );
+    decorator(
+        r,
+        "Precondition",
+        "Ticks the child if the script `if` is true, else returns `else`; not checked again \
+         while the child runs.",
+        vec![
+            PortSpec::input("if", PortType::Named("script".into()))
+                .describe("a boolean expression"),
+            status_port(
+                "else",
+                "FAILURE",
+                "status when the condition is false: FAILURE, SUCCESS, SKIPPED or RUNNING",
+            ),
+        ],
+        |a| {
+            let condition = literal_script(&a.ports, "if")?;
+            let otherwise = status_param(&a.ports, "else")?;
+            let (c, a) = only_child(a)?;
+            boxed(Precondition::new(
+                c,
+                condition,
+                otherwise,
+                a.blackboard,
+                a.enums,
+            ))
+        },
+    );
+    let loops: [(&str, PortType, Build); 4] = [
+        ("LoopInt", PortType::Int, |a| queue_loop(a, Element::Int)),
+        ("LoopDouble", PortType::Float, |a| {
+            queue_loop(a, Element::Double)
+        }),
+        ("LoopString", PortType::String, |a| {
+            queue_loop(a, Element::String)
+        }),
+        ("LoopBool", PortType::Bool, |a| queue_loop(a, Element::Bool)),
+    ];
+    for (kind, ty, build) in loops {
+        decorator(
+            r,
+            kind,
+            &format!(
+                "Ticks the child once per element of queue ({ty}), written to value first; \
+                 then returns if_empty. Fails when the child fails."
+            ),
+            loop_ports(ty),
+            build,
+        );
+    }
 }

@@ -5,7 +5,7 @@ use serde::de::DeserializeOwned;
 
 use super::blackboard::Blackboard;
 use super::ports::{PortValue, Value};
-use super::status::Failure;
+use super::status::{Failure, Status};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Param<T> {
@@ -63,5 +63,46 @@ pub fn decode<T: DeserializeOwned>(port: &str, key: &str, value: Value) -> Resul
                 format!("port '{port}' (entry '{key}'): {first}"),
             ))
         }
+    }
+}
+
+/// A status a node returns instead of ticking its child (`Precondition`'s
+/// `else`, the loops' `if_empty`), spelled as BehaviorTree.CPP and the
+/// scripts spell it; `IDLE` is refused because no tick may return it.
+pub fn returned_status(port: &str, text: &str) -> Result<Status, String> {
+    match text.trim() {
+        "SUCCESS" => Ok(Status::Success),
+        "FAILURE" => Ok(Status::Failure),
+        "SKIPPED" => Ok(Status::Skipped),
+        "RUNNING" => Ok(Status::Running),
+        _ => Err(format!(
+            "{port}: '{text}' is not SUCCESS, FAILURE, SKIPPED or RUNNING"
+        )),
+    }
+}
+
+/// A status parameter: a literal is checked when the tree is built, an
+/// entry when it is read.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StatusParam {
+    port: String,
+    text: Param<String>,
+}
+
+impl StatusParam {
+    pub fn from_port(port: &str, value: &PortValue) -> Result<Self, String> {
+        let text: Param<String> = Param::from_port(port, value)?;
+        if let Param::Value(literal) = &text {
+            returned_status(port, literal)?;
+        }
+        Ok(StatusParam {
+            port: port.to_string(),
+            text,
+        })
+    }
+
+    pub fn get(&self, blackboard: &Blackboard) -> Result<Status, Failure> {
+        let text = self.text.get(blackboard)?;
+        returned_status(&self.port, &text).map_err(|e| Failure::new("InvalidParameter", e))
     }
 }

@@ -139,7 +139,7 @@ struct Entry {
 }
 
 /// Failure reasons the engine itself reports.
-pub const ENGINE_FAILURES: [&str; 15] = [
+pub const ENGINE_FAILURES: [&str; 16] = [
     "Failed",
     "InvalidStatus",
     "Panicked",
@@ -155,6 +155,7 @@ pub const ENGINE_FAILURES: [&str; 15] = [
     "ConditionFalse",
     "FailureIf",
     "MockFailure",
+    "QueueEmpty",
 ];
 
 /// Status names as script enums (BehaviorTree.CPP spells them in capitals).

@@ -1,5 +1,6 @@
 //! Control nodes: several children, BehaviorTree.CPP v4 semantics.
 
+mod case_match;
 mod fallback;
 mod if_then_else;
 mod parallel;
@@ -8,6 +9,8 @@ mod reactive_fallback;
 mod reactive_sequence;
 mod sequence;
 mod sequence_with_memory;
+mod switch;
+mod try_catch;
 mod while_do_else;
 
 pub use fallback::Fallback;
@@ -18,6 +21,8 @@ pub use reactive_fallback::ReactiveFallback;
 pub use reactive_sequence::ReactiveSequence;
 pub use sequence::Sequence;
 pub use sequence_with_memory::SequenceWithMemory;
+pub use switch::Switch;
+pub use try_catch::TryCatch;
 pub use while_do_else::WhileDoElse;
 
 use super::node::{TickContext, TreeNode};
