@@ -56,6 +56,30 @@ pub const SHARED_BUILTINS: [&str; 36] = [
     "SubTree",
 ];
 
+/// The loops whose `queue` BehaviorTree.CPP reads from text only as
+/// `1;2;3` (its `SharedQueue` conversion knows no `json:`).
+pub const QUEUE_LOOPS: [&str; 4] = ["LoopInt", "LoopDouble", "LoopString", "LoopBool"];
+
+/// A literal queue as BehaviorTree.CPP's `;`-separated text; `None` when an
+/// element is not a scalar or holds a `;`, which that text cannot say.
+pub fn queue_text(value: &Value) -> Option<String> {
+    let items = value.as_array()?;
+    let parts: Option<Vec<String>> = items
+        .iter()
+        .map(|item| match item {
+            Value::String(s) if !s.contains(';') => Some(s.clone()),
+            Value::Number(_) | Value::Bool(_) => Some(item.to_string()),
+            _ => None,
+        })
+        .collect();
+    let parts = parts?;
+    // One empty text element would read back as no element at all.
+    if parts.len() == 1 && parts[0].is_empty() {
+        return None;
+    }
+    Some(parts.join(";"))
+}
+
 /// Built-in kinds only jamb has, and what BehaviorTree.CPP needs to run them.
 pub const JAMB_ONLY_BUILTINS: [(&str, &str); 1] = [(
     "Fail",
@@ -207,6 +231,19 @@ mod tests {
             ("{door}".into(), false)
         );
         assert!(text_value("json:{oops").is_err());
+    }
+
+    #[test]
+    fn queues_as_text() {
+        assert_eq!(
+            queue_text(&json!([1, 2.5, true, "a"])),
+            Some("1;2.5;true;a".into())
+        );
+        assert_eq!(queue_text(&json!([])), Some(String::new()));
+        assert_eq!(queue_text(&json!(["a;b"])), None);
+        assert_eq!(queue_text(&json!([""])), None);
+        assert_eq!(queue_text(&json!([[1]])), None);
+        assert_eq!(queue_text(&json!("1;2")), None);
     }
 
     #[test]

@@ -15,7 +15,10 @@
 use std::collections::{BTreeMap, BTreeSet, VecDeque};
 use std::fmt;
 
-use super::btcpp::{types_by_text, value_text, JAMB_ONLY_BUILTINS, JSON_PREFIX, SHARED_BUILTINS};
+use super::btcpp::{
+    queue_text, types_by_text, value_text, JAMB_ONLY_BUILTINS, JSON_PREFIX, QUEUE_LOOPS,
+    SHARED_BUILTINS,
+};
 use super::conditions::ConditionKind;
 use super::loader::{Arg, ResolvedNode, ResolvedTree, TreeSet};
 use super::ports::{entry_reference, PortDirection, PortSpec, PortType};
@@ -377,10 +380,30 @@ impl Exporter<'_> {
             YamlKind::Scalar { text, .. } => Some(text.as_str()),
             _ => None,
         };
+        let list_queue = QUEUE_LOOPS.contains(&n.kind.as_str())
+            && arg.name == "queue"
+            && matches!(arg.value.kind, YamlKind::Seq(_));
         let text = match scalar {
             Some(t) if entry_reference(t, &arg.name).is_some() || types_by_text(ty) => {
                 t.to_string()
             }
+            _ if list_queue => match queue_text(&arg.value.to_value()) {
+                Some(text) => text,
+                None => {
+                    let (text, _) = value_text(&arg.value.to_value(), ty);
+                    self.issue(
+                        at.clone(),
+                        IssueKind::JambOnly,
+                        format!(
+                            "this queue cannot be written as BehaviorTree.CPP's 'a;b;c' text (an \
+                             element is empty, structured or holds ';'): written as {text}, \
+                             which BehaviorTree.CPP's {} does not read",
+                            n.kind
+                        ),
+                    );
+                    text
+                }
+            },
             _ => {
                 let (text, text_as_json) = value_text(&arg.value.to_value(), ty);
                 if text_as_json {
@@ -675,6 +698,43 @@ mod tests {
             out.issues.iter().any(|i| i.location == "t.yaml:8:26"),
             "{:?}",
             out.issues
+        );
+    }
+
+    #[test]
+    fn btcpp_nodes_keep_their_names_and_literal_queues_become_text() {
+        let out = export(
+            "trees:\n  Main:\n    root:\n      Sequence:\n        - LoopInt: { queue: [1, 2, 3], value: \"{v}\", child: AlwaysSuccess }\n        - LoopString: { queue: [\"a;b\"], child: AlwaysSuccess }\n        - Switch2: { variable: \"{v}\", case_1: 3, children: [AlwaysSuccess, AlwaysSuccess, AlwaysSuccess] }\n        - Precondition: { if: \"v == 3\", else: SKIPPED, child: AlwaysSuccess }\n        - TryCatch: { catch_on_halt: true, children: [AlwaysSuccess, AlwaysFailure] }\n",
+        );
+        let doc = roxmltree::Document::parse(&out.xml).unwrap();
+        let find = |tag: &str| doc.descendants().find(|n| n.has_tag_name(tag)).unwrap();
+        assert_eq!(find("LoopInt").attribute("queue"), Some("1;2;3"));
+        assert_eq!(
+            find("LoopString").attribute("queue"),
+            Some("json:[\"a;b\"]")
+        );
+        assert!(
+            out.issues
+                .iter()
+                .any(|i| i.message.contains("'a;b;c' text")),
+            "{:?}",
+            out.issues
+        );
+        assert_eq!(find("Switch2").attribute("case_1"), Some("3"));
+        assert_eq!(
+            find("Switch2")
+                .children()
+                .filter(|c| c.is_element())
+                .count(),
+            3
+        );
+        assert_eq!(find("Precondition").attribute("if"), Some("v == 3"));
+        assert_eq!(find("TryCatch").attribute("catch_on_halt"), Some("true"));
+        let model = find("TreeNodesModel");
+        assert_eq!(
+            model.children().filter(|c| c.is_element()).count(),
+            0,
+            "all are BT.CPP's own"
         );
     }
 

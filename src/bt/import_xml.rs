@@ -35,7 +35,7 @@ pub struct Imported {
     pub issues: Vec<ImportIssue>,
 }
 
-const CONTROLS: [(&str, &str); 11] = [
+const CONTROLS: [(&str, &str); 17] = [
     ("Sequence", "Sequence"),
     ("SequenceWithMemory", "SequenceWithMemory"),
     ("SequenceStar", "SequenceWithMemory"),
@@ -46,10 +46,16 @@ const CONTROLS: [(&str, &str); 11] = [
     ("ParallelAll", "ParallelAll"),
     ("IfThenElse", "IfThenElse"),
     ("WhileDoElse", "WhileDoElse"),
+    ("Switch2", "Switch2"),
+    ("Switch3", "Switch3"),
+    ("Switch4", "Switch4"),
+    ("Switch5", "Switch5"),
+    ("Switch6", "Switch6"),
+    ("TryCatch", "TryCatch"),
     ("AsyncSequence", "Sequence"),
 ];
 
-const DECORATORS: [(&str, &str); 11] = [
+const DECORATORS: [(&str, &str); 16] = [
     ("Inverter", "Inverter"),
     ("ForceSuccess", "ForceSuccess"),
     ("ForceFailure", "ForceFailure"),
@@ -60,24 +66,16 @@ const DECORATORS: [(&str, &str); 11] = [
     ("Delay", "Delay"),
     ("RunOnce", "RunOnce"),
     ("KeepRunningUntilFailure", "KeepRunningUntilFailure"),
+    ("Precondition", "Precondition"),
+    ("LoopInt", "LoopInt"),
+    ("LoopDouble", "LoopDouble"),
+    ("LoopString", "LoopString"),
+    ("LoopBool", "LoopBool"),
     ("SubTreePlus", "SubTree"),
 ];
 
 /// BehaviorTree.CPP nodes with no jamb equivalent yet.
-const UNSUPPORTED: [&str; 12] = [
-    "Switch2",
-    "Switch3",
-    "Switch4",
-    "Switch5",
-    "Switch6",
-    "Precondition",
-    "LoopInt",
-    "LoopDouble",
-    "LoopString",
-    "LoopBool",
-    "SkipUnlessUpdated",
-    "WaitValueUpdate",
-];
+const UNSUPPORTED: [&str; 2] = ["SkipUnlessUpdated", "WaitValueUpdate"];
 
 /// v3 attribute names of built-in nodes and their v4 names.
 const RENAMED_ATTRIBUTES: [(&str, &str, &str); 2] = [

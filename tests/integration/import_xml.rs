@@ -68,8 +68,9 @@ fn crossdoor_with_an_open_door() {
 fn remapping_scripts_v3_names_and_reported_leftovers() {
     let imported = import_xml(&fixture("remap.xml")).unwrap();
     assert_eq!(imported.issues.len(), 1, "{:?}", imported.issues);
-    assert_eq!(imported.issues[0].line, 9);
-    assert!(imported.issues[0].message.contains("Switch2"));
+    assert_eq!(imported.issues[0].line, 10);
+    assert!(imported.issues[0].message.contains("SkipUnlessUpdated"));
+    assert!(imported.yaml.contains("Switch2:"), "{}", imported.yaml);
     let mut test = TreeTest::builder(Registry::with_builtins())
         .mock(
             "CloseGripper",
@@ -78,7 +79,8 @@ fn remapping_scripts_v3_names_and_reported_leftovers() {
         .mock("Report", vec![MockOutcome::success()])
         .load_str(&imported.yaml)
         .unwrap();
-    // The Switch2 became AlwaysFailure, so the tree fails after everything before it ran.
+    // x is unset, so the Switch2 takes its default; the SkipUnlessUpdated became
+    // AlwaysFailure, so the tree fails after everything before it ran.
     assert_eq!(test.run(20), Status::Failure);
     assert_eq!(test.calls("CloseGripper"), 2);
     assert_eq!(test.calls("report_done"), 1);
@@ -97,4 +99,36 @@ fn broken_xml_is_reported_with_its_line() {
             .unwrap_err();
     assert_eq!(err.line, 4, "{}", err.message);
     assert!(import_xml("<tree/>").is_err());
+}
+
+#[test]
+fn switch_loop_precondition_and_try_catch_import_as_themselves() {
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Script code="sum := 0; mode := 'b'"/>
+      <LoopInt queue="1;2;3" value="{v}"><Script code="sum := sum + v"/></LoopInt>
+      <Switch2 variable="{mode}" case_1="a" case_2="b">
+        <AlwaysFailure/><SetBlackboard output_key="picked" value="b"/><AlwaysFailure/>
+      </Switch2>
+      <Precondition if="sum == 6" else="FAILURE"><AlwaysSuccess/></Precondition>
+      <ForceSuccess>
+        <TryCatch catch_on_halt="false"><AlwaysFailure/><Script code="caught := 1"/></TryCatch>
+      </ForceSuccess>
+    </Sequence>
+  </BehaviorTree>
+</root>"#;
+    let imported = import_xml(xml).unwrap();
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
+    for kind in ["LoopInt:", "Switch2:", "Precondition:", "TryCatch:"] {
+        assert!(imported.yaml.contains(kind), "{kind}\n{}", imported.yaml);
+    }
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.run(20), Status::Success);
+    assert_eq!(test.ticks(), 4, "one element a tick, then the empty queue");
+    assert_eq!(test.blackboard().get("sum"), Some(Value::from(6)));
+    assert_eq!(test.blackboard().get("picked"), Some(Value::from("b")));
+    assert_eq!(test.blackboard().get("caught"), Some(Value::from(1)));
 }

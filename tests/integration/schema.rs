@@ -59,3 +59,27 @@ fn broken_trees_are_rejected() {
     let fine = "trees: { M: { root: { RetryUntilSuccessful: { num_attempts: \"{n}\", _skipIf: \"done\", child: { Inner: { x: 1 } } } } } }";
     assert!(validator.is_valid(&as_json(fine)));
 }
+
+#[test]
+fn the_btcpp_nodes_are_in_the_schema() {
+    let validator = validator();
+    let fine = [
+        "trees: { M: { root: { Switch2: { variable: \"{x}\", case_1: a, children: [AlwaysSuccess, AlwaysSuccess, AlwaysSuccess] } } } }",
+        "trees: { M: { root: { LoopInt: { queue: [1, 2], value: \"{v}\", child: AlwaysSuccess } } } }",
+        "trees: { M: { root: { LoopString: { queue: \"a;b\", if_empty: SKIPPED, child: AlwaysSuccess } } } }",
+        "trees: { M: { root: { Precondition: { if: \"x > 1\", else: SUCCESS, child: AlwaysSuccess } } } }",
+        "trees: { M: { root: { TryCatch: { catch_on_halt: true, children: [AlwaysSuccess, AlwaysFailure] } } } }",
+    ];
+    for yaml in fine {
+        assert!(validator.is_valid(&as_json(yaml)), "rejected: {yaml}");
+    }
+    let broken = [
+        "trees: { M: { root: { Switch2: { variable: \"{x}\", case_9: a, children: [AlwaysSuccess] } } } }",
+        "trees: { M: { root: { LoopInt: { queue: [1], value: 3, child: AlwaysSuccess } } } }",
+        "trees: { M: { root: { Precondition: { else: SUCCESS, child: AlwaysSuccess } } } }",
+        "trees: { M: { root: { TryCatch: { catch_on_halt: maybe, children: [AlwaysSuccess] } } } }",
+    ];
+    for yaml in broken {
+        assert!(!validator.is_valid(&as_json(yaml)), "accepted: {yaml}");
+    }
+}
