@@ -1,0 +1,22 @@
+# Ported from BehaviorTree.CPP tests/gtest_switch.cpp, TEST_F(SwitchTest, ActionFailure).
+# AsyncActionTest (200 ms) is a mock running for one tick; the test's sleeps are ticks.
+description: "The selected child's failure is the switch's; all children end idle."
+inline:
+  trees:
+    Main:
+      root:
+        Switch2:
+          name: simple_switch
+          variable: "{my_var}"
+          case_1: "1"
+          case_2: "42"
+          children: [action_1, action_42, action_default]
+blackboard: { my_var: "1" }
+mocks:
+  action_1: [{running: 1, then: failure}]
+  action_42: [{running: 1, then: success}]
+  action_default: [{running: 1, then: success}]
+expect:
+  status: failure
+  statuses: [running, failure]
+  calls: { action_1: 1, action_42: 0, action_default: 0 }
