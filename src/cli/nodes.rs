@@ -29,7 +29,14 @@ pub fn run(args: NodesArgs) -> anyhow::Result<ExitCode> {
                 Category::Control {
                     min,
                     max: Some(max),
+                } if min == max => format!(" [{min} children]"),
+                Category::Control {
+                    min,
+                    max: Some(max),
                 } => format!(" [{min}-{max} children]"),
+                Category::Control { min, max: None } if min > 1 => {
+                    format!(" [at least {min} children]")
+                }
                 _ => String::new(),
             };
             println!("  {}{children} — {}", spec.kind, spec.description);
