@@ -22,7 +22,13 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<ExitCode> {
     let mut ok = true;
     for path in &args.trees {
         let registry = palette::registry(args.skills.as_deref(), Some(path))?;
-        match TreeSet::load_file(path, &registry, None) {
+        // Building each tree (nothing is ticked) runs the checks of node
+        // parameters only the builders make: a literal loop queue, a status
+        // name, a reason code.
+        let checked = TreeSet::load_file(path, &registry, None)
+            .map_err(|e| e.to_string())
+            .and_then(|set| built(&set).map(|()| set));
+        match checked {
             Ok(set) => {
                 let nodes: usize = set.trees.values().map(|t| t.root.count()).sum();
                 println!(
@@ -43,4 +49,13 @@ pub fn run(args: ValidateArgs) -> anyhow::Result<ExitCode> {
     } else {
         ExitCode::FAILURE
     })
+}
+
+/// Builds every tree of the set, for its build errors.
+fn built(set: &TreeSet) -> Result<(), String> {
+    for name in set.trees.keys() {
+        set.instantiate(name, Default::default())
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
 }

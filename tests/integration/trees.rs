@@ -33,3 +33,25 @@ fn a_broken_tree_is_rejected_with_its_position() {
     assert!(err.contains("trees/broken.yaml:6:25: unknown port 'door_clas' of 'DetectDoor' (did you mean 'door_class'?)"), "{err}");
     assert!(err.contains("trees/broken.yaml:7:53: port 'standoff_m' of 'ReachIK': expected a number, found 'near'"), "{err}");
 }
+
+#[test]
+fn validate_reports_what_only_building_the_tree_finds() {
+    let dir = std::env::temp_dir().join(format!("jamb-validate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad_queue.yaml");
+    std::fs::write(
+        &path,
+        "trees:\n  Main:\n    root:\n      LoopInt: { queue: \"1;two\", child: AlwaysSuccess }\n",
+    )
+    .unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_jamb"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .arg("validate")
+        .arg(&path)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert!(stderr.contains("'two' is not an integer"), "{stderr}");
+    std::fs::remove_dir_all(&dir).ok();
+}
