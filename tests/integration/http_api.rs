@@ -11,31 +11,11 @@ use std::time::Duration;
 use futures::StreamExt;
 use jamb::backends::sim::SimBackend;
 use jamb::frontends::http::{HttpServer, Settings, Token};
-use jamb::mission::{DetectorChoice, Executive, MissionConfig};
-use jamb::perception::geometric_detector::GeometricDetectorParams;
-use jamb::skills::DoorDetector;
+use jamb::mission::Executive;
 use reqwest::StatusCode;
 use serde_json::{json, Value};
 
 const TOKEN: &str = "kitchen-s3cret";
-
-/// A tree that keeps the arm and head moving until cancelled.
-const KEEP_MOVING: &str = "
-main: KeepMoving
-trees:
-  KeepMoving:
-    ports:
-      cycles: { type: int, default: 100000 }
-    root:
-      Repeat:
-        num_cycles: \"{cycles}\"
-        child:
-          ForceSuccess:
-            Sequence:
-              - LookAt: { pan_rad: 0.6 }
-              - Retreat: { distance_m: 0.1 }
-              - LookAt: { pan_rad: -0.6 }
-";
 
 fn tempdir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("jamb-http-{name}-{}", std::process::id()));
@@ -44,22 +24,8 @@ fn tempdir(name: &str) -> PathBuf {
     dir
 }
 
-/// An executive on the default home with the geometric detector, the project's trees and
-/// a directory holding `keep_moving`.
-/// An executive on a fresh default home, and the simulator behind it (for truth only).
 fn executive(dir: &Path) -> (Arc<Executive>, SimBackend) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let extra = dir.join("trees");
-    std::fs::create_dir_all(&extra).unwrap();
-    std::fs::write(extra.join("keep_moving.yaml"), KEEP_MOVING).unwrap();
-    let mut config = MissionConfig::defaults_in(root);
-    config.detector = DetectorChoice::Geometric;
-    config.data_dir = Some(dir.join("data"));
-    config.trees.push(extra);
-    let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
-    let sim = SimBackend::default_home().unwrap();
-    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
-    (Arc::new(exec), sim)
+    crate::sim_support::front_end_executive(dir)
 }
 
 fn settings(token: Option<&str>, allow_preempt: bool) -> Settings {

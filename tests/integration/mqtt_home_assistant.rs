@@ -10,30 +10,11 @@ use std::process::{Child, Command, Stdio};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use jamb::backends::sim::SimBackend;
 use jamb::frontends::mqtt::{MqttBridge, MqttSettings};
-use jamb::mission::{DetectorChoice, Executive, MissionConfig, MqttConfig};
-use jamb::perception::geometric_detector::GeometricDetectorParams;
-use jamb::skills::DoorDetector;
+use jamb::mission::{Executive, MqttConfig};
 use rumqttc::{AsyncClient, Event, MqttOptions, Packet, QoS};
 use serde_json::Value;
 use tokio::sync::mpsc;
-
-/// A tree that keeps the head and base moving until cancelled.
-const KEEP_MOVING: &str = "
-main: KeepMoving
-trees:
-  KeepMoving:
-    root:
-      Repeat:
-        num_cycles: 100000
-        child:
-          ForceSuccess:
-            Sequence:
-              - LookAt: { pan_rad: 0.6 }
-              - Retreat: { distance_m: 0.1 }
-              - LookAt: { pan_rad: -0.6 }
-";
 
 fn mosquitto() -> Option<PathBuf> {
     [
@@ -205,20 +186,8 @@ impl Watcher {
     }
 }
 
-/// An executive on a fresh default home with the geometric detector, the project's
-/// trees and `keep_moving`.
 fn executive(dir: &Path) -> Arc<Executive> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let extra = dir.join("trees");
-    std::fs::create_dir_all(&extra).unwrap();
-    std::fs::write(extra.join("keep_moving.yaml"), KEEP_MOVING).unwrap();
-    let mut config = MissionConfig::defaults_in(root);
-    config.detector = DetectorChoice::Geometric;
-    config.data_dir = Some(dir.join("data"));
-    config.trees.push(extra);
-    let detector = Arc::new(DoorDetector::Geometric(GeometricDetectorParams::default()));
-    let sim = SimBackend::default_home().unwrap();
-    Arc::new(Executive::with_robot(config, sim.robot(), detector).unwrap())
+    crate::sim_support::front_end_executive(dir).0
 }
 
 fn settings(url: &str) -> MqttSettings {

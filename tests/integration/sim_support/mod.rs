@@ -174,3 +174,45 @@ pub fn executive_in(world: &str, data: &std::path::Path) -> (jamb::mission::Exec
     let exec = jamb::mission::Executive::with_robot(config, sim.robot(), detector).unwrap();
     (exec, sim)
 }
+
+/// A tree that keeps the arm and head moving until cancelled (a mission that is running
+/// whenever a front-end test looks).
+pub const KEEP_MOVING: &str = "
+main: KeepMoving
+trees:
+  KeepMoving:
+    ports:
+      cycles: { type: int, default: 100000 }
+    root:
+      Repeat:
+        num_cycles: \"{cycles}\"
+        child:
+          ForceSuccess:
+            Sequence:
+              - LookAt: { pan_rad: 0.6 }
+              - Retreat: { distance_m: 0.1 }
+              - LookAt: { pan_rad: -0.6 }
+";
+
+/// The executive front-end tests serve: a fresh default home with the geometric detector,
+/// the project's trees and a directory under `dir` holding `keep_moving`, the semantic map in
+/// `dir/data`; and the simulator behind it (for truth only).
+pub fn front_end_executive(
+    dir: &std::path::Path,
+) -> (std::sync::Arc<jamb::mission::Executive>, SimBackend) {
+    use jamb::mission::{DetectorChoice, Executive, MissionConfig};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let extra = dir.join("trees");
+    std::fs::create_dir_all(&extra).unwrap();
+    std::fs::write(extra.join("keep_moving.yaml"), KEEP_MOVING).unwrap();
+    let mut config = MissionConfig::defaults_in(root);
+    config.detector = DetectorChoice::Geometric;
+    config.data_dir = Some(dir.join("data"));
+    config.trees.push(extra);
+    let detector = std::sync::Arc::new(jamb::skills::DoorDetector::Geometric(
+        jamb::perception::geometric_detector::GeometricDetectorParams::default(),
+    ));
+    let sim = SimBackend::default_home().unwrap();
+    let exec = Executive::with_robot(config, sim.robot(), detector).unwrap();
+    (std::sync::Arc::new(exec), sim)
+}
