@@ -20,11 +20,11 @@ use super::btcpp::{
     SHARED_BUILTINS,
 };
 use super::conditions::ConditionKind;
-use super::loader::{Arg, ResolvedNode, ResolvedTree, TreeSet};
+use super::loader::{split_location, Arg, ResolvedNode, ResolvedTree, TreeSet};
 use super::ports::{entry_reference, PortDirection, PortSpec, PortType};
 use super::registry::{Category, NodeSpec};
 use super::xml_writer::{comment_text, forbidden_char, is_xml_name, render, Element, XmlNode};
-use super::yaml::{parse_documents, source_notes, Mark, YamlKind};
+use super::yaml::{parse_documents, source_notes, YamlKind};
 
 /// How much of something the XML keeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -607,15 +607,6 @@ fn mentions(code: &str, word: &str) -> bool {
 
 fn file_of(location: &str) -> String {
     split_location(location).0
-}
-
-/// `file:line:column` split into the file and the position.
-fn split_location(location: &str) -> (String, Mark) {
-    let mut parts = location.rsplitn(3, ':');
-    let col = parts.next().and_then(|c| c.parse().ok()).unwrap_or(0);
-    let line = parts.next().and_then(|l| l.parse().ok()).unwrap_or(0);
-    let file = parts.next().unwrap_or(location).to_string();
-    (file, Mark { line, col })
 }
 
 #[cfg(test)]

@@ -494,22 +494,22 @@ fn yaml_flow(value: &Value) -> String {
 /// The XML comments right before `node` (after the previous element), as
 /// YAML comment lines at `indent`.
 fn comments_before(node: Node, indent: usize, out: &mut String) {
-    let mut texts: Vec<&str> = node
-        .prev_siblings()
-        .skip(1)
-        .take_while(|n| !n.is_element())
-        .filter(|n| n.is_comment())
-        .filter_map(|n| n.text())
-        .collect();
-    texts.reverse();
-    write_comments(&texts, indent, out);
+    comments_back_to_element(node.prev_siblings().skip(1), indent, out);
 }
 
 /// The XML comments after the last element child of `node`.
 fn comments_after(node: Node, indent: usize, out: &mut String) {
-    let mut texts: Vec<&str> = node
-        .children()
-        .rev()
+    comments_back_to_element(node.children().rev(), indent, out);
+}
+
+/// The comments among `backwards` (nodes walked back from a point) up to the first
+/// element, written in document order.
+fn comments_back_to_element<'a, 'i: 'a>(
+    backwards: impl Iterator<Item = Node<'a, 'i>>,
+    indent: usize,
+    out: &mut String,
+) {
+    let mut texts: Vec<&str> = backwards
         .take_while(|n| !n.is_element())
         .filter(|n| n.is_comment())
         .filter_map(|n| n.text())

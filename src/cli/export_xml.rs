@@ -6,7 +6,6 @@ use std::process::ExitCode;
 use anyhow::Context;
 
 use crate::bt::export_xml::{export_xml, IssueKind};
-use crate::bt::TreeSet;
 
 use super::palette;
 
@@ -31,14 +30,9 @@ pub struct ExportXmlArgs {
 }
 
 pub fn run(args: ExportXmlArgs) -> anyhow::Result<ExitCode> {
-    let tree = palette::tree_file(&args.tree)?;
-    let registry = palette::registry(args.skills.as_deref(), Some(&tree))?;
-    let set = match TreeSet::load_file(&tree, &registry, args.main.as_deref()) {
-        Ok(set) => set,
-        Err(errors) => {
-            eprintln!("{errors}");
-            return Ok(ExitCode::FAILURE);
-        }
+    let Some(set) = palette::load_tree(&args.tree, args.skills.as_deref(), args.main.as_deref())?
+    else {
+        return Ok(ExitCode::FAILURE);
     };
     let exported = export_xml(&set, &|label| {
         crate::files::read_to_string(std::path::Path::new(label)).ok()

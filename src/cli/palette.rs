@@ -64,3 +64,21 @@ pub fn registry(skills: Option<&Path>, tree: Option<&Path>) -> anyhow::Result<Re
     }
     Ok(registry)
 }
+
+/// Loads a tree argument ([`tree_file`]) against the palette of [`registry`]; load errors
+/// are printed (`file:line:column: message`) and give `None`.
+pub fn load_tree(
+    arg: &Path,
+    skills: Option<&Path>,
+    main: Option<&str>,
+) -> anyhow::Result<Option<crate::bt::TreeSet>> {
+    let tree = tree_file(arg)?;
+    let registry = registry(skills, Some(&tree))?;
+    match crate::bt::TreeSet::load_file(&tree, &registry, main) {
+        Ok(set) => Ok(Some(set)),
+        Err(errors) => {
+            eprintln!("{errors}");
+            Ok(None)
+        }
+    }
+}

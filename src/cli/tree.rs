@@ -35,14 +35,9 @@ pub struct TreeArgs {
 }
 
 pub fn run(args: TreeArgs) -> anyhow::Result<ExitCode> {
-    let tree = palette::tree_file(&args.tree)?;
-    let registry = palette::registry(args.skills.as_deref(), Some(&tree))?;
-    let set = match TreeSet::load_file(&tree, &registry, args.main.as_deref()) {
-        Ok(set) => set,
-        Err(errors) => {
-            eprintln!("{errors}");
-            return Ok(ExitCode::FAILURE);
-        }
+    let Some(set) = palette::load_tree(&args.tree, args.skills.as_deref(), args.main.as_deref())?
+    else {
+        return Ok(ExitCode::FAILURE);
     };
     if args.svg {
         let svg = figure_svg(&from_tree_set(&set, args.expand));

@@ -10,6 +10,8 @@ mod parse_node;
 mod resolved;
 mod validate;
 
+pub(crate) use validate::split_location;
+
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;

@@ -458,7 +458,8 @@ pub fn check_cycles(trees: &BTreeMap<String, ResolvedTree>, diag: &mut Diagnosti
     }
 }
 
-fn split_location(location: &str) -> (String, Mark) {
+/// `file:line:column` split into the file and the position.
+pub(crate) fn split_location(location: &str) -> (String, Mark) {
     let mut parts = location.rsplitn(3, ':');
     let col = parts.next().and_then(|c| c.parse().ok()).unwrap_or(0);
     let line = parts.next().and_then(|l| l.parse().ok()).unwrap_or(0);

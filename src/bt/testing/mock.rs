@@ -36,6 +36,14 @@ impl MockOutcome {
         MockOutcome::Failure(Failure::new(code, "mocked failure"))
     }
 
+    /// Running on every tick until halted (a success if ever left to finish).
+    pub fn running_until_halted() -> Self {
+        MockOutcome::Running {
+            ticks: None,
+            then: Box::new(MockOutcome::success()),
+        }
+    }
+
     pub fn running_then(ticks: u32, then: MockOutcome) -> Self {
         MockOutcome::Running {
             ticks: Some(ticks),
@@ -61,7 +69,7 @@ impl MockOutcome {
                 "success" => Ok(MockOutcome::success()),
                 "failure" => Ok(MockOutcome::Failure(Failure::new("MockFailure", "mocked failure"))),
                 "skipped" => Ok(MockOutcome::Skipped),
-                "running" => Ok(MockOutcome::Running { ticks: None, then: Box::new(MockOutcome::success()) }),
+                "running" => Ok(MockOutcome::running_until_halted()),
                 other => Err(format!("unknown mock outcome '{other}' (success, failure, skipped, running, or a mapping)")),
             };
         }
@@ -246,10 +254,7 @@ pub fn parse_outcome_list(text: &str) -> Result<Vec<MockOutcome>, String> {
             (Some("failure"), Some(code), None) if !code.is_empty() => {
                 Ok(MockOutcome::failure(code))
             }
-            (Some("running"), None, _) => Ok(MockOutcome::Running {
-                ticks: None,
-                then: Box::new(MockOutcome::success()),
-            }),
+            (Some("running"), None, _) => Ok(MockOutcome::running_until_halted()),
             (Some("running"), Some(n), rest) => {
                 let ticks = n
                     .parse::<u32>()

@@ -16,20 +16,8 @@ trees:
 #[test]
 fn halting_goes_deepest_first() {
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock(
-            "A",
-            vec![MockOutcome::Running {
-                ticks: None,
-                then: Box::new(MockOutcome::success()),
-            }],
-        )
-        .mock(
-            "B",
-            vec![MockOutcome::Running {
-                ticks: None,
-                then: Box::new(MockOutcome::success()),
-            }],
-        )
+        .mock("A", vec![MockOutcome::running_until_halted()])
+        .mock("B", vec![MockOutcome::running_until_halted()])
         .load_str(TREE)
         .unwrap();
     assert_eq!(test.tick(), Status::Running);
@@ -57,13 +45,7 @@ fn halting_goes_deepest_first() {
 #[test]
 fn a_finished_control_node_leaves_no_child_running() {
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock(
-            "A",
-            vec![MockOutcome::Running {
-                ticks: None,
-                then: Box::new(MockOutcome::success()),
-            }],
-        )
+        .mock("A", vec![MockOutcome::running_until_halted()])
         .mock("B", vec![MockOutcome::failure("Latched")])
         .load_str("trees: { M: { root: { Parallel: [A, B] } } }")
         .unwrap();

@@ -49,13 +49,7 @@ fn a_script_error_fails_with_script_error() {
 fn after_a_halt_the_condition_is_checked_again() {
     let yaml = "trees: { M: { root: { Precondition: { if: \"a == 1\", child: Act } } } }";
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock(
-            "Act",
-            vec![MockOutcome::Running {
-                ticks: None,
-                then: Box::new(MockOutcome::success()),
-            }],
-        )
+        .mock("Act", vec![MockOutcome::running_until_halted()])
         .entry("a", 1)
         .load_str(yaml)
         .unwrap();

@@ -64,13 +64,7 @@ fn a_case_may_be_an_entry_and_an_unset_case_matches_nothing() {
 #[test]
 fn a_changed_match_halts_the_running_child_and_failures_keep_their_reason() {
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock(
-            "A",
-            vec![MockOutcome::Running {
-                ticks: None,
-                then: Box::new(MockOutcome::success()),
-            }],
-        )
+        .mock("A", vec![MockOutcome::running_until_halted()])
         .mock("B", vec![MockOutcome::success()])
         .mock("C", vec![MockOutcome::success()])
         .mock("D", vec![MockOutcome::failure("NoDoorFound")])

@@ -3,13 +3,6 @@ use crate::bt::{Registry, Status};
 
 use super::errors;
 
-fn running() -> MockOutcome {
-    MockOutcome::Running {
-        ticks: None,
-        then: Box::new(MockOutcome::success()),
-    }
-}
-
 #[test]
 fn the_node_fails_with_the_try_reason_whatever_the_catch_does() {
     for catch in [
@@ -49,7 +42,7 @@ fn catch_on_halt_cleans_up_without_changing_the_halting_reason() {
             "Guard",
             vec![MockOutcome::success(), MockOutcome::failure("DoorMoved")],
         )
-        .mock("Work", vec![running()])
+        .mock("Work", vec![MockOutcome::running_until_halted()])
         .mock("Catch", vec![MockOutcome::failure("CleanupFailed")])
         .load_str(yaml)
         .unwrap();
@@ -66,8 +59,8 @@ fn a_running_cleanup_on_halt_is_halted_and_a_halt_in_the_catch_does_not_restart_
     let yaml =
         "trees: { M: { root: { TryCatch: { catch_on_halt: \"{c}\", children: [Work, Catch] } } } }";
     let mut test = TreeTest::builder(Registry::with_builtins())
-        .mock("Work", vec![running()])
-        .mock("Catch", vec![running()])
+        .mock("Work", vec![MockOutcome::running_until_halted()])
+        .mock("Catch", vec![MockOutcome::running_until_halted()])
         .entry("c", true)
         .load_str(yaml)
         .unwrap();
@@ -77,7 +70,7 @@ fn a_running_cleanup_on_halt_is_halted_and_a_halt_in_the_catch_does_not_restart_
 
     let mut test = TreeTest::builder(Registry::with_builtins())
         .mock("Work", vec![MockOutcome::failure("GraspMissed")])
-        .mock("Catch", vec![running()])
+        .mock("Catch", vec![MockOutcome::running_until_halted()])
         .entry("c", true)
         .load_str(yaml)
         .unwrap();

@@ -206,14 +206,7 @@ fn on_command(shared: &Arc<Shared>, topic: &str, payload: Vec<u8>) {
         let response = match shared.executive.running() {
             Some(running) => {
                 running.cancel();
-                Response {
-                    command: "cancel",
-                    accepted: true,
-                    id: Some(running.id().to_string()),
-                    tree: Some(running.tree().to_string()),
-                    error: None,
-                    port: None,
-                }
+                Response::accepted("cancel", running.id(), running.tree())
             }
             None => Response::refused("cancel", None, "no mission is running"),
         };
@@ -298,15 +291,7 @@ async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
     };
     let handle = mission.handle();
     let id = handle.id().to_string();
-    let accepted = Response {
-        command: "start",
-        accepted: true,
-        id: Some(id.clone()),
-        tree: Some(tree.clone()),
-        error: None,
-        port: None,
-    };
-    respond(&shared, &accepted).await;
+    respond(&shared, &Response::accepted("start", &id, &tree)).await;
     publish_mission(
         &shared,
         &MissionMessage::running(&id, &tree, &handle.progress()),

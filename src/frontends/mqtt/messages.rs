@@ -47,6 +47,18 @@ pub struct Response {
 }
 
 impl Response {
+    /// A command carried out, for the mission `id` of `tree`.
+    pub fn accepted(command: &'static str, id: &str, tree: &str) -> Self {
+        Response {
+            command,
+            accepted: true,
+            id: Some(id.to_string()),
+            tree: Some(tree.to_string()),
+            error: None,
+            port: None,
+        }
+    }
+
     pub fn refused(command: &'static str, tree: Option<&str>, error: impl Into<String>) -> Self {
         Response {
             command,
