@@ -17,6 +17,8 @@ pub mod knn_grid;
 pub mod letterbox;
 pub mod model_card;
 pub mod nms;
+pub mod organized_knn;
+pub mod organized_roi;
 pub mod outlier_removal;
 pub mod pcd;
 pub mod pipeline;

@@ -11,6 +11,8 @@ use nalgebra::Point3;
 use super::error::{PerceptionError, Result};
 use super::kdtree::PointTree;
 use super::knn_grid::KnnGrid;
+use super::organized_knn::mean_knn_distances;
+use super::organized_roi::OrganizedRoi;
 
 /// Parameters of the filter. The thesis uses `k = 50`, `α = 1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,12 +44,27 @@ pub fn remove_statistical_outliers(
         .collect())
 }
 
-/// `mask[i]` is true when point `i` passes the filter.
-pub fn statistical_inlier_mask(
-    points: &[Point3<f64>],
+/// [`remove_statistical_outliers`] of an organized ROI's points, with the same result, found
+/// from image neighbourhoods ([`mean_knn_distances`]): several times faster on camera frames.
+pub fn remove_statistical_outliers_organized(
+    roi: &OrganizedRoi,
     params: &OutlierRemovalParams,
-) -> Result<Vec<bool>> {
-    const STAGE: &str = "statistical outlier removal";
+) -> Result<Vec<Point3<f64>>> {
+    check(roi.points(), params)?;
+    let k = params.k.min(roi.len() - 1);
+    let mean_dist = mean_knn_distances(roi, k, STAGE)?;
+    let keep = threshold(&mean_dist, params.alpha);
+    Ok(roi
+        .points()
+        .iter()
+        .zip(&keep)
+        .filter_map(|(p, k)| k.then_some(*p))
+        .collect())
+}
+
+const STAGE: &str = "statistical outlier removal";
+
+fn check(points: &[Point3<f64>], params: &OutlierRemovalParams) -> Result<()> {
     if params.k == 0 {
         return Err(PerceptionError::InvalidParameter {
             name: "k",
@@ -73,6 +90,15 @@ pub fn statistical_inlier_mask(
             reason: "contain non-finite coordinates (extract the ROI first)".into(),
         });
     }
+    Ok(())
+}
+
+/// `mask[i]` is true when point `i` passes the filter.
+pub fn statistical_inlier_mask(
+    points: &[Point3<f64>],
+    params: &OutlierRemovalParams,
+) -> Result<Vec<bool>> {
+    check(points, params)?;
     let n = points.len();
     let k = params.k.min(n - 1);
     let mean_dist: Vec<f64> = match KnnGrid::for_knn(points, k, STAGE)? {
@@ -93,8 +119,14 @@ pub fn statistical_inlier_mask(
                 .collect()
         }
     };
+    Ok(threshold(&mean_dist, params.alpha))
+}
+
+/// Keeps `d̄_i ≤ μ + α·σ` (at least two distances).
+fn threshold(mean_dist: &[f64], alpha: f64) -> Vec<bool> {
+    let n = mean_dist.len();
     let mu = mean_dist.iter().sum::<f64>() / n as f64;
     let var = mean_dist.iter().map(|d| (d - mu) * (d - mu)).sum::<f64>() / (n - 1) as f64;
-    let threshold = mu + params.alpha * var.sqrt();
-    Ok(mean_dist.iter().map(|d| *d <= threshold).collect())
+    let threshold = mu + alpha * var.sqrt();
+    mean_dist.iter().map(|d| *d <= threshold).collect()
 }

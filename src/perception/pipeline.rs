@@ -11,11 +11,15 @@
 //! pose are built in `odom` with that door's normal. A handle with no door uses the normal of
 //! its own RANSAC plane.
 //!
-//! Two choices beyond the thesis, both for speed or robustness and both configurable: large
+//! Choices beyond the thesis, for speed, accuracy or robustness, all configurable: large
 //! door boxes are sampled with a pixel stride so at most `max_door_roi_points` enter the
-//! k-nearest-neighbour filter (a door plane needs thousands of points, not a hundred
-//! thousand); and the handle points are taken from the denoised ROI (not the raw one) and
-//! reduced to their largest cluster, so flying pixels do not pull the centroid.
+//! k-nearest-neighbour filter (RANSAC needs thousands of points, not a hundred thousand);
+//! the door plane is then refitted by least squares on every pixel of the box within the
+//! RANSAC threshold of it (`door_refit_passes`), so the normal has the precision of the whole
+//! box; the nearest neighbours of the filter come from image neighbourhoods
+//! ([`organized_knn`](super::organized_knn), exact); and the handle points are taken from the
+//! denoised ROI (not the raw one) and reduced to their largest cluster, so flying pixels do
+//! not pull the centroid.
 
 use std::time::{Duration, Instant};
 
@@ -28,9 +32,11 @@ use super::error::{PerceptionError, Result};
 use super::grasp::{
     grasp_pose, handle_frame, normal_away_from_camera, HandleOrientation, GRASP_STANDOFF,
 };
-use super::outlier_removal::{remove_statistical_outliers, OutlierRemovalParams};
+use super::organized_roi::OrganizedRoi;
+use super::outlier_removal::{remove_statistical_outliers_organized, OutlierRemovalParams};
+use super::plane::{Plane, ScatterSums};
 use super::ransac_plane::{ransac_plane, RansacParams};
-use super::roi::{extract_roi_into, stride_for_budget};
+use super::roi::{stride_for_budget, PixelBox};
 use super::voxel_grid::voxel_downsample;
 
 /// Parameters of the whole pipeline (defaults follow the thesis where it gives numbers).
@@ -48,6 +54,9 @@ pub struct PipelineParams {
     pub handle_cluster: ClusterParams,
     /// Door boxes are strided down to at most this many pixels.
     pub max_door_roi_points: usize,
+    /// Least-squares refits of the door plane on every pixel of its box within the RANSAC
+    /// threshold (0: keep RANSAC's refit on the downsampled inliers).
+    pub door_refit_passes: usize,
     /// Fewer handle points than this is "no handle found".
     pub min_handle_points: usize,
     /// Handle points stand at least this far in front of the door surface (metres); it keeps
@@ -70,6 +79,7 @@ impl Default for PipelineParams {
                 max_size: usize::MAX,
             },
             max_door_roi_points: 8192,
+            door_refit_passes: 2,
             min_handle_points: 10,
             handle_min_offset: 0.02,
             grasp_standoff: GRASP_STANDOFF,
@@ -88,7 +98,8 @@ pub struct DoorEstimate {
     pub normal: Unit<Vector3<f64>>,
     /// Centroid of the plane's inliers.
     pub centroid: Point3<f64>,
-    /// Number of RANSAC inliers (after downsampling).
+    /// Number of the plane's inliers: the box's pixels of the final refit, or RANSAC's
+    /// downsampled inliers when there is no refit.
     pub inliers: usize,
 }
 
@@ -138,6 +149,8 @@ pub struct StageTimings {
     pub downsample: Duration,
     /// RANSAC plane fits.
     pub ransac: Duration,
+    /// Least-squares refits of door planes on the full box.
+    pub refit: Duration,
     /// Handle point extraction (plane outliers, clustering, centroid).
     pub handle_points: Duration,
     /// Door assignment, handle frames and grasp poses.
@@ -148,12 +161,13 @@ pub struct StageTimings {
 
 impl StageTimings {
     /// `(name, duration)` for every stage, `total` last.
-    pub fn stages(&self) -> [(&'static str, Duration); 7] {
+    pub fn stages(&self) -> [(&'static str, Duration); 8] {
         [
             ("roi", self.roi),
             ("outlier_removal", self.outlier_removal),
             ("downsample", self.downsample),
             ("ransac", self.ransac),
+            ("refit", self.refit),
             ("handle_points", self.handle_points),
             ("grasp", self.grasp),
             ("total", self.total),
@@ -212,14 +226,11 @@ pub fn estimate_grasps(
     let mut doors = Vec::new();
     let mut observed = Vec::new();
     let mut skipped = Vec::new();
-    let mut roi = Vec::new();
     for (index, det) in detections.iter().enumerate() {
         let outcome = if det.is_handle() {
-            observe_handle(cloud, det, index, params, &camera, &mut roi, &mut t)
-                .map(|h| observed.push(h))
+            observe_handle(cloud, det, index, params, &camera, &mut t).map(|h| observed.push(h))
         } else {
-            observe_door(cloud, det, index, params, &camera, &mut roi, &mut t)
-                .map(|d| doors.push(d))
+            observe_door(cloud, det, index, params, &camera, &mut t).map(|d| doors.push(d))
         };
         if let Err(error) = outcome {
             skipped.push(Skipped {
@@ -275,16 +286,15 @@ fn observe_door(
     index: usize,
     params: &PipelineParams,
     camera: &Point3<f64>,
-    roi: &mut Vec<Point3<f64>>,
     t: &mut StageTimings,
 ) -> Result<DoorEstimate> {
     let t0 = Instant::now();
     let pixels = det.bbox.pixels();
     let stride = stride_for_budget(pixels.width(), pixels.height(), params.max_door_roi_points);
-    extract_roi_into(cloud, &pixels, stride, roi)?;
+    let roi = OrganizedRoi::extract(cloud, &pixels, stride)?;
     let t1 = Instant::now();
     t.roi += t1 - t0;
-    let denoised = remove_statistical_outliers(roi, &params.outlier_removal)?;
+    let denoised = remove_statistical_outliers_organized(&roi, &params.outlier_removal)?;
     let t2 = Instant::now();
     t.outlier_removal += t2 - t1;
     let filtered = voxel_downsample(&denoised, params.voxel_leaf)?;
@@ -292,15 +302,63 @@ fn observe_door(
     t.downsample += t3 - t2;
     let fit = ransac_plane(&filtered, &params.door_ransac)?;
     let inliers: Vec<Point3<f64>> = fit.inliers.iter().map(|&i| filtered[i]).collect();
-    let c = centroid(&inliers, "door plane inliers")?;
-    t.ransac += t3.elapsed();
+    let mut c = centroid(&inliers, "door plane inliers")?;
+    let mut plane = fit.plane;
+    let mut count = inliers.len();
+    let t4 = Instant::now();
+    t.ransac += t4 - t3;
+    for _ in 0..params.door_refit_passes {
+        let sums = plane_band_sums(
+            cloud,
+            &pixels,
+            &plane,
+            &c,
+            params.door_ransac.distance_threshold,
+        );
+        // A box whose pixels no longer support the plane keeps the last good one.
+        let (Ok(refined), Some(centre)) = (sums.fit(), sums.centroid()) else {
+            break;
+        };
+        (plane, c, count) = (refined, centre, sums.count());
+    }
+    t.refit += t4.elapsed();
     Ok(DoorEstimate {
         detection: index,
         class: det.class.clone(),
-        normal: normal_away_from_camera(fit.plane.normal, &c, camera),
+        normal: normal_away_from_camera(plane.normal, &c, camera),
         centroid: c,
-        inliers: inliers.len(),
+        inliers: count,
     })
+}
+
+/// The scatter sums of every finite pixel of `pixels` within `delta` of `plane`.
+fn plane_band_sums(
+    cloud: &OrganizedCloud,
+    pixels: &PixelBox,
+    plane: &Plane,
+    near: &Point3<f64>,
+    delta: f64,
+) -> ScatterSums {
+    let mut sums = ScatterSums::around(*near);
+    let width = cloud.width() as i64;
+    let (x0, x1) = (pixels.x_min.max(0), pixels.x_max.min(width - 1));
+    let (y0, y1) = (
+        pixels.y_min.max(0),
+        pixels.y_max.min(cloud.height() as i64 - 1),
+    );
+    if x0 > x1 || y0 > y1 {
+        return sums;
+    }
+    let all = cloud.points();
+    for y in y0..=y1 {
+        let row = &all[(y * width + x0) as usize..=(y * width + x1) as usize];
+        for p in row.iter().filter_map(super::cloud::finite_point) {
+            if plane.signed_distance(&p).abs() <= delta {
+                sums.add(&p);
+            }
+        }
+    }
+    sums
 }
 
 fn observe_handle(
@@ -309,14 +367,13 @@ fn observe_handle(
     index: usize,
     params: &PipelineParams,
     camera: &Point3<f64>,
-    roi: &mut Vec<Point3<f64>>,
     t: &mut StageTimings,
 ) -> Result<HandleObservation> {
     let t0 = Instant::now();
-    extract_roi_into(cloud, &det.bbox.pixels(), 1, roi)?;
+    let roi = OrganizedRoi::extract(cloud, &det.bbox.pixels(), 1)?;
     let t1 = Instant::now();
     t.roi += t1 - t0;
-    let denoised = remove_statistical_outliers(roi, &params.outlier_removal)?;
+    let denoised = remove_statistical_outliers_organized(&roi, &params.outlier_removal)?;
     let t2 = Instant::now();
     t.outlier_removal += t2 - t1;
     let fit = ransac_plane(&denoised, &params.handle_ransac)?;
@@ -365,7 +422,6 @@ fn observe_handle(
     })
 }
 
-/// The door a handle belongs to: among doors whose box contains the handle box's centre, the
 /// The grip point of a handle (see [`HandleEstimate::grip`]): the handle's thickness is
 /// the 2–98 % spread of its points across their longest in-plane direction, and the point
 /// is the centroid moved to `front − thickness / 2` along the plane normal `n` (towards
@@ -403,6 +459,7 @@ fn grip_point(points: &[Point3<f64>], c: &Point3<f64>, plane: &super::plane::Pla
     c - n * (plane.signed_distance(c) - depth)
 }
 
+/// The door a handle belongs to: among doors whose box contains the handle box's centre, the
 /// smallest box; if none contains it, the door with the nearest centroid.
 fn assign_door(
     handle: &Detection,
