@@ -19,6 +19,7 @@ use jamb::perception::cloud::colour_image;
 use jamb::perception::clustering::{euclidean_clusters, ClusterParams};
 use jamb::perception::detection::{BoundingBox, Detection, DEFAULT_CLASSES};
 use jamb::perception::letterbox::letterbox_into;
+use jamb::perception::organized_knn::mean_knn_distances_with_stats;
 use jamb::perception::organized_roi::OrganizedRoi;
 use jamb::perception::outlier_removal::{
     remove_statistical_outliers, remove_statistical_outliers_organized,
@@ -228,6 +229,14 @@ fn stages(bench: &Bench, params: &PipelineParams) {
         5,
         || remove_statistical_outliers(full.points(), &sor).unwrap(),
     );
+    let (_, search) = mean_knn_distances_with_stats(&full, sor.k, "bench").unwrap();
+    println!(
+        "   image windows settled {} points ({:.2} windows each), the k-d tree {} ({:.2}%)",
+        search.by_window,
+        search.windows_tried as f64 / (search.by_window + search.by_tree) as f64,
+        search.by_tree,
+        100.0 * search.by_tree as f64 / full.len() as f64
+    );
     // The same filter, the same points kept: the search differs, the answer must not.
     let a = remove_statistical_outliers_organized(&full, &sor).unwrap();
     let b = remove_statistical_outliers(extract_roi(cloud, &door_px, 1).unwrap().as_slice(), &sor)
@@ -352,6 +361,16 @@ fn main() {
         println!(
             "=> {:.0} frames/s on one core (thesis: 6 frames/s)",
             1.0 / ours.as_secs_f64()
+        );
+        let no_refit = PipelineParams {
+            door_refit_passes: 0,
+            ..PipelineParams::default()
+        };
+        whole(
+            &bench,
+            "estimate_grasps (no full-box refit of the door)",
+            &no_refit,
+            50,
         );
         let ours_full = whole(
             &bench,

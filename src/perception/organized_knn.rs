@@ -108,14 +108,35 @@ impl Separators {
     }
 }
 
+/// How [`mean_knn_distances`] found its answers.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct KnnSearchStats {
+    /// Points settled by an image window.
+    pub by_window: usize,
+    /// Points the k-d tree answered (flying pixels, isolated returns, non-camera grids).
+    pub by_tree: usize,
+    /// Window radii tried, summed over points (a point settled at its first try adds 1).
+    pub windows_tried: usize,
+}
+
 /// `out[i]` is the mean distance from point `i` of the ROI to its `k` nearest other points
 /// (`k` is clamped to `n − 1`), exactly as a brute-force search gives it.
 pub fn mean_knn_distances(roi: &OrganizedRoi, k: usize, stage: &'static str) -> Result<Vec<f64>> {
+    mean_knn_distances_with_stats(roi, k, stage).map(|(d, _)| d)
+}
+
+/// [`mean_knn_distances`], with how the answers were found.
+pub fn mean_knn_distances_with_stats(
+    roi: &OrganizedRoi,
+    k: usize,
+    stage: &'static str,
+) -> Result<(Vec<f64>, KnnSearchStats)> {
     let points = roi.points();
     let n = points.len();
     let k = k.min(n.saturating_sub(1));
+    let mut stats = KnnSearchStats::default();
     if k == 0 {
-        return Ok(vec![0.0; n]);
+        return Ok((vec![0.0; n], stats));
     }
     let (cols, rows) = roi.grid_size();
     let ratio = |i: usize, a: f64| {
@@ -125,37 +146,24 @@ pub fn mean_knn_distances(roi: &OrganizedRoi, k: usize, stage: &'static str) -> 
     let col_seps = Separators::measure(cols, n, |i| ratio(i, points[i].x), |i| roi.cell_of(i).0);
     let row_seps = Separators::measure(rows, n, |i| ratio(i, points[i].y), |i| roi.cell_of(i).1);
     let (xs, ys, zs) = roi.grid();
-    // The smallest window holding k others, then two larger ones before the k-d tree.
-    let r0 = (1..).find(|r| (2 * r + 1) * (2 * r + 1) > k).unwrap_or(1);
-    let radii = [r0, r0 + r0.div_ceil(2), 2 * r0];
-    let mut squared: Vec<u64> = Vec::with_capacity((4 * r0 + 1) * (4 * r0 + 1));
+    // Radii from the smallest window holding k others to three times it; a point starts at
+    // the radius its predecessor (its image neighbour) settled at, and after a run of first-try
+    // settlements tries one smaller, so the search follows the noise and the edges.
+    let r_min = (1..).find(|r| (2 * r + 1) * (2 * r + 1) > k).unwrap_or(1);
+    let r_max = 3 * r_min;
+    let mut start = r_min;
+    let mut streak = 0;
+    let mut squared: Vec<u64> = Vec::with_capacity((2 * r_max + 1) * (2 * r_max + 1));
     let mut out = vec![f64::NAN; n];
     let mut unsettled = Vec::new();
     for (i, p) in points.iter().enumerate() {
         let (c, r) = roi.cell_of(i);
-        let mut settled = false;
-        for &radius in &radii {
+        let mut settled = None;
+        for radius in start..=r_max {
+            stats.windows_tried += 1;
             let (c0, c1) = (c.saturating_sub(radius), (c + radius).min(cols - 1));
-            let (r0w, r1w) = (r.saturating_sub(radius), (r + radius).min(rows - 1));
-            squared.clear();
-            for row in r0w..=r1w {
-                let span = row * cols + c0..=row * cols + c1;
-                let (x, y, z) = (&xs[span.clone()], &ys[span.clone()], &zs[span]);
-                squared.extend(x.iter().zip(y).zip(z).map(|((x, y), z)| {
-                    let (dx, dy, dz) = (x - p.x, y - p.y, z - p.z);
-                    (dx * dx + dy * dy + dz * dz).to_bits()
-                }));
-            }
-            if squared.len() <= k {
-                continue;
-            }
-            // Non-negative floats order as their bits; index k is the (k+1)-th smallest,
-            // the point itself (distance 0) included.
-            let (nearest, kth, _) = squared.select_nth_unstable(k);
-            let kth_squared = f64::from_bits(*kth);
-            if kth_squared >= MISSING_SQUARED {
-                continue;
-            }
+            let (r0, r1) = (r.saturating_sub(radius), (r + radius).min(rows - 1));
+            let whole_grid = c0 == 0 && r0 == 0 && c1 + 1 == cols && r1 + 1 == rows;
             let mut bound = f64::INFINITY;
             if c1 + 1 < cols {
                 bound = bound.min(col_seps.bound(c1, p.x, p.z, true));
@@ -163,37 +171,66 @@ pub fn mean_knn_distances(roi: &OrganizedRoi, k: usize, stage: &'static str) -> 
             if c0 > 0 {
                 bound = bound.min(col_seps.bound(c0 - 1, p.x, p.z, false));
             }
-            if r1w + 1 < rows {
-                bound = bound.min(row_seps.bound(r1w, p.y, p.z, true));
+            if r1 + 1 < rows {
+                bound = bound.min(row_seps.bound(r1, p.y, p.z, true));
             }
-            if r0w > 0 {
-                bound = bound.min(row_seps.bound(r0w - 1, p.y, p.z, false));
+            if r0 > 0 {
+                bound = bound.min(row_seps.bound(r0 - 1, p.y, p.z, false));
             }
-            if kth_squared <= bound * bound {
-                let sum: f64 = nearest
-                    .iter()
-                    .map(|d| f64::from_bits(*d).sqrt())
-                    .sum::<f64>()
-                    + kth_squared.sqrt();
-                out[i] = sum / k as f64;
-                settled = true;
-                break;
+            squared.clear();
+            for row in r0..=r1 {
+                let span = row * cols + c0..=row * cols + c1;
+                let (x, y, z) = (&xs[span.clone()], &ys[span.clone()], &zs[span]);
+                squared.extend(x.iter().zip(y).zip(z).map(|((x, y), z)| {
+                    let (dx, dy, dz) = (x - p.x, y - p.y, z - p.z);
+                    (dx * dx + dy * dy + dz * dz).to_bits()
+                }));
             }
-            if c0 == 0 && r0w == 0 && c1 + 1 == cols && r1w + 1 == rows {
+            if squared.len() > k {
+                // Non-negative floats order as their bits; index k is the (k+1)-th smallest,
+                // the point itself (distance 0) included.
+                let (nearest, kth, _) = squared.select_nth_unstable(k);
+                let kth_squared = f64::from_bits(*kth);
+                if kth_squared < MISSING_SQUARED && kth_squared <= bound * bound {
+                    let sum: f64 = nearest
+                        .iter()
+                        .map(|d| f64::from_bits(*d).sqrt())
+                        .sum::<f64>()
+                        + kth_squared.sqrt();
+                    out[i] = sum / k as f64;
+                    settled = Some(radius);
+                    break;
+                }
+            }
+            if whole_grid {
                 break;
             }
         }
-        if !settled {
-            unsettled.push(i);
+        match settled {
+            Some(radius) => {
+                stats.by_window += 1;
+                if radius == start {
+                    streak += 1;
+                    if streak >= 8 && start > r_min {
+                        start -= 1;
+                        streak = 0;
+                    }
+                } else {
+                    start = radius;
+                    streak = 0;
+                }
+            }
+            None => unsettled.push(i),
         }
     }
+    stats.by_tree = unsettled.len();
     if !unsettled.is_empty() {
         let tree = PointTree::new(points, stage)?;
         for i in unsettled {
             out[i] = tree.mean_knn_distance(&points[i], i, k);
         }
     }
-    Ok(out)
+    Ok((out, stats))
 }
 
 #[cfg(test)]
