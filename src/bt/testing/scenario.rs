@@ -22,7 +22,7 @@ pub struct ScenarioReport {
     pub trace: Vec<String>,
 }
 
-const KEYS: [&str; 9] = [
+const KEYS: [&str; 10] = [
     "tree",
     "inline",
     "main",
@@ -30,6 +30,7 @@ const KEYS: [&str; 9] = [
     "blackboard",
     "mocks",
     "max_ticks",
+    "run_ticks",
     "expect",
     "description",
 ];
@@ -131,6 +132,10 @@ struct Scenario<'a> {
     doc: &'a YamlNode,
     tick_ms: u64,
     max_ticks: u64,
+    /// Tick exactly this many times, whatever the root returns (a finished
+    /// tree starts again), as a test calling BehaviorTree.CPP's `tickOnce`
+    /// in turn does; `None` runs until the root stops running.
+    run_ticks: Option<u64>,
     convert: Option<TreeConvert>,
 }
 
@@ -170,10 +175,15 @@ impl<'a> Scenario<'a> {
             Some(n) => number(label, n, "max_ticks")?,
             None => 1000,
         };
+        let run_ticks = doc
+            .get("run_ticks")
+            .map(|n| number(label, n, "run_ticks"))
+            .transpose()?;
         Ok(Scenario {
             doc,
             tick_ms,
             max_ticks,
+            run_ticks,
             convert,
         })
     }
@@ -253,7 +263,10 @@ impl<'a> Scenario<'a> {
                 ))
             }
         };
-        let status = test.run(self.max_ticks);
+        let status = match self.run_ticks {
+            Some(n) => (0..n).fold(test.tree().status(), |_, _| test.tick()),
+            None => test.run(self.max_ticks),
+        };
         let problems = match self.doc.get("expect") {
             Some(expect) => self.check(expect, &test, status, label)?,
             None => Vec::new(),
