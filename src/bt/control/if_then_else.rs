@@ -57,3 +57,32 @@ impl Behavior for IfThenElse {
         &mut self.children
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::bt::tests::errors;
+    use crate::bt::Registry;
+
+    /// BehaviorTree.CPP throws on the first tick (tests/gtest_if_then_else.cpp,
+    /// IfThenElseTest.InvalidChildCount_One and _Four); jamb refuses the tree at load.
+    #[test]
+    fn one_or_four_children_are_load_errors() {
+        let r = Registry::with_builtins();
+        for (children, n) in [
+            ("[AlwaysSuccess]", 1),
+            (
+                "[AlwaysSuccess, AlwaysSuccess, AlwaysFailure, AlwaysSuccess]",
+                4,
+            ),
+        ] {
+            let text = errors(
+                &format!("trees: {{ M: {{ root: {{ IfThenElse: {children} }} }} }}"),
+                &r,
+            );
+            assert!(
+                text.contains(&format!("needs 2 to 3 children, has {n}")),
+                "{text}"
+            );
+        }
+    }
+}

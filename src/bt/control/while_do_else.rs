@@ -55,3 +55,32 @@ impl Behavior for WhileDoElse {
         &mut self.children
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::bt::tests::errors;
+    use crate::bt::Registry;
+
+    /// BehaviorTree.CPP throws on the first tick (tests/gtest_while_do_else.cpp,
+    /// WhileDoElseTest.InvalidChildCount_One and _Four); jamb refuses the tree at load.
+    #[test]
+    fn one_or_four_children_are_load_errors() {
+        let r = Registry::with_builtins();
+        for (children, n) in [
+            ("[AlwaysSuccess]", 1),
+            (
+                "[AlwaysSuccess, AlwaysSuccess, AlwaysFailure, AlwaysSuccess]",
+                4,
+            ),
+        ] {
+            let text = errors(
+                &format!("trees: {{ M: {{ root: {{ WhileDoElse: {children} }} }} }}"),
+                &r,
+            );
+            assert!(
+                text.contains(&format!("needs 2 to 3 children, has {n}")),
+                "{text}"
+            );
+        }
+    }
+}
