@@ -22,7 +22,7 @@ pub struct ScenarioReport {
     pub trace: Vec<String>,
 }
 
-const KEYS: [&str; 10] = [
+const KEYS: [&str; 11] = [
     "tree",
     "inline",
     "main",
@@ -31,6 +31,7 @@ const KEYS: [&str; 10] = [
     "mocks",
     "max_ticks",
     "run_ticks",
+    "enums",
     "expect",
     "description",
 ];
@@ -202,6 +203,22 @@ impl<'a> Scenario<'a> {
         registry: &Registry,
     ) -> Result<ScenarioReport, String> {
         let dir = path.parent().unwrap_or(Path::new("."));
+        let mut registry = registry.clone();
+        // Names scripts may use as enums, as BehaviorTree.CPP's
+        // `registerScriptingEnums` adds them; a tree run gets its enums from
+        // the failure reasons the palette declares.
+        if let Some(enums) = self.doc.get("enums") {
+            let names = enums
+                .as_seq()
+                .ok_or_else(|| at(label, enums, "`enums` is a list of names"))?;
+            for n in names {
+                let name = n
+                    .as_str()
+                    .filter(|t| is_name(t))
+                    .ok_or_else(|| at(label, n, "an enum is a name"))?;
+                registry.add_enum(name);
+            }
+        }
         let mut builder = TreeTest::builder(registry.clone())
             .tick_duration(std::time::Duration::from_millis(self.tick_ms));
         if let Some(convert) = &self.convert {
@@ -417,6 +434,13 @@ impl<'a> Scenario<'a> {
         }
         Ok(problems)
     }
+}
+
+/// A word a script reads as a name: a letter or `_`, then letters, digits, `_`.
+fn is_name(text: &str) -> bool {
+    let mut chars = text.chars();
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_')
+        && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
 fn reason_suffix(test: &TreeTest) -> String {
