@@ -22,7 +22,7 @@ pub struct ScenarioReport {
     pub trace: Vec<String>,
 }
 
-const KEYS: [&str; 9] = [
+const KEYS: [&str; 11] = [
     "tree",
     "inline",
     "main",
@@ -30,6 +30,8 @@ const KEYS: [&str; 9] = [
     "blackboard",
     "mocks",
     "max_ticks",
+    "run_ticks",
+    "enums",
     "expect",
     "description",
 ];
@@ -131,6 +133,10 @@ struct Scenario<'a> {
     doc: &'a YamlNode,
     tick_ms: u64,
     max_ticks: u64,
+    /// Tick exactly this many times, whatever the root returns (a finished
+    /// tree starts again), as a test calling BehaviorTree.CPP's `tickOnce`
+    /// in turn does; `None` runs until the root stops running.
+    run_ticks: Option<u64>,
     convert: Option<TreeConvert>,
 }
 
@@ -170,10 +176,15 @@ impl<'a> Scenario<'a> {
             Some(n) => number(label, n, "max_ticks")?,
             None => 1000,
         };
+        let run_ticks = doc
+            .get("run_ticks")
+            .map(|n| number(label, n, "run_ticks"))
+            .transpose()?;
         Ok(Scenario {
             doc,
             tick_ms,
             max_ticks,
+            run_ticks,
             convert,
         })
     }
@@ -192,6 +203,22 @@ impl<'a> Scenario<'a> {
         registry: &Registry,
     ) -> Result<ScenarioReport, String> {
         let dir = path.parent().unwrap_or(Path::new("."));
+        let mut registry = registry.clone();
+        // Names scripts may use as enums, as BehaviorTree.CPP's
+        // `registerScriptingEnums` adds them; a tree run gets its enums from
+        // the failure reasons the palette declares.
+        if let Some(enums) = self.doc.get("enums") {
+            let names = enums
+                .as_seq()
+                .ok_or_else(|| at(label, enums, "`enums` is a list of names"))?;
+            for n in names {
+                let name = n
+                    .as_str()
+                    .filter(|t| is_name(t))
+                    .ok_or_else(|| at(label, n, "an enum is a name"))?;
+                registry.add_enum(name);
+            }
+        }
         let mut builder = TreeTest::builder(registry.clone())
             .tick_duration(std::time::Duration::from_millis(self.tick_ms));
         if let Some(convert) = &self.convert {
@@ -253,7 +280,10 @@ impl<'a> Scenario<'a> {
                 ))
             }
         };
-        let status = test.run(self.max_ticks);
+        let status = match self.run_ticks {
+            Some(n) => (0..n).fold(test.tree().status(), |_, _| test.tick()),
+            None => test.run(self.max_ticks),
+        };
         let problems = match self.doc.get("expect") {
             Some(expect) => self.check(expect, &test, status, label)?,
             None => Vec::new(),
@@ -404,6 +434,13 @@ impl<'a> Scenario<'a> {
         }
         Ok(problems)
     }
+}
+
+/// A word a script reads as a name: a letter or `_`, then letters, digits, `_`.
+fn is_name(text: &str) -> bool {
+    let mut chars = text.chars();
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_')
+        && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
 fn reason_suffix(test: &TreeTest) -> String {
