@@ -179,7 +179,7 @@ impl TreeNode {
                 .get_or_insert_with(|| Failure::new("Failed", format!("{} failed", self.info.kind)))
                 .clone();
             if let Some(scope) = &self.scope {
-                scope.set(LAST_FAILURE_ENTRY, Value::String(reason.code.clone()));
+                scope.set(LAST_FAILURE_ENTRY, Value::String(reason.code.to_string()));
             }
             self.last_failure = Some(reason.clone());
             Some(reason)

@@ -1,5 +1,6 @@
 //! Node statuses and failure reasons.
 
+use std::borrow::Cow;
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
@@ -57,14 +58,18 @@ impl fmt::Display for Status {
 
 /// Why a node failed: a short code trees can branch on (`GripperSlipped`,
 /// `IkUnreachable`, ...) and a message for people.
+///
+/// Both are `Cow<'static, str>`: a code or message written as a literal is never copied, so
+/// a tree whose leaves fail every tick (a Fallback trying its options) allocates nothing to
+/// pass the reason up, keep it, and write it to the blackboard.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Failure {
-    pub code: String,
-    pub message: String,
+    pub code: Cow<'static, str>,
+    pub message: Cow<'static, str>,
 }
 
 impl Failure {
-    pub fn new(code: impl Into<String>, message: impl Into<String>) -> Self {
+    pub fn new(code: impl Into<Cow<'static, str>>, message: impl Into<Cow<'static, str>>) -> Self {
         Failure {
             code: code.into(),
             message: message.into(),
@@ -72,7 +77,7 @@ impl Failure {
     }
 
     /// A failure with only a code; the message repeats it.
-    pub fn code(code: impl Into<String>) -> Self {
+    pub fn code(code: impl Into<Cow<'static, str>>) -> Self {
         let code = code.into();
         Failure {
             message: code.clone(),

@@ -55,8 +55,8 @@ impl TraceEvent {
             name: &self.node.name,
             from: self.from,
             to: self.to,
-            reason: self.reason.as_ref().map(|r| r.code.as_str()),
-            message: self.reason.as_ref().map(|r| r.message.as_str()),
+            reason: self.reason.as_ref().map(|r| r.code.as_ref()),
+            message: self.reason.as_ref().map(|r| r.message.as_ref()),
             halted: self.halted,
         }
     }

@@ -132,7 +132,7 @@ impl Lines {
         if p.recoveries > self.recoveries {
             self.recoveries = p.recoveries;
             let reason = e.reason.as_ref();
-            let code = reason.map_or("Failed", |r| r.code.as_str());
+            let code = reason.map_or("Failed", |r| r.code.as_ref());
             match &mut self.burst {
                 Some(b) if b.path == e.node.path && b.reason == code => b.last = p.recoveries,
                 _ => {

@@ -143,8 +143,8 @@ impl Observer for MissionObserver {
             self.faults.push(Fault {
                 path: e.node.path.clone(),
                 kind: e.node.kind.clone(),
-                reason: failure.code,
-                message: failure.message,
+                reason: failure.code.into_owned(),
+                message: failure.message.into_owned(),
                 time_s: e.time.as_secs_f64(),
             });
             self.progress.recoveries = self.faults.len() as u32;

@@ -383,13 +383,13 @@ fn build_report(
         failure_reason: match outcome {
             Outcome::Failure => failure
                 .as_ref()
-                .map(|f| f.code.clone())
+                .map(|f| f.code.to_string())
                 .or(last_fault.as_ref().map(|f| f.reason.clone())),
             Outcome::Cancelled => Some("Cancelled".into()),
             Outcome::Success => None,
         },
         failure_message: match outcome {
-            Outcome::Failure => failure.map(|f| f.message),
+            Outcome::Failure => failure.map(|f| f.message.into_owned()),
             _ => None,
         },
         failed_at: last_fault.map(|f| f.path),

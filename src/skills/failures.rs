@@ -29,5 +29,5 @@ pub fn robot_failure(error: RobotError) -> Failure {
 
 /// A failure with a formatted message.
 pub fn fail(code: &str, message: impl Into<String>) -> Failure {
-    Failure::new(code, message)
+    Failure::new(code.to_string(), message.into())
 }

@@ -33,7 +33,7 @@ impl MockOutcome {
     }
 
     pub fn failure(code: &str) -> Self {
-        MockOutcome::Failure(Failure::new(code, "mocked failure"))
+        MockOutcome::Failure(Failure::new(code.to_string(), "mocked failure"))
     }
 
     /// Running on every tick until halted (a success if ever left to finish).
@@ -98,12 +98,13 @@ impl MockOutcome {
         }
         if let Some(f) = key("failure") {
             let failure = match (f.as_str(), f.get("code")) {
-                (Some(code), _) => Failure::new(code, "mocked failure"),
+                (Some(code), _) => Failure::new(code.to_string(), "mocked failure"),
                 (None, Some(code)) => Failure::new(
-                    code.as_str().unwrap_or("MockFailure"),
+                    code.as_str().unwrap_or("MockFailure").to_string(),
                     f.get("message")
                         .and_then(|m| m.as_str())
-                        .unwrap_or("mocked failure"),
+                        .unwrap_or("mocked failure")
+                        .to_string(),
                 ),
                 _ => return Err("`failure:` takes a reason code or {code:, message:}".into()),
             };

@@ -112,7 +112,7 @@ async fn halting_drops_the_future_then_runs_the_hook() {
     let started = std::time::Instant::now();
     assert_eq!(tree.run().await, Status::Failure);
     assert!(started.elapsed() < Duration::from_secs(2));
-    assert_eq!(tree.failure().map(|f| f.code.as_str()), Some("Timeout"));
+    assert_eq!(tree.failure().map(|f| f.code.as_ref()), Some("Timeout"));
     assert_eq!(c.halts.load(Ordering::SeqCst), 1);
     assert_eq!(
         c.dropped.load(Ordering::SeqCst),

@@ -76,7 +76,7 @@ fn an_empty_queue_returns_if_empty() {
         assert_eq!(test.calls("Record"), 0);
         if want == Status::Failure {
             assert_eq!(
-                test.tree().failure().map(|f| f.code.as_str()),
+                test.tree().failure().map(|f| f.code.as_ref()),
                 Some("QueueEmpty")
             );
         }
@@ -101,7 +101,7 @@ fn a_running_child_keeps_its_element_and_a_failure_ends_the_loop() {
     assert_eq!(test.calls("Act"), 2);
     assert_eq!(test.blackboard().get("v"), Some(Value::Bool(false)));
     assert_eq!(
-        test.tree().failure().map(|f| f.code.as_str()),
+        test.tree().failure().map(|f| f.code.as_ref()),
         Some("GraspMissed")
     );
 }

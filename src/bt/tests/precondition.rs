@@ -10,7 +10,7 @@ fn run(yaml: &str, a: i64) -> (Status, Option<String>, usize) {
         .load_str(yaml)
         .unwrap();
     let status = test.run(10);
-    let reason = test.tree().failure().map(|f| f.code.clone());
+    let reason = test.tree().failure().map(|f| f.code.to_string());
     (status, reason, test.calls("Act"))
 }
 

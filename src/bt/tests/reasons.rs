@@ -8,7 +8,7 @@ fn run(yaml: &str, mocks: &[(&str, Vec<MockOutcome>)]) -> (Status, Option<String
     }
     let mut test = builder.load_str(yaml).unwrap();
     let status = test.run(100);
-    (status, test.tree().failure().map(|f| f.code.clone()))
+    (status, test.tree().failure().map(|f| f.code.to_string()))
 }
 
 #[test]

@@ -76,7 +76,7 @@ fn a_changed_match_halts_the_running_child_and_failures_keep_their_reason() {
     assert_eq!(test.tick(), Status::Failure);
     assert_eq!(test.halted("A"), 1);
     assert_eq!(
-        test.tree().failure().map(|f| f.code.as_str()),
+        test.tree().failure().map(|f| f.code.as_ref()),
         Some("NoDoorFound")
     );
 }

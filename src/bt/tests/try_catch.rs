@@ -17,7 +17,7 @@ fn the_node_fails_with_the_try_reason_whatever_the_catch_does() {
         assert_eq!(test.run(10), Status::Failure);
         assert_eq!(test.ticks(), 2);
         assert_eq!(
-            test.tree().failure().map(|f| f.code.as_str()),
+            test.tree().failure().map(|f| f.code.as_ref()),
             Some("GraspMissed")
         );
     }
@@ -49,7 +49,7 @@ fn catch_on_halt_cleans_up_without_changing_the_halting_reason() {
     assert_eq!(test.run(10), Status::Failure);
     assert_eq!((test.halted("Work"), test.calls("Catch")), (1, 1));
     assert_eq!(
-        test.tree().failure().map(|f| f.code.as_str()),
+        test.tree().failure().map(|f| f.code.as_ref()),
         Some("DoorMoved")
     );
 }

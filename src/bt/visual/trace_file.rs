@@ -39,8 +39,8 @@ impl TraceLine {
             name: e.node.name.clone(),
             from: e.from,
             to: e.to,
-            reason: e.reason.as_ref().map(|r| r.code.clone()),
-            message: e.reason.as_ref().map(|r| r.message.clone()),
+            reason: e.reason.as_ref().map(|r| r.code.to_string()),
+            message: e.reason.as_ref().map(|r| r.message.to_string()),
             halted: e.halted,
         }
     }
