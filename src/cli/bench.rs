@@ -110,40 +110,6 @@ fn tick_rate(tree: &mut Tree, seconds: f64) -> f64 {
     ticks as f64 / start.elapsed().as_secs_f64()
 }
 
-fn sequence_yaml(leaves: usize) -> String {
-    let mut s = String::from("main: Flat\ntrees:\n  Flat:\n    root:\n      Sequence:\n");
-    for _ in 0..leaves {
-        s.push_str("        - AlwaysSuccess\n");
-    }
-    s
-}
-
-/// A balanced tree: Sequences at even depths, Fallbacks at odd depths,
-/// `AlwaysSuccess` leaves at `depth`.
-fn balanced_yaml(depth: usize, fan_out: usize) -> String {
-    fn node(level: usize, depth: usize, fan_out: usize, indent: usize, out: &mut String) {
-        let pad = " ".repeat(indent);
-        if level == depth {
-            let _ = writeln!(out, "{pad}- AlwaysSuccess");
-            return;
-        }
-        let kind = if level.is_multiple_of(2) {
-            "Sequence"
-        } else {
-            "Fallback"
-        };
-        let _ = writeln!(out, "{pad}- {kind}:");
-        for _ in 0..fan_out {
-            node(level + 1, depth, fan_out, indent + 4, out);
-        }
-    }
-    let mut s = String::from("main: Balanced\ntrees:\n  Balanced:\n    root:\n      Sequence:\n");
-    for _ in 0..fan_out {
-        node(1, depth, fan_out, 8, &mut s);
-    }
-    s
-}
-
 /// A realistic 1,000-node file: retry/fallback blocks of leaves with ports.
 fn thousand_node_yaml() -> (String, usize) {
     let mut s = String::from(
@@ -247,30 +213,35 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
 
 fn engine(seconds: f64) -> anyhow::Result<ExitCode> {
     let registry = Registry::with_builtins();
-    let flat = load(&sequence_yaml(1000), &registry)?;
-    let mut tree = flat.instantiate(&flat.main, BuildOptions::default())?;
-    let rate = tick_rate(&mut tree, seconds);
-    println!(
-        "sequence_1000_always_success: {rate:.0} ticks/s, {:.1} us/tick, {:.1} ns/node",
-        1e6 / rate,
-        1e9 / rate / 1001.0
-    );
-
-    let balanced = load(&balanced_yaml(6, 4), &registry)?;
-    let nodes = balanced.main_tree().root.count();
-    let ticked = {
-        let stats = std::sync::Arc::new(std::sync::Mutex::new(
-            crate::bt::testing::RunStats::default(),
-        ));
-        let mut probe = balanced.instantiate(&balanced.main, BuildOptions::default())?;
-        probe.add_observer(Box::new(stats.clone()));
-        probe.tick_once();
-        let n: usize = stats.lock().map(|s| s.ticks.iter().sum()).unwrap_or(0);
-        n
-    };
-    let mut tree = balanced.instantiate(&balanced.main, BuildOptions::default())?;
-    let rate = tick_rate(&mut tree, seconds);
-    println!("balanced_depth6_fanout4: {rate:.0} ticks/s, {:.1} us/tick ({nodes} nodes, {ticked} ticked per root tick, {:.1} ns/ticked node)", 1e6 / rate, 1e9 / rate / ticked.max(1) as f64);
+    for (name, shape) in [
+        ("bt_a", "a Sequence of 1000 AlwaysSuccess"),
+        (
+            "bt_b_full",
+            "depth 6, fan-out 4, Fallback/Sequence, a fifth of the leaves fail",
+        ),
+        ("bt_b_mod3", "the same shape, two leaves in three fail"),
+    ] {
+        let yaml = crate::bt::testing::shapes::btcpp_benchmark(name)
+            .ok_or_else(|| anyhow!("no benchmark tree {name}"))?;
+        let set = load(&yaml, &registry)?;
+        let ticked = {
+            let stats = std::sync::Arc::new(std::sync::Mutex::new(
+                crate::bt::testing::RunStats::default(),
+            ));
+            let mut probe = set.instantiate(&set.main, BuildOptions::default())?;
+            probe.add_observer(Box::new(stats.clone()));
+            probe.tick_once();
+            let n: usize = stats.lock().map(|s| s.ticks.iter().sum()).unwrap_or(0);
+            n
+        };
+        let mut tree = set.instantiate(&set.main, BuildOptions::default())?;
+        let rate = tick_rate(&mut tree, seconds);
+        println!(
+            "{name}: {rate:.0} ticks/s, {:.1} us/tick ({shape}; {ticked} nodes ticked per root tick, {:.1} ns each)",
+            1e6 / rate,
+            1e9 / rate / ticked.max(1) as f64
+        );
+    }
 
     let (yaml, n) = thousand_node_yaml();
     let dir = std::env::temp_dir().join(format!("jamb-bench-{}", std::process::id()));

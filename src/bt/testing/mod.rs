@@ -4,6 +4,7 @@
 mod harness;
 mod mock;
 mod scenario;
+pub mod shapes;
 mod stats;
 
 pub use harness::{TreeConvert, TreeTest, TreeTestBuilder};
