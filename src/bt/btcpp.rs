@@ -12,14 +12,26 @@
 
 use super::ports::{PortType, Value};
 
+/// A boolean as BehaviorTree.CPP's `convertFromString<bool>` reads it:
+/// `1`, `true`, `True`, `TRUE` and `0`, `false`, `False`, `FALSE`, exactly.
+pub fn bool_from_text(text: &str) -> Option<bool> {
+    match text {
+        "1" | "true" | "True" | "TRUE" => Some(true),
+        "0" | "false" | "False" | "FALSE" => Some(false),
+        _ => None,
+    }
+}
+
 /// BehaviorTree.CPP's prefix for values given as JSON.
 pub const JSON_PREFIX: &str = "json:";
 
 /// Built-in kinds that BehaviorTree.CPP v4 has under the same name, with the
 /// same ports: written without a `TreeNodesModel` entry.
-pub const SHARED_BUILTINS: [&str; 36] = [
+pub const SHARED_BUILTINS: [&str; 38] = [
     "Sequence",
     "SequenceWithMemory",
+    "AsyncSequence",
+    "AsyncFallback",
     "ReactiveSequence",
     "Fallback",
     "ReactiveFallback",

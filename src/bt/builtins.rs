@@ -4,8 +4,8 @@
 use std::sync::Arc;
 
 use super::control::{
-    Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback, ReactiveSequence, Sequence,
-    SequenceWithMemory, Switch, TryCatch, WhileDoElse,
+    AsyncFallback, AsyncSequence, Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback,
+    ReactiveSequence, Sequence, SequenceWithMemory, Switch, TryCatch, WhileDoElse,
 };
 use super::decorator::{
     Delay, Element, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Loop,
@@ -217,9 +217,17 @@ pub fn register(r: &mut Registry) {
         r,
         "SequenceWithMemory",
         None,
-        "A Sequence that resumes at the failed child instead of starting over.",
+        "A Sequence that resumes at the failed child instead of starting over; yields between children.",
         vec![],
         |a| boxed(SequenceWithMemory::new(a.children)),
+    );
+    control(
+        r,
+        "AsyncSequence",
+        None,
+        "A Sequence that yields (Running, woken at once) after each child that succeeds at once.",
+        vec![],
+        |a| boxed(AsyncSequence::new(a.children)),
     );
     control(
         r,
@@ -236,6 +244,14 @@ pub fn register(r: &mut Registry) {
         "Tries children in order until one succeeds, resuming at the running child.",
         vec![],
         |a| boxed(Fallback::new(a.children)),
+    );
+    control(
+        r,
+        "AsyncFallback",
+        None,
+        "A Fallback that yields (Running, woken at once) after each child that fails at once.",
+        vec![],
+        |a| boxed(AsyncFallback::new(a.children)),
     );
     control(
         r,

@@ -13,13 +13,16 @@
 //! Anything that cannot be converted is reported with its XML line; the
 //! rest is kept.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
 use roxmltree::{Document, Node};
 
-use super::btcpp::{reads_as_scalar, text_value, type_from_btcpp, types_by_text, JSON_PREFIX};
+use super::btcpp::{
+    bool_from_text, reads_as_scalar, text_value, type_from_btcpp, types_by_text, JSON_PREFIX,
+};
 use super::ports::{PortType, Value};
+use super::registry::Registry;
 
 /// Something in the XML that was not converted.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -35,7 +38,7 @@ pub struct Imported {
     pub issues: Vec<ImportIssue>,
 }
 
-const CONTROLS: [(&str, &str); 17] = [
+const CONTROLS: [(&str, &str); 18] = [
     ("Sequence", "Sequence"),
     ("SequenceWithMemory", "SequenceWithMemory"),
     ("SequenceStar", "SequenceWithMemory"),
@@ -52,7 +55,8 @@ const CONTROLS: [(&str, &str); 17] = [
     ("Switch5", "Switch5"),
     ("Switch6", "Switch6"),
     ("TryCatch", "TryCatch"),
-    ("AsyncSequence", "Sequence"),
+    ("AsyncSequence", "AsyncSequence"),
+    ("AsyncFallback", "AsyncFallback"),
 ];
 
 const DECORATORS: [(&str, &str); 16] = [
@@ -90,6 +94,10 @@ struct Converter<'a> {
     subtree_ports: BTreeMap<String, Vec<ModelPort>>,
     /// Tree descriptions from the model's metadata.
     descriptions: BTreeMap<String, String>,
+    /// The built-in kinds, for the types of their ports.
+    builtins: Registry,
+    /// `(kind, port)` of custom nodes whose model types the port `bool`.
+    model_bools: BTreeSet<(String, String)>,
 }
 
 /// A subtree port as the model declares it (only a name when it comes
@@ -123,8 +131,11 @@ pub fn import_xml(text: &str) -> Result<Imported, ImportIssue> {
         issues: Vec::new(),
         subtree_ports: BTreeMap::new(),
         descriptions: BTreeMap::new(),
+        builtins: Registry::with_builtins(),
+        model_bools: BTreeSet::new(),
     };
     c.collect_subtree_ports(root);
+    c.collect_model_bools(root);
     let trees: Vec<Node> = root
         .children()
         .filter(|n| n.has_tag_name("BehaviorTree"))
@@ -215,6 +226,9 @@ impl Converter<'_> {
         }
         if let Some(d) = &p.default {
             let text = match &ty {
+                Some(PortType::Bool) if bool_from_text(d).is_some() => {
+                    bool_from_text(d).unwrap_or_default().to_string()
+                }
                 // A number or bool as it is; anything else (`{key}`, empty, text) quoted, so
                 // the YAML stays well formed and the loader checks the value.
                 Some(t) if types_by_text(t) && *t != PortType::String && reads_as_scalar(d) => {
@@ -260,15 +274,81 @@ impl Converter<'_> {
         }
     }
 
-    fn flow_map(&mut self, node: Node, attrs: &[(String, String)]) -> String {
+    fn flow_map(&mut self, node: Node, kind: &str, attrs: &[(String, String)]) -> String {
         if attrs.is_empty() {
             return "{}".into();
         }
         let parts: Vec<String> = attrs
             .iter()
-            .map(|(k, v)| format!("{}: {}", scalar(k), self.value(node, v)))
+            .map(|(k, v)| format!("{}: {}", scalar(k), self.attribute(node, kind, k, v)))
             .collect();
         format!("{{ {} }}", parts.join(", "))
+    }
+
+    /// True when `kind`'s port `name` is a boolean: `_autoremap`, a
+    /// built-in's `bool` port, or one a model types `bool`.
+    fn is_bool(&self, kind: &str, name: &str) -> bool {
+        if name == "_autoremap" {
+            return true;
+        }
+        let typed_bool =
+            |ty: &Option<String>| ty.as_deref().map(type_from_btcpp) == Some(PortType::Bool);
+        if let Some(ports) = self.subtree_ports.get(kind) {
+            return ports.iter().any(|p| p.name == name && typed_bool(&p.ty));
+        }
+        if let Some(spec) = self.builtins.spec(kind) {
+            return spec.find_port(name).is_some_and(|p| p.ty == PortType::Bool);
+        }
+        self.model_bools
+            .contains(&(kind.to_string(), name.to_string()))
+    }
+
+    /// An attribute's YAML value: a boolean port's text read as
+    /// BehaviorTree.CPP reads it (`1`, `0`, `true`, `False`, ...), anything
+    /// else as [`Converter::value`] says. Text BehaviorTree.CPP would refuse
+    /// as a boolean is reported and kept as text.
+    fn attribute(&mut self, node: Node, kind: &str, name: &str, text: &str) -> String {
+        if !self.is_bool(kind, name) || (text.starts_with('{') && text.ends_with('}')) {
+            return self.value(node, text);
+        }
+        match bool_from_text(text) {
+            Some(b) => b.to_string(),
+            None => {
+                self.issue(
+                    node,
+                    format!(
+                        "{name}=\"{text}\" is not a boolean as BehaviorTree.CPP reads one \
+                         (1, 0, true, false, True, False, TRUE, FALSE); kept as text"
+                    ),
+                );
+                quoted(text)
+            }
+        }
+    }
+
+    /// The `bool` ports the models of custom (non-subtree) nodes declare.
+    fn collect_model_bools(&mut self, root: Node) {
+        for model in root.children().filter(|n| n.has_tag_name("TreeNodesModel")) {
+            for decl in model.children().filter(|n| n.is_element()) {
+                let Some(id) = decl.attribute("ID") else {
+                    continue;
+                };
+                if decl.has_tag_name("SubTree") {
+                    continue;
+                }
+                for p in decl.children().filter(|n| n.is_element()) {
+                    let is_port = matches!(
+                        p.tag_name().name(),
+                        "input_port" | "output_port" | "inout_port"
+                    );
+                    let typed_bool =
+                        p.attribute("type").map(type_from_btcpp) == Some(PortType::Bool);
+                    if let (true, true, Some(name)) = (is_port, typed_bool, p.attribute("name")) {
+                        self.model_bools.insert((id.to_string(), name.to_string()));
+                    }
+                }
+            }
+        }
     }
 
     fn collect_subtree_ports(&mut self, root: Node) {
@@ -383,14 +463,20 @@ impl Converter<'_> {
             let _ = writeln!(out, "{lead}AlwaysFailure");
             return;
         }
-        if kind == "SubTree" {
+        if matches!(kind, "SubTree" | "SubTreePlus") {
             let id = attrs
                 .iter()
                 .find(|(k, _)| k == "ID")
                 .map(|(_, v)| v.clone())
                 .unwrap_or_default();
             attrs.retain(|(k, _)| k != "ID");
-            let map = self.flow_map(node, &attrs);
+            // v3's SubTreePlus spelled the flag with two underscores.
+            for (k, _) in attrs.iter_mut() {
+                if kind == "SubTreePlus" && k == "__autoremap" {
+                    *k = "_autoremap".into();
+                }
+            }
+            let map = self.flow_map(node, &id, &attrs);
             let _ = writeln!(out, "{lead}{}: {map}", scalar(&id));
             return;
         }
@@ -400,7 +486,7 @@ impl Converter<'_> {
             } else {
                 let _ = writeln!(out, "{lead}{jamb}:");
                 for (k, v) in &attrs {
-                    let v = self.value(node, v);
+                    let v = self.attribute(node, jamb, k, v);
                     let _ = writeln!(out, "{}  {}: {v}", " ".repeat(inner), scalar(k));
                 }
                 let _ = writeln!(out, "{}  children:", " ".repeat(inner));
@@ -422,7 +508,7 @@ impl Converter<'_> {
         if let Some((_, jamb)) = DECORATORS.iter().find(|(x, _)| *x == kind) {
             let _ = writeln!(out, "{lead}{jamb}:");
             for (k, v) in &attrs {
-                let v = self.value(node, v);
+                let v = self.attribute(node, jamb, k, v);
                 let _ = writeln!(out, "{}  {}: {v}", " ".repeat(inner), scalar(k));
             }
             let _ = writeln!(out, "{}  child:", " ".repeat(inner));
@@ -452,7 +538,7 @@ impl Converter<'_> {
         if attrs.is_empty() {
             let _ = writeln!(out, "{lead}{}", scalar(kind));
         } else {
-            let map = self.flow_map(node, &attrs);
+            let map = self.flow_map(node, kind, &attrs);
             let _ = writeln!(out, "{lead}{}: {map}", scalar(kind));
         }
     }

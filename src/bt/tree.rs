@@ -45,6 +45,10 @@ pub struct OutlineNode {
     pub role: Option<Role>,
 }
 
+/// The most root ticks [`Tree::tick_once`] adds after the first for
+/// wake-up requests, so a tree that yields forever cannot hold its caller.
+pub const MAX_WAKE_RETICKS: u32 = 1000;
+
 /// A tree ready to tick.
 pub struct Tree {
     root: TreeNode,
@@ -118,8 +122,25 @@ impl Tree {
         self.observers.push(observer);
     }
 
-    /// Ticks the root once and returns its status.
+    /// Ticks the root, then again at once for as long as it stays `Running`
+    /// and a node asked for a wake-up during the tick (BehaviorTree.CPP's
+    /// `tickOnce`): an async control that yielded after a child finished is
+    /// resumed before the caller waits for the next period. Returns the
+    /// status of the last root tick. A tree that asks for wake-ups without
+    /// end gets back to its caller after [`MAX_WAKE_RETICKS`] re-ticks.
     pub fn tick_once(&mut self) -> Status {
+        let mut status = self.tick_exactly_once();
+        let mut reticks = 0;
+        while status == Status::Running && self.wake_now && reticks < MAX_WAKE_RETICKS {
+            status = self.tick_exactly_once();
+            reticks += 1;
+        }
+        status
+    }
+
+    /// Ticks the root exactly once, even when a node asks to be woken at
+    /// once (BehaviorTree.CPP's `tickExactlyOnce`), and returns its status.
+    pub fn tick_exactly_once(&mut self) -> Status {
         self.tick_count += 1;
         self.waker_state.woken.store(false, Ordering::SeqCst);
         let mut cx = TickContext::new(
@@ -137,6 +158,11 @@ impl Tree {
         status
     }
 
+    /// True when the last root tick asked for the next one at once.
+    pub fn wake_now_requested(&self) -> bool {
+        self.wake_now
+    }
+
     /// Halts the whole tree (every running node, deepest first).
     pub fn halt(&mut self) {
         let mut cx = TickContext::new(
@@ -148,9 +174,11 @@ impl Tree {
         self.root.halt(&mut cx);
     }
 
-    /// Ticks until the root is no longer `Running`. Between ticks it sleeps
-    /// until a leaf's future wakes it, a node's deadline comes, or the period
-    /// passes; there is no busy loop. Needs a tokio runtime; a tree on a
+    /// Ticks until the root is no longer `Running` (BehaviorTree.CPP's
+    /// `tickWhileRunning`). Each step is a [`Tree::tick_once`], so wake-up
+    /// requests are served at once; between steps it sleeps until a leaf's
+    /// future wakes it, a node's deadline comes, or the period passes; there
+    /// is no busy loop. Needs a tokio runtime; a tree on a
     /// virtual clock is ticked by its test instead.
     pub async fn run(&mut self) -> Status {
         loop {

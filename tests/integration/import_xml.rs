@@ -132,3 +132,133 @@ fn switch_loop_precondition_and_try_catch_import_as_themselves() {
     assert_eq!(test.blackboard().get("picked"), Some(Value::from("b")));
     assert_eq!(test.blackboard().get("caught"), Some(Value::from(1)));
 }
+
+#[test]
+fn async_controls_import_as_themselves_and_still_yield() {
+    let xml = r#"<root BTCPP_format="4">
+  <BehaviorTree ID="Main">
+    <AsyncFallback>
+      <AsyncSequence><Script code="a := 1"/><AlwaysFailure/></AsyncSequence>
+      <Script code="b := 1"/>
+    </AsyncFallback>
+  </BehaviorTree>
+</root>"#;
+    let imported = import_xml(xml).unwrap();
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
+    assert!(
+        imported.yaml.contains("AsyncFallback:"),
+        "{}",
+        imported.yaml
+    );
+    assert!(
+        imported.yaml.contains("AsyncSequence:"),
+        "{}",
+        imported.yaml
+    );
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.tick_exactly_once(), Status::Running);
+    assert_eq!(test.blackboard().get("a"), Some(Value::from(1)));
+    assert_eq!(test.blackboard().get("b"), None);
+    // The sequence was running when it failed, so the fallback goes on in the same tick.
+    assert_eq!(test.tick_exactly_once(), Status::Success);
+    assert_eq!(test.blackboard().get("b"), Some(Value::from(1)));
+    assert_eq!(test.ticks(), 2);
+}
+
+#[test]
+fn booleans_read_as_btcpp_reads_them() {
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Script code="x := 5"/>
+      <SubTree ID="Inner" _autoremap="1"/>
+      <SubTree ID="Flag" on="0"/>
+      <TryCatch catch_on_halt="True"><AlwaysSuccess/><AlwaysSuccess/></TryCatch>
+      <RunOnce then_skip="FALSE"><AlwaysSuccess/></RunOnce>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Inner"><Script code="seen := x"/></BehaviorTree>
+  <BehaviorTree ID="Flag"><ScriptCondition code="on == false"/></BehaviorTree>
+  <TreeNodesModel>
+    <SubTree ID="Flag"><input_port name="on" type="bool"/></SubTree>
+  </TreeNodesModel>
+</root>"#;
+    let imported = import_xml(xml).unwrap();
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
+    for text in [
+        "_autoremap: true",
+        "on: false",
+        "catch_on_halt: true",
+        "then_skip: false",
+    ] {
+        assert!(imported.yaml.contains(text), "{text}\n{}", imported.yaml);
+    }
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.run(20), Status::Success);
+    assert_eq!(test.blackboard().get("seen"), Some(Value::from(5)));
+
+    let bad = xml.replace(r#"_autoremap="1""#, r#"_autoremap="yes""#);
+    let imported = import_xml(&bad).unwrap();
+    assert_eq!(imported.issues.len(), 1, "{:?}", imported.issues);
+    assert_eq!(imported.issues[0].line, 5);
+    assert!(imported.issues[0].message.contains("_autoremap"));
+}
+
+#[test]
+fn model_defaults_become_the_tree_ports_defaults() {
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <SubTree ID="Count" out="{first}"/>
+      <SubTree ID="Count" step="2" out="{total}"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Count"><Script code="out := step * 10; fast := quick"/></BehaviorTree>
+  <TreeNodesModel>
+    <SubTree ID="Count">
+      <input_port name="step" type="int" default="1"/>
+      <input_port name="quick" type="bool" default="1"/>
+      <output_port name="out" type="int"/>
+    </SubTree>
+  </TreeNodesModel>
+</root>"#;
+    let imported = import_xml(xml).unwrap();
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
+    assert!(imported.yaml.contains("default: 1"), "{}", imported.yaml);
+    assert!(imported.yaml.contains("default: true"), "{}", imported.yaml);
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.run(20), Status::Success);
+    assert_eq!(test.blackboard().get("first"), Some(Value::from(10)));
+    assert_eq!(test.blackboard().get("total"), Some(Value::from(20)));
+}
+
+#[test]
+fn v3_subtree_plus_imports_as_a_subtree() {
+    let xml = r#"<root main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Script code="x := 3"/>
+      <SubTreePlus ID="Inner" __autoremap="1"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Inner"><Script code="y := x + 1"/></BehaviorTree>
+</root>"#;
+    let imported = import_xml(xml).unwrap();
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
+    assert!(
+        imported.yaml.contains("Inner: { _autoremap: true }"),
+        "{}",
+        imported.yaml
+    );
+    let mut test = TreeTest::builder(Registry::with_builtins())
+        .load_str(&imported.yaml)
+        .unwrap();
+    assert_eq!(test.run(20), Status::Success);
+    assert_eq!(test.blackboard().get("y"), Some(Value::from(4)));
+}

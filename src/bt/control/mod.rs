@@ -1,5 +1,7 @@
 //! Control nodes: several children, BehaviorTree.CPP v4 semantics.
 
+mod async_fallback;
+mod async_sequence;
 mod case_match;
 mod fallback;
 mod if_then_else;
@@ -13,6 +15,8 @@ mod switch;
 mod try_catch;
 mod while_do_else;
 
+pub use async_fallback::AsyncFallback;
+pub use async_sequence::AsyncSequence;
 pub use fallback::Fallback;
 pub use if_then_else::IfThenElse;
 pub use parallel::Parallel;

@@ -8,6 +8,9 @@ use super::reset_children;
 ///
 /// - A child's `Failure` halts the children from the failed one on and returns
 ///   `Failure`; the completed children before it are not ticked again.
+/// - A child that succeeds in the tick it started in, with more children to
+///   go, makes the node return `Running` and ask for a wake-up, so the tree
+///   can be halted between children; [`crate::bt::Tree::tick_once`] resumes it at once.
 /// - Halting keeps the memory too (as BehaviorTree.CPP does); only finishing
 ///   every child with `Success`/`Skipped` starts over.
 pub struct SequenceWithMemory {
@@ -34,8 +37,11 @@ impl Behavior for SequenceWithMemory {
             self.all_skipped = true;
             self.started = true;
         }
-        while self.current < self.children.len() {
-            let status = self.children[self.current].tick(cx);
+        let count = self.children.len();
+        while self.current < count {
+            let child = &mut self.children[self.current];
+            let before = child.status();
+            let status = child.tick(cx);
             self.all_skipped &= status == Status::Skipped;
             match status {
                 Status::Running => return Status::Running,
@@ -45,7 +51,14 @@ impl Behavior for SequenceWithMemory {
                     self.started = false;
                     return Status::Failure;
                 }
-                Status::Success | Status::Skipped | Status::Idle => self.current += 1,
+                Status::Success => {
+                    self.current += 1;
+                    if before == Status::Idle && self.current < count {
+                        cx.request_wake_now();
+                        return Status::Running;
+                    }
+                }
+                Status::Skipped | Status::Idle => self.current += 1,
             }
         }
         reset_children(&mut self.children, cx);

@@ -152,6 +152,7 @@ impl TreeTestBuilder {
             clock,
             stats,
             tick: self.tick,
+            steps: Vec::new(),
         })
     }
 }
@@ -162,6 +163,8 @@ pub struct TreeTest {
     clock: Arc<VirtualClock>,
     stats: Arc<Mutex<RunStats>>,
     tick: Duration,
+    /// The status each step returned.
+    steps: Vec<Status>,
 }
 
 impl TreeTest {
@@ -176,23 +179,53 @@ impl TreeTest {
         }
     }
 
-    /// One root tick, then virtual time moves on by the tick duration.
+    /// One step: [`Tree::tick_once`] (the root, re-ticked at once while a
+    /// node asks for a wake-up), then virtual time moves on by the tick
+    /// duration.
     pub fn tick(&mut self) -> Status {
         let status = self.tree.tick_once();
+        self.end_step(status)
+    }
+
+    /// One step of exactly one root tick ([`Tree::tick_exactly_once`]),
+    /// then virtual time moves on by the tick duration.
+    pub fn tick_exactly_once(&mut self) -> Status {
+        let status = self.tree.tick_exactly_once();
+        self.end_step(status)
+    }
+
+    fn end_step(&mut self, status: Status) -> Status {
+        self.steps.push(status);
         self.clock.advance(self.tick);
         status
     }
 
-    /// Ticks until the root is not `Running` or `max_ticks` ticks were made.
-    pub fn run(&mut self, max_ticks: u64) -> Status {
+    /// Steps with [`TreeTest::tick`] until the root is not `Running` or
+    /// `max_steps` steps were made.
+    pub fn run(&mut self, max_steps: u64) -> Status {
+        self.run_with(max_steps, TreeTest::tick)
+    }
+
+    /// Steps with [`TreeTest::tick_exactly_once`] until the root is not
+    /// `Running` or `max_steps` steps were made.
+    pub fn run_exactly_once(&mut self, max_steps: u64) -> Status {
+        self.run_with(max_steps, TreeTest::tick_exactly_once)
+    }
+
+    fn run_with(&mut self, max_steps: u64, step: fn(&mut TreeTest) -> Status) -> Status {
         let mut status = self.tree.status();
-        for _ in 0..max_ticks {
-            status = self.tick();
+        for _ in 0..max_steps {
+            status = step(self);
             if status != Status::Running {
                 break;
             }
         }
         status
+    }
+
+    /// The status every step returned, in order.
+    pub fn step_statuses(&self) -> &[Status] {
+        &self.steps
     }
 
     pub fn halt(&mut self) {
@@ -224,7 +257,7 @@ impl TreeTest {
         self.stats().halted(key)
     }
 
-    /// Root ticks so far.
+    /// Root ticks so far (wake-up re-ticks included).
     pub fn ticks(&self) -> u64 {
         self.tree.ticks()
     }

@@ -25,6 +25,14 @@ pub enum MockOutcome {
     /// Runs a script over the blackboard: a `false` result fails with
     /// `ConditionFalse`, anything else succeeds; a script error fails.
     Script(Script),
+    /// Returns the status `status` evaluates to over the blackboard
+    /// (BehaviorTree.CPP's `return_status_script`: `SUCCESS`, `FAILURE`,
+    /// `SKIPPED` or `RUNNING`, as a name or its enum number), then runs `post`
+    /// (its `post_script`). `RUNNING` evaluates the script again next tick.
+    StatusScript {
+        status: Script,
+        post: Option<Script>,
+    },
 }
 
 impl MockOutcome {
@@ -44,6 +52,17 @@ impl MockOutcome {
         }
     }
 
+    /// The status `code` evaluates to, e.g.
+    /// `"counter > 2 ? SUCCESS : FAILURE"`; `post` runs after it each time.
+    pub fn status_script(code: &str, post: Option<&str>) -> Result<Self, String> {
+        let status = Script::parse(code).map_err(|e| format!("status_script: {e}"))?;
+        let post = post
+            .map(Script::parse)
+            .transpose()
+            .map_err(|e| format!("post_script: {e}"))?;
+        Ok(MockOutcome::StatusScript { status, post })
+    }
+
     pub fn running_then(ticks: u32, then: MockOutcome) -> Self {
         MockOutcome::Running {
             ticks: Some(ticks),
@@ -56,13 +75,17 @@ impl MockOutcome {
         match self {
             MockOutcome::Failure(failure) => f(&failure.code),
             MockOutcome::Running { then, .. } => then.visit_failures(f),
-            MockOutcome::Success(_) | MockOutcome::Skipped | MockOutcome::Script(_) => {}
+            MockOutcome::Success(_)
+            | MockOutcome::Skipped
+            | MockOutcome::Script(_)
+            | MockOutcome::StatusScript { .. } => {}
         }
     }
 
     /// Reads the scenario forms: `success`, `failure`, `skipped`, `running`,
     /// `{failure: Code}`, `{success: {outputs: {port: value}}}`,
-    /// `{running: N, then: OUTCOME}`, `{script: "code"}`.
+    /// `{running: N, then: OUTCOME}`, `{script: "code"}`,
+    /// `{status_script: "code", post_script: "code"}` (`post_script` optional).
     pub fn from_yaml(node: &YamlNode) -> Result<MockOutcome, String> {
         if let Some(word) = node.as_str() {
             return match word {
@@ -90,6 +113,19 @@ impl MockOutcome {
                 None => MockOutcome::success(),
             };
             return Ok(MockOutcome::running_then(ticks, then));
+        }
+        if let Some(code) = key("status_script") {
+            let text = code
+                .as_str()
+                .ok_or("`status_script:` takes the script's code")?;
+            let post = match key("post_script") {
+                Some(p) => Some(p.as_str().ok_or("`post_script:` takes the script's code")?),
+                None => None,
+            };
+            return MockOutcome::status_script(text, post);
+        }
+        if key("post_script").is_some() {
+            return Err("`post_script:` goes with `status_script:`".into());
         }
         if let Some(code) = key("script") {
             let text = code.as_str().ok_or("`script:` takes the script's code")?;
@@ -203,6 +239,41 @@ impl MockLeaf {
                     format!("mock script '{}': {e}", script.source),
                 )),
             },
+            MockOutcome::StatusScript { status, post } => {
+                let result = status.run(&self.blackboard, &self.enums);
+                let outcome = match result {
+                    Ok(value) => scripted_status(&value).ok_or_else(|| {
+                        format!(
+                            "mock status_script '{}' is {value}, not SUCCESS, FAILURE, SKIPPED or RUNNING",
+                            status.source
+                        )
+                    }),
+                    Err(e) => Err(format!("mock status_script '{}': {e}", status.source)),
+                };
+                let outcome = match outcome {
+                    Ok(s) => s,
+                    Err(message) => return cx.fail(Failure::new("ScriptError", message)),
+                };
+                if let Some(post) = &post {
+                    if let Err(e) = post.run(&self.blackboard, &self.enums) {
+                        return cx.fail(Failure::new(
+                            "ScriptError",
+                            format!("mock post_script '{}': {e}", post.source),
+                        ));
+                    }
+                }
+                match outcome {
+                    Status::Failure => cx.fail(Failure::new(
+                        "MockFailure",
+                        format!("mock status_script '{}' is FAILURE", status.source),
+                    )),
+                    Status::Running => {
+                        self.running = Some((Some(0), MockOutcome::StatusScript { status, post }));
+                        Status::Running
+                    }
+                    other => other,
+                }
+            }
             MockOutcome::Running { ticks, then } => {
                 if ticks == Some(0) {
                     return self.finish(*then, cx);
@@ -235,6 +306,22 @@ impl Behavior for MockLeaf {
 
     fn halt(&mut self, _cx: &mut TickContext<'_>) {
         self.running = None;
+    }
+}
+
+/// The status a `status_script` result names: a status name or its
+/// BehaviorTree.CPP enum number; never `IDLE`.
+fn scripted_status(value: &Value) -> Option<Status> {
+    match value {
+        Value::String(text) => crate::bt::param::returned_status("status_script", text).ok(),
+        Value::Number(n) => match n.as_i64()? {
+            1 => Some(Status::Running),
+            2 => Some(Status::Success),
+            3 => Some(Status::Failure),
+            4 => Some(Status::Skipped),
+            _ => None,
+        },
+        _ => None,
     }
 }
 

@@ -22,11 +22,12 @@ pub struct ScenarioReport {
     pub trace: Vec<String>,
 }
 
-const KEYS: [&str; 11] = [
+const KEYS: [&str; 12] = [
     "tree",
     "inline",
     "main",
     "tick_ms",
+    "tick_mode",
     "blackboard",
     "mocks",
     "max_ticks",
@@ -35,10 +36,12 @@ const KEYS: [&str; 11] = [
     "expect",
     "description",
 ];
-const EXPECT_KEYS: [&str; 8] = [
+const EXPECT_KEYS: [&str; 10] = [
     "status",
     "statuses",
+    "step_statuses",
     "ticks",
+    "steps",
     "calls",
     "ticked",
     "halted",
@@ -137,6 +140,9 @@ struct Scenario<'a> {
     /// tree starts again), as a test calling BehaviorTree.CPP's `tickOnce`
     /// in turn does; `None` runs until the root stops running.
     run_ticks: Option<u64>,
+    /// Each step is one root tick only (`tick_mode: exactly_once`), not a
+    /// root tick re-ticked at once while woken (`once`, the default).
+    exactly_once: bool,
     convert: Option<TreeConvert>,
 }
 
@@ -180,11 +186,20 @@ impl<'a> Scenario<'a> {
             .get("run_ticks")
             .map(|n| number(label, n, "run_ticks"))
             .transpose()?;
+        let exactly_once = match doc.get("tick_mode") {
+            None => false,
+            Some(m) => match m.as_str() {
+                Some("once") => false,
+                Some("exactly_once") => true,
+                _ => return Err(at(label, m, "`tick_mode` is once or exactly_once")),
+            },
+        };
         Ok(Scenario {
             doc,
             tick_ms,
             max_ticks,
             run_ticks,
+            exactly_once,
             convert,
         })
     }
@@ -280,8 +295,14 @@ impl<'a> Scenario<'a> {
                 ))
             }
         };
+        let step: fn(&mut TreeTest) -> Status = if self.exactly_once {
+            TreeTest::tick_exactly_once
+        } else {
+            TreeTest::tick
+        };
         let status = match self.run_ticks {
-            Some(n) => (0..n).fold(test.tree().status(), |_, _| test.tick()),
+            Some(n) => (0..n).fold(test.tree().status(), |_, _| step(&mut test)),
+            None if self.exactly_once => test.run_exactly_once(self.max_ticks),
             None => test.run(self.max_ticks),
         };
         let problems = match self.doc.get("expect") {
@@ -323,10 +344,10 @@ impl<'a> Scenario<'a> {
                         ));
                     }
                 }
-                "statuses" => {
+                "statuses" | "step_statuses" => {
                     let want = v
                         .as_seq()
-                        .ok_or_else(|| at(label, v, "`statuses` is a list"))?
+                        .ok_or_else(|| at(label, v, format!("`{key}` is a list")))?
                         .iter()
                         .map(|s| {
                             s.as_str()
@@ -334,22 +355,31 @@ impl<'a> Scenario<'a> {
                                 .ok_or_else(|| at(label, s, "not a status"))
                         })
                         .collect::<Result<Vec<_>, _>>()?;
-                    if want != stats.root_statuses {
+                    let got: &[Status] = if key == "statuses" {
+                        &stats.root_statuses
+                    } else {
+                        test.step_statuses()
+                    };
+                    if want != got {
                         let fmt = |l: &[Status]| {
                             l.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
                         };
                         problems.push(format!(
-                            "statuses: expected [{}], got [{}]",
+                            "{key}: expected [{}], got [{}]",
                             fmt(&want),
-                            fmt(&stats.root_statuses)
+                            fmt(got)
                         ));
                     }
                 }
-                "ticks" => {
-                    let got = test.ticks();
+                "ticks" | "steps" => {
+                    let got = if key == "ticks" {
+                        test.ticks()
+                    } else {
+                        test.step_statuses().len() as u64
+                    };
                     let (min, max) = match (v.as_str(), v.get("min"), v.get("max")) {
                         (Some(_), _, _) => {
-                            let n = number(label, v, "ticks")?;
+                            let n = number(label, v, key)?;
                             (n, n)
                         }
                         (None, min, max) => (
@@ -367,7 +397,7 @@ impl<'a> Scenario<'a> {
                         } else {
                             format!("{min}..{max}")
                         };
-                        problems.push(format!("ticks: expected {want}, got {got}"));
+                        problems.push(format!("{key}: expected {want}, got {got}"));
                     }
                 }
                 "calls" | "ticked" | "halted" => {

@@ -8,6 +8,7 @@ mod loops;
 mod precondition;
 mod reasons;
 mod switch;
+mod tick_timing;
 mod try_catch;
 
 use crate::bt::{Registry, TreeSet};

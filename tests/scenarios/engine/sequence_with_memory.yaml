@@ -13,5 +13,8 @@ mocks:
   C: [success]
 expect:
   status: success
-  statuses: [running, success]
+  # A yields after succeeding; B's first failure is retried in the same step
+  # and B yields again after succeeding: three root ticks in one step.
+  statuses: [running, running, success]
+  steps: 1
   calls: { A: 1, B: 2, C: 1 }
