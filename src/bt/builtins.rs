@@ -235,7 +235,21 @@ pub fn register(r: &mut Registry) {
         None,
         "Re-ticks all children from the first on every tick; earlier children guard later ones.",
         vec![],
-        |a| boxed(ReactiveSequence::new(a.children)),
+        |a| {
+            // The first would yield again on every tick and halt the second,
+            // which could never finish; BehaviorTree.CPP refuses such a tree too.
+            let asyncs = a
+                .children
+                .iter()
+                .filter(|c| c.info().kind == "AsyncSequence")
+                .count();
+            if asyncs > 1 {
+                return Err(
+                    "a ReactiveSequence cannot have more than one AsyncSequence child".into(),
+                );
+            }
+            boxed(ReactiveSequence::new(a.children))
+        },
     );
     control(
         r,

@@ -25,14 +25,22 @@ pub enum MockOutcome {
     /// Runs a script over the blackboard: a `false` result fails with
     /// `ConditionFalse`, anything else succeeds; a script error fails.
     Script(Script),
-    /// Returns the status `status` evaluates to over the blackboard
-    /// (BehaviorTree.CPP's `return_status_script`: `SUCCESS`, `FAILURE`,
-    /// `SKIPPED` or `RUNNING`, as a name or its enum number), then runs `post`
-    /// (its `post_script`). `RUNNING` evaluates the script again next tick.
-    StatusScript {
-        status: Script,
-        post: Option<Script>,
-    },
+    /// Returns the status a script evaluates to (see [`ScriptedStatus`]).
+    StatusScript(Box<ScriptedStatus>),
+}
+
+/// A mock outcome computed over the blackboard, as BehaviorTree.CPP's
+/// `TestNode` does: `status` (its `return_status_script`) evaluates to
+/// `SUCCESS`, `FAILURE`, `SKIPPED` or `RUNNING` (a name or its enum number);
+/// then `on_success` or `on_failure` runs for that status (`success_script`,
+/// `failure_script`) and `post` after any (`post_script`). `RUNNING`
+/// evaluates `status` again next tick.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScriptedStatus {
+    pub status: Script,
+    pub on_success: Option<Script>,
+    pub on_failure: Option<Script>,
+    pub post: Option<Script>,
 }
 
 impl MockOutcome {
@@ -55,12 +63,17 @@ impl MockOutcome {
     /// The status `code` evaluates to, e.g.
     /// `"counter > 2 ? SUCCESS : FAILURE"`; `post` runs after it each time.
     pub fn status_script(code: &str, post: Option<&str>) -> Result<Self, String> {
-        let status = Script::parse(code).map_err(|e| format!("status_script: {e}"))?;
-        let post = post
-            .map(Script::parse)
-            .transpose()
-            .map_err(|e| format!("post_script: {e}"))?;
-        Ok(MockOutcome::StatusScript { status, post })
+        let parse = |what: &str, code: Option<&str>| {
+            code.map(Script::parse)
+                .transpose()
+                .map_err(|e| format!("{what}: {e}"))
+        };
+        Ok(MockOutcome::StatusScript(Box::new(ScriptedStatus {
+            status: Script::parse(code).map_err(|e| format!("status_script: {e}"))?,
+            on_success: None,
+            on_failure: None,
+            post: parse("post_script", post)?,
+        })))
     }
 
     pub fn running_then(ticks: u32, then: MockOutcome) -> Self {
@@ -78,14 +91,15 @@ impl MockOutcome {
             MockOutcome::Success(_)
             | MockOutcome::Skipped
             | MockOutcome::Script(_)
-            | MockOutcome::StatusScript { .. } => {}
+            | MockOutcome::StatusScript(_) => {}
         }
     }
 
     /// Reads the scenario forms: `success`, `failure`, `skipped`, `running`,
     /// `{failure: Code}`, `{success: {outputs: {port: value}}}`,
     /// `{running: N, then: OUTCOME}`, `{script: "code"}`,
-    /// `{status_script: "code", post_script: "code"}` (`post_script` optional).
+    /// `{status_script: "code"}` with optional `success_script`,
+    /// `failure_script` and `post_script`.
     pub fn from_yaml(node: &YamlNode) -> Result<MockOutcome, String> {
         if let Some(word) = node.as_str() {
             return match word {
@@ -114,18 +128,39 @@ impl MockOutcome {
             };
             return Ok(MockOutcome::running_then(ticks, then));
         }
+        const SCRIPTS: [&str; 3] = ["success_script", "failure_script", "post_script"];
         if let Some(code) = key("status_script") {
+            let script = |k: &str| -> Result<Option<Script>, String> {
+                key(k)
+                    .map(|c| {
+                        let text = c
+                            .as_str()
+                            .ok_or(format!("`{k}:` takes the script's code"))?;
+                        Script::parse(text).map_err(|e| format!("{k}: {e}"))
+                    })
+                    .transpose()
+            };
+            if let Some((k, _)) = entries.iter().find(|(k, _)| {
+                let k = k.as_str().unwrap_or_default();
+                k != "status_script" && !SCRIPTS.contains(&k)
+            }) {
+                return Err(format!(
+                    "`{}` does not go with `status_script:` (success_script, failure_script, post_script do)",
+                    k.as_str().unwrap_or_default()
+                ));
+            }
             let text = code
                 .as_str()
                 .ok_or("`status_script:` takes the script's code")?;
-            let post = match key("post_script") {
-                Some(p) => Some(p.as_str().ok_or("`post_script:` takes the script's code")?),
-                None => None,
-            };
-            return MockOutcome::status_script(text, post);
+            return Ok(MockOutcome::StatusScript(Box::new(ScriptedStatus {
+                status: Script::parse(text).map_err(|e| format!("status_script: {e}"))?,
+                on_success: script("success_script")?,
+                on_failure: script("failure_script")?,
+                post: script("post_script")?,
+            })));
         }
-        if key("post_script").is_some() {
-            return Err("`post_script:` goes with `status_script:`".into());
+        if let Some(k) = SCRIPTS.iter().find(|k| key(k).is_some()) {
+            return Err(format!("`{k}:` goes with `status_script:`"));
         }
         if let Some(code) = key("script") {
             let text = code.as_str().ok_or("`script:` takes the script's code")?;
@@ -239,41 +274,18 @@ impl MockLeaf {
                     format!("mock script '{}': {e}", script.source),
                 )),
             },
-            MockOutcome::StatusScript { status, post } => {
-                let result = status.run(&self.blackboard, &self.enums);
-                let outcome = match result {
-                    Ok(value) => scripted_status(&value).ok_or_else(|| {
-                        format!(
-                            "mock status_script '{}' is {value}, not SUCCESS, FAILURE, SKIPPED or RUNNING",
-                            status.source
-                        )
-                    }),
-                    Err(e) => Err(format!("mock status_script '{}': {e}", status.source)),
-                };
-                let outcome = match outcome {
-                    Ok(s) => s,
-                    Err(message) => return cx.fail(Failure::new("ScriptError", message)),
-                };
-                if let Some(post) = &post {
-                    if let Err(e) = post.run(&self.blackboard, &self.enums) {
-                        return cx.fail(Failure::new(
-                            "ScriptError",
-                            format!("mock post_script '{}': {e}", post.source),
-                        ));
-                    }
+            MockOutcome::StatusScript(scripted) => match self.scripted(&scripted) {
+                Ok(Status::Running) => {
+                    self.running = Some((Some(0), MockOutcome::StatusScript(scripted)));
+                    Status::Running
                 }
-                match outcome {
-                    Status::Failure => cx.fail(Failure::new(
-                        "MockFailure",
-                        format!("mock status_script '{}' is FAILURE", status.source),
-                    )),
-                    Status::Running => {
-                        self.running = Some((Some(0), MockOutcome::StatusScript { status, post }));
-                        Status::Running
-                    }
-                    other => other,
-                }
-            }
+                Ok(Status::Failure) => cx.fail(Failure::new(
+                    "MockFailure",
+                    format!("mock status_script '{}' is FAILURE", scripted.status.source),
+                )),
+                Ok(status) => status,
+                Err(message) => cx.fail(Failure::new("ScriptError", message)),
+            },
             MockOutcome::Running { ticks, then } => {
                 if ticks == Some(0) {
                     return self.finish(*then, cx);
@@ -282,6 +294,36 @@ impl MockLeaf {
                 Status::Running
             }
         }
+    }
+}
+
+impl MockLeaf {
+    /// Evaluates a scripted status and runs the scripts that follow it.
+    fn scripted(&self, s: &ScriptedStatus) -> Result<Status, String> {
+        let run = |what: &str, script: &Script| {
+            script
+                .run(&self.blackboard, &self.enums)
+                .map_err(|e| format!("mock {what} '{}': {e}", script.source))
+        };
+        let value = run("status_script", &s.status)?;
+        let status = scripted_status(&value).ok_or_else(|| {
+            format!(
+                "mock status_script '{}' is {value}, not SUCCESS, FAILURE, SKIPPED or RUNNING",
+                s.status.source
+            )
+        })?;
+        let branch = match status {
+            Status::Success => s.on_success.as_ref().map(|b| ("success_script", b)),
+            Status::Failure => s.on_failure.as_ref().map(|b| ("failure_script", b)),
+            _ => None,
+        };
+        if let Some((what, script)) = branch {
+            run(what, script)?;
+        }
+        if let Some(post) = &s.post {
+            run("post_script", post)?;
+        }
+        Ok(status)
     }
 }
 

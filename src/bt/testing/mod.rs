@@ -9,6 +9,7 @@ mod stats;
 pub use harness::{TreeConvert, TreeTest, TreeTestBuilder};
 pub use mock::{
     declare_mock, mock_override, parse_outcome_list, MockLeaf, MockOutcome, MockScript,
+    ScriptedStatus,
 };
 pub use scenario::{
     run_scenario_file, run_scenarios, run_scenarios_converted, scenario_files, ScenarioReport,

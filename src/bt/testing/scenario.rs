@@ -1,5 +1,5 @@
 //! YAML scenario files: a tree, mocks, initial entries and expectations.
-//! See DESIGN.md "Tree tests" for the format.
+//! See README.md "Tree tests" for the format.
 
 use std::path::{Path, PathBuf};
 

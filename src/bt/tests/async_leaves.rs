@@ -167,3 +167,19 @@ fn declared_skills_without_code_fail_with_no_skill() {
     assert_eq!(tree.tick_once(), Status::Failure);
     assert_eq!(tree.failure().unwrap().code, "NoSkill");
 }
+
+/// BehaviorTree.CPP tests/gtest_wakeup.cpp, TEST(WakeUp, BasicTest): the wait
+/// after a tick ends when the running leaf finishes, long before the period.
+#[tokio::test]
+async fn the_wait_between_ticks_ends_when_a_leaf_finishes() {
+    let (r, _) = registry();
+    let set = load("trees: { M: { root: { Wait: { ms: 10 } } } }", &r);
+    let mut tree = set.instantiate("M", BuildOptions::default()).unwrap();
+    tree.set_period(Duration::from_millis(200));
+    let started = std::time::Instant::now();
+    assert_eq!(tree.tick_once(), Status::Running);
+    tree.wait_for_next_tick().await;
+    let waited = started.elapsed();
+    assert!(waited < Duration::from_millis(100), "{waited:?}");
+    assert_eq!(tree.tick_once(), Status::Success);
+}

@@ -158,3 +158,17 @@ fn a_running_status_script_is_evaluated_again_next_tick() {
     );
     assert_eq!(t.calls("A"), 1);
 }
+
+/// BehaviorTree.CPP tests/gtest_reactive.cpp, TEST(Reactive, TwoAsyncNodesInReactiveSequence).
+#[test]
+fn a_reactive_sequence_refuses_two_async_sequences() {
+    let r = Registry::with_builtins();
+    let two = "trees: { M: { root: { ReactiveSequence: [ { AsyncSequence: [AlwaysSuccess] }, { AsyncSequence: [AlwaysSuccess] } ] } } }";
+    assert!(
+        super::build_error(two, &r).contains("more than one AsyncSequence child"),
+        "{}",
+        super::build_error(two, &r)
+    );
+    let one = "trees: { M: { root: { ReactiveSequence: [ { AsyncSequence: [AlwaysSuccess] }, { Sequence: [AlwaysSuccess] } ] } } }";
+    assert_eq!(super::build_error(one, &r), "<built without errors>");
+}

@@ -20,5 +20,7 @@ inline:
                   child: AlwaysFailure
 expect:
   status: success
-  ticks: { min: 30, max: 33 }
+  # The retry yields after every attempt and is re-ticked at once, up to 1000 times a
+  # step (BehaviorTree.CPP spins the same way until its Sleeps' timers fire): count steps.
+  steps: { min: 30, max: 33 }
   blackboard: { paused: false, done: true }
