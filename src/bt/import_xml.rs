@@ -224,7 +224,8 @@ impl Converter<'_> {
         if let Some(ty) = &ty {
             fields.push(format!("type: {}", quoted(ty.name())));
         }
-        if let Some(d) = &p.default {
+        // A `{key}` default is a remapping, written at the calls instead (see `node`).
+        if let Some(d) = p.default.as_ref().filter(|d| !is_entry(d)) {
             let text = match &ty {
                 Some(PortType::Bool) if bool_from_text(d).is_some() => {
                     bool_from_text(d).unwrap_or_default().to_string()
@@ -308,7 +309,7 @@ impl Converter<'_> {
     /// else as [`Converter::value`] says. Text BehaviorTree.CPP would refuse
     /// as a boolean is reported and kept as text.
     fn attribute(&mut self, node: Node, kind: &str, name: &str, text: &str) -> String {
-        if !self.is_bool(kind, name) || (text.starts_with('{') && text.ends_with('}')) {
+        if !self.is_bool(kind, name) || is_entry(text) {
             return self.value(node, text);
         }
         match bool_from_text(text) {
@@ -476,6 +477,22 @@ impl Converter<'_> {
                     *k = "_autoremap".into();
                 }
             }
+            // BehaviorTree.CPP remaps a port the call leaves out to its model's
+            // `{key}` default, unless the call remaps automatically.
+            let auto = attrs
+                .iter()
+                .any(|(k, v)| k == "_autoremap" && bool_from_text(v) == Some(true));
+            if !auto {
+                let defaults: Vec<(String, String)> = self
+                    .subtree_ports
+                    .get(&id)
+                    .into_iter()
+                    .flatten()
+                    .filter_map(|p| Some((p.name.clone(), p.default.clone()?)))
+                    .filter(|(name, d)| is_entry(d) && attrs.iter().all(|(k, _)| k != name))
+                    .collect();
+                attrs.extend(defaults);
+            }
             let map = self.flow_map(node, &id, &attrs);
             let _ = writeln!(out, "{lead}{}: {map}", scalar(&id));
             return;
@@ -542,6 +559,11 @@ impl Converter<'_> {
             let _ = writeln!(out, "{lead}{}: {map}", scalar(kind));
         }
     }
+}
+
+/// True for a blackboard reference, `{key}`.
+fn is_entry(text: &str) -> bool {
+    text.len() > 2 && text.starts_with('{') && text.ends_with('}')
 }
 
 /// An attribute's text as YAML: `json:` values as YAML values, numbers and

@@ -213,15 +213,17 @@ fn model_defaults_become_the_tree_ports_defaults() {
     let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main">
     <Sequence>
+      <Script code="src := 3"/>
       <SubTree ID="Count" out="{first}"/>
       <SubTree ID="Count" step="2" out="{total}"/>
     </Sequence>
   </BehaviorTree>
-  <BehaviorTree ID="Count"><Script code="out := step * 10; fast := quick"/></BehaviorTree>
+  <BehaviorTree ID="Count"><Script code="out := step * 10 + from; fast := quick"/></BehaviorTree>
   <TreeNodesModel>
     <SubTree ID="Count">
       <input_port name="step" type="int" default="1"/>
       <input_port name="quick" type="bool" default="1"/>
+      <input_port name="from" type="int" default="{src}"/>
       <output_port name="out" type="int"/>
     </SubTree>
   </TreeNodesModel>
@@ -230,12 +232,24 @@ fn model_defaults_become_the_tree_ports_defaults() {
     assert!(imported.issues.is_empty(), "{:?}", imported.issues);
     assert!(imported.yaml.contains("default: 1"), "{}", imported.yaml);
     assert!(imported.yaml.contains("default: true"), "{}", imported.yaml);
+    // A `{key}` default is a remapping: written at each call that leaves the port out.
+    assert!(
+        !imported.yaml.contains("default: \"{src}\""),
+        "{}",
+        imported.yaml
+    );
+    assert_eq!(
+        imported.yaml.matches("from: \"{src}\"").count(),
+        2,
+        "{}",
+        imported.yaml
+    );
     let mut test = TreeTest::builder(Registry::with_builtins())
         .load_str(&imported.yaml)
         .unwrap();
     assert_eq!(test.run(20), Status::Success);
-    assert_eq!(test.blackboard().get("first"), Some(Value::from(10)));
-    assert_eq!(test.blackboard().get("total"), Some(Value::from(20)));
+    assert_eq!(test.blackboard().get("first"), Some(Value::from(13)));
+    assert_eq!(test.blackboard().get("total"), Some(Value::from(23)));
 }
 
 #[test]
