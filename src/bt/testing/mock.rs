@@ -25,6 +25,22 @@ pub enum MockOutcome {
     /// Runs a script over the blackboard: a `false` result fails with
     /// `ConditionFalse`, anything else succeeds; a script error fails.
     Script(Script),
+    /// Returns the status a script evaluates to (see [`ScriptedStatus`]).
+    StatusScript(Box<ScriptedStatus>),
+}
+
+/// A mock outcome computed over the blackboard, as BehaviorTree.CPP's
+/// `TestNode` does: `status` (its `return_status_script`) evaluates to
+/// `SUCCESS`, `FAILURE`, `SKIPPED` or `RUNNING` (a name or its enum number);
+/// then `on_success` or `on_failure` runs for that status (`success_script`,
+/// `failure_script`) and `post` after any (`post_script`). `RUNNING`
+/// evaluates `status` again next tick.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScriptedStatus {
+    pub status: Script,
+    pub on_success: Option<Script>,
+    pub on_failure: Option<Script>,
+    pub post: Option<Script>,
 }
 
 impl MockOutcome {
@@ -44,6 +60,22 @@ impl MockOutcome {
         }
     }
 
+    /// The status `code` evaluates to, e.g.
+    /// `"counter > 2 ? SUCCESS : FAILURE"`; `post` runs after it each time.
+    pub fn status_script(code: &str, post: Option<&str>) -> Result<Self, String> {
+        let parse = |what: &str, code: Option<&str>| {
+            code.map(Script::parse)
+                .transpose()
+                .map_err(|e| format!("{what}: {e}"))
+        };
+        Ok(MockOutcome::StatusScript(Box::new(ScriptedStatus {
+            status: Script::parse(code).map_err(|e| format!("status_script: {e}"))?,
+            on_success: None,
+            on_failure: None,
+            post: parse("post_script", post)?,
+        })))
+    }
+
     pub fn running_then(ticks: u32, then: MockOutcome) -> Self {
         MockOutcome::Running {
             ticks: Some(ticks),
@@ -56,13 +88,18 @@ impl MockOutcome {
         match self {
             MockOutcome::Failure(failure) => f(&failure.code),
             MockOutcome::Running { then, .. } => then.visit_failures(f),
-            MockOutcome::Success(_) | MockOutcome::Skipped | MockOutcome::Script(_) => {}
+            MockOutcome::Success(_)
+            | MockOutcome::Skipped
+            | MockOutcome::Script(_)
+            | MockOutcome::StatusScript(_) => {}
         }
     }
 
     /// Reads the scenario forms: `success`, `failure`, `skipped`, `running`,
     /// `{failure: Code}`, `{success: {outputs: {port: value}}}`,
-    /// `{running: N, then: OUTCOME}`, `{script: "code"}`.
+    /// `{running: N, then: OUTCOME}`, `{script: "code"}`,
+    /// `{status_script: "code"}` with optional `success_script`,
+    /// `failure_script` and `post_script`.
     pub fn from_yaml(node: &YamlNode) -> Result<MockOutcome, String> {
         if let Some(word) = node.as_str() {
             return match word {
@@ -90,6 +127,40 @@ impl MockOutcome {
                 None => MockOutcome::success(),
             };
             return Ok(MockOutcome::running_then(ticks, then));
+        }
+        const SCRIPTS: [&str; 3] = ["success_script", "failure_script", "post_script"];
+        if let Some(code) = key("status_script") {
+            let script = |k: &str| -> Result<Option<Script>, String> {
+                key(k)
+                    .map(|c| {
+                        let text = c
+                            .as_str()
+                            .ok_or(format!("`{k}:` takes the script's code"))?;
+                        Script::parse(text).map_err(|e| format!("{k}: {e}"))
+                    })
+                    .transpose()
+            };
+            if let Some((k, _)) = entries.iter().find(|(k, _)| {
+                let k = k.as_str().unwrap_or_default();
+                k != "status_script" && !SCRIPTS.contains(&k)
+            }) {
+                return Err(format!(
+                    "`{}` does not go with `status_script:` (success_script, failure_script, post_script do)",
+                    k.as_str().unwrap_or_default()
+                ));
+            }
+            let text = code
+                .as_str()
+                .ok_or("`status_script:` takes the script's code")?;
+            return Ok(MockOutcome::StatusScript(Box::new(ScriptedStatus {
+                status: Script::parse(text).map_err(|e| format!("status_script: {e}"))?,
+                on_success: script("success_script")?,
+                on_failure: script("failure_script")?,
+                post: script("post_script")?,
+            })));
+        }
+        if let Some(k) = SCRIPTS.iter().find(|k| key(k).is_some()) {
+            return Err(format!("`{k}:` goes with `status_script:`"));
         }
         if let Some(code) = key("script") {
             let text = code.as_str().ok_or("`script:` takes the script's code")?;
@@ -204,6 +275,18 @@ impl MockLeaf {
                     format!("mock script '{}': {e}", script.source),
                 )),
             },
+            MockOutcome::StatusScript(scripted) => match self.scripted(&scripted) {
+                Ok(Status::Running) => {
+                    self.running = Some((Some(0), MockOutcome::StatusScript(scripted)));
+                    Status::Running
+                }
+                Ok(Status::Failure) => cx.fail(Failure::new(
+                    "MockFailure",
+                    format!("mock status_script '{}' is FAILURE", scripted.status.source),
+                )),
+                Ok(status) => status,
+                Err(message) => cx.fail(Failure::new("ScriptError", message)),
+            },
             MockOutcome::Running { ticks, then } => {
                 if ticks == Some(0) {
                     return self.finish(*then, cx);
@@ -212,6 +295,36 @@ impl MockLeaf {
                 Status::Running
             }
         }
+    }
+}
+
+impl MockLeaf {
+    /// Evaluates a scripted status and runs the scripts that follow it.
+    fn scripted(&self, s: &ScriptedStatus) -> Result<Status, String> {
+        let run = |what: &str, script: &Script| {
+            script
+                .run(&self.blackboard, &self.enums)
+                .map_err(|e| format!("mock {what} '{}': {e}", script.source))
+        };
+        let value = run("status_script", &s.status)?;
+        let status = scripted_status(&value).ok_or_else(|| {
+            format!(
+                "mock status_script '{}' is {value}, not SUCCESS, FAILURE, SKIPPED or RUNNING",
+                s.status.source
+            )
+        })?;
+        let branch = match status {
+            Status::Success => s.on_success.as_ref().map(|b| ("success_script", b)),
+            Status::Failure => s.on_failure.as_ref().map(|b| ("failure_script", b)),
+            _ => None,
+        };
+        if let Some((what, script)) = branch {
+            run(what, script)?;
+        }
+        if let Some(post) = &s.post {
+            run("post_script", post)?;
+        }
+        Ok(status)
     }
 }
 
@@ -236,6 +349,22 @@ impl Behavior for MockLeaf {
 
     fn halt(&mut self, _cx: &mut TickContext<'_>) {
         self.running = None;
+    }
+}
+
+/// The status a `status_script` result names: a status name or its
+/// BehaviorTree.CPP enum number; never `IDLE`.
+fn scripted_status(value: &Value) -> Option<Status> {
+    match value {
+        Value::String(text) => crate::bt::param::returned_status("status_script", text).ok(),
+        Value::Number(n) => match n.as_i64()? {
+            1 => Some(Status::Running),
+            2 => Some(Status::Success),
+            3 => Some(Status::Failure),
+            4 => Some(Status::Skipped),
+            _ => None,
+        },
+        _ => None,
     }
 }
 
