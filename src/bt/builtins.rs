@@ -445,7 +445,8 @@ pub fn register(r: &mut Registry) {
         "SetBlackboard",
         "Writes value to the entry output_key.",
         vec![
-            PortSpec::input("output_key", PortType::String)
+            // Any: the port names an entry whose type the value decides.
+            PortSpec::input("output_key", PortType::Any)
                 .describe("the entry to write: {key} or key"),
             PortSpec::input("value", PortType::Any)
                 .describe("a literal, or {key} to copy another entry"),
@@ -456,6 +457,7 @@ pub fn register(r: &mut Registry) {
                 Some(PortValue::Literal(Value::String(s))) => entry_reference(s, "output_key")
                     .unwrap_or(s.as_str())
                     .to_string(),
+                Some(PortValue::Literal(v @ (Value::Number(_) | Value::Bool(_)))) => v.to_string(),
                 _ => return Err("output_key must name a blackboard entry".into()),
             };
             let value = a

@@ -179,7 +179,9 @@ impl TreeNode {
                 .get_or_insert_with(|| Failure::new("Failed", format!("{} failed", self.info.kind)))
                 .clone();
             if let Some(scope) = &self.scope {
-                scope.set(LAST_FAILURE_ENTRY, Value::String(reason.code.clone()));
+                // A tree that fixed `last_failure` to a non-text kind keeps
+                // its own value there; the reason still travels up in `cx`.
+                let _ = scope.set(LAST_FAILURE_ENTRY, Value::String(reason.code.clone()));
             }
             self.last_failure = Some(reason.clone());
             Some(reason)

@@ -161,7 +161,12 @@ impl BuiltRun {
     ) -> Result<Self, crate::bt::loader::BuildError> {
         let blackboard = Blackboard::new();
         for (k, v) in params {
-            blackboard.set(&k, v);
+            blackboard
+                .set(&k, v)
+                .map_err(|e| crate::bt::loader::BuildError {
+                    location: set.main_tree().location.clone(),
+                    message: format!("parameter '{k}': {e}"),
+                })?;
         }
         let scripts: HashMap<String, Arc<Mutex<MockScript>>> = parts
             .mocks

@@ -106,7 +106,10 @@ impl Behavior for Loop {
                 return self.empty(cx);
             };
             if let Some(key) = &self.value {
-                self.blackboard.set(key, next);
+                if let Err(e) = self.blackboard.set(key, next) {
+                    self.queue = None;
+                    return cx.fail(Failure::new("PortType", format!("port 'value': {e}")));
+                }
             }
         }
         let status = self.child.tick(cx);

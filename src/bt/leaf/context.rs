@@ -100,7 +100,9 @@ impl LeafContext {
             }
         }
         if let Some(PortValue::Entry(key)) = self.ports.values.get(port) {
-            self.blackboard.set(key, value);
+            self.blackboard
+                .set(key, value)
+                .map_err(|e| Failure::new("PortType", format!("output '{port}': {e}")))?;
         }
         Ok(())
     }

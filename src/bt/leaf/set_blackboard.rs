@@ -37,7 +37,9 @@ impl Behavior for SetBlackboard {
                 }
             },
         };
-        self.blackboard.set(&self.key, value);
-        Status::Success
+        match self.blackboard.set(&self.key, value) {
+            Ok(()) => Status::Success,
+            Err(e) => cx.fail(Failure::new("PortType", format!("SetBlackboard: {e}"))),
+        }
     }
 }

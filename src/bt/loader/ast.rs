@@ -54,6 +54,18 @@ pub struct TreeDef {
     pub root: NodeDef,
 }
 
+impl TreePort {
+    /// The parent entry a default `{key}` names: an output of a subtree that
+    /// its node does not bind writes there (BehaviorTree.CPP's
+    /// `default="{key}"`).
+    pub fn default_entry(&self) -> Option<&str> {
+        match &self.default {
+            Some(Value::String(text)) => crate::bt::ports::entry_reference(text, &self.name),
+            _ => None,
+        }
+    }
+}
+
 impl TreeDef {
     pub fn port(&self, name: &str) -> Option<&TreePort> {
         self.ports.iter().find(|p| p.name == name)

@@ -9,7 +9,7 @@ use crate::bt::conditions::Conditions;
 use crate::bt::decorator::SubTree;
 use crate::bt::leaf::PortBindings;
 use crate::bt::node::{Behavior, NodeInfo, TreeNode};
-use crate::bt::ports::PortValue;
+use crate::bt::ports::{PortType, PortValue};
 use crate::bt::registry::{BuildArgs, Category, Registry, Role};
 use crate::bt::script::Enums;
 
@@ -57,10 +57,21 @@ impl Builder<'_> {
             message: format!("unknown tree '{name}'"),
         })?;
         for port in &tree.ports {
-            if let Some(default) = &port.default {
-                if !blackboard.contains(&port.name) {
-                    blackboard.set(&port.name, default.clone());
-                }
+            blackboard.declare(&port.name, &port.ty);
+            let Some(default) = port
+                .default
+                .as_ref()
+                .filter(|_| port.default_entry().is_none())
+            else {
+                continue;
+            };
+            if !blackboard.contains(&port.name) {
+                blackboard
+                    .set(&port.name, default.clone())
+                    .map_err(|e| BuildError {
+                        location: tree.location.clone(),
+                        message: format!("default of port '{}': {e}", port.name),
+                    })?;
             }
         }
         self.node(&tree.root, blackboard, path, 1)
@@ -100,6 +111,9 @@ impl Builder<'_> {
             location: Some(def.location.clone()),
         };
         self.next_id += 1;
+        if def.subtree.is_none() {
+            declare_entries(def, blackboard);
+        }
         let overridden = match (def.category, self.leaf_override) {
             (Category::Leaf | Category::SubTree, Some(f)) => f(OverrideArgs {
                 info: &info,
@@ -127,9 +141,22 @@ impl Builder<'_> {
                     PortValue::Literal(v) => literals.push((port.clone(), v.clone())),
                 }
             }
+            if !*auto_remap {
+                let ports = self.trees.get(tree).map(|t| t.ports.as_slice());
+                for port in ports.unwrap_or_default() {
+                    if let (Some(key), false) =
+                        (port.default_entry(), remap.contains_key(&port.name))
+                    {
+                        remap.insert(port.name.clone(), key.to_string());
+                    }
+                }
+            }
             let scope = Blackboard::child(blackboard, remap, *auto_remap);
             for (port, value) in literals {
-                scope.set_local(&port, value);
+                scope.set_local(&port, value).map_err(|e| BuildError {
+                    location: def.location.clone(),
+                    message: format!("port '{port}': {e}"),
+                })?;
             }
             let root = self.tree(tree, &scope, &path)?;
             return Ok(self.finish(
@@ -176,5 +203,17 @@ impl Builder<'_> {
             blackboard.clone(),
             self.enums.clone(),
         ))
+    }
+}
+
+/// Creates, empty, every entry the node's ports name, typed by the ports, as
+/// BehaviorTree.CPP does when it builds a tree: a script may then assign one
+/// with `=`, and its first typed use fixes its type.
+fn declare_entries(def: &ResolvedNode, blackboard: &Blackboard) {
+    for (port, value) in &def.ports.values {
+        if let PortValue::Entry(key) = value {
+            let ty = def.ports.specs.get(port).map(|s| &s.ty);
+            blackboard.declare(key, ty.unwrap_or(&PortType::Any));
+        }
     }
 }

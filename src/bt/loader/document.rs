@@ -3,7 +3,7 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
-use crate::bt::ports::{PortDirection, PortType};
+use crate::bt::ports::{entry_reference, PortDirection, PortType};
 use crate::bt::yaml::{parse_documents, Mark, YamlKind, YamlNode};
 
 use super::ast::TreePort;
@@ -238,6 +238,9 @@ fn read_tree_ports(value: &YamlNode, label: &str, diag: &mut Diagnostics) -> Vec
                 .map(PortType::parse)
                 .unwrap_or_default();
             let default = match spec.get("default") {
+                Some(d) if d.as_str().and_then(|t| entry_reference(t, name)).is_some() => {
+                    Some(d.to_value())
+                }
                 Some(d) if !d.is_null() => match ty.literal(d) {
                     Ok(v) => Some(v),
                     Err(e) => {

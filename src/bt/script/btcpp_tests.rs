@@ -272,7 +272,7 @@ fn fails_on(code: &str, bb: &Blackboard, part: &str) {
 #[test]
 fn an_entry_without_a_value_is_an_error() {
     let bb = Blackboard::new();
-    bb.set("x", Value::Null);
+    bb.set("x", Value::Null).unwrap();
     for code in [
         "x < 0", "x == 0", "x > 0", "x + 1", "x += 1", "-x", "x .. 'a'",
     ] {
@@ -293,8 +293,8 @@ fn ternary_conditions() {
 #[test]
 fn dots_are_not_part_of_names() {
     let bb = Blackboard::new();
-    bb.set("A", Value::from("a"));
-    bb.set("B", Value::from("b"));
+    bb.set("A", Value::from("a")).unwrap();
+    bb.set("B", Value::from("b")).unwrap();
     assert_eq!(run_on("A..B", &bb), Ok(Value::from("ab")));
     assert!(Script::parse("a.b").is_err());
     // Only a name can be assigned; jamb refuses the rest when it loads.

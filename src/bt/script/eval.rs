@@ -96,12 +96,12 @@ fn eval(expr: &Expr, bb: &Blackboard, enums: &Enums) -> Result<Value, ScriptErro
             let new = eval(value, bb, enums)?;
             let result = match op {
                 AssignOp::Create => new,
-                AssignOp::Set => {
-                    let Some(old) = bb.get(name) else {
-                        return err(format!("'{name}' is not set; use ':=' to create it"));
-                    };
-                    convert_to(name, &old, new)?
-                }
+                AssignOp::Set => match bb.get(name) {
+                    Some(old) => convert_to(name, &old, new)?,
+                    // An entry a port names exists, empty, from the build.
+                    None if bb.exists(name) => new,
+                    None => return err(format!("'{name}' does not exist; use ':=' to create it")),
+                },
                 AssignOp::Update(bin) => {
                     let Some(old) = bb.get(name) else {
                         return err(format!("'{name}' is not set"));
@@ -118,7 +118,8 @@ fn eval(expr: &Expr, bb: &Blackboard, enums: &Enums) -> Result<Value, ScriptErro
                     convert_to(name, &old, sum)?
                 }
             };
-            bb.set(name, result.clone());
+            bb.set(name, result.clone())
+                .map_err(|e| ScriptError(e.to_string()))?;
             Ok(result)
         }
     }

@@ -107,6 +107,12 @@ mod tests {
         assert_eq!(run("x = 5; x -= 1", &bb), Ok(Value::from(4)));
         assert_eq!(bb.get("x"), Some(Value::from(4)));
         assert!(run("y = 1", &bb).unwrap_err().contains("use ':='"));
+        // An entry created empty by a port that names it may be assigned.
+        bb.declare("y", &crate::bt::ports::PortType::Int);
+        assert_eq!(run("y = 1", &bb), Ok(Value::from(1)));
+        assert!(run("y := 'one'", &bb)
+            .unwrap_err()
+            .contains("holds int values"));
         assert!(run("x = 'text'", &bb)
             .unwrap_err()
             .contains("cannot assign"));
@@ -115,7 +121,8 @@ mod tests {
     #[test]
     fn enums_and_errors() {
         let bb = Blackboard::new();
-        bb.set("last_failure", Value::from("GripperSlipped"));
+        bb.set("last_failure", Value::from("GripperSlipped"))
+            .unwrap();
         assert_eq!(
             run("last_failure == GripperSlipped", &bb),
             Ok(Value::Bool(true))

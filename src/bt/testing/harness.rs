@@ -133,7 +133,9 @@ impl TreeTestBuilder {
         let clock = Arc::new(VirtualClock::new());
         let blackboard = Blackboard::new();
         for (k, v) in self.entries {
-            blackboard.set(&k, v);
+            blackboard
+                .set(&k, v)
+                .map_err(|e| format!("initial blackboard: {e}"))?;
         }
         let stats = Arc::new(Mutex::new(RunStats::default()));
         let mut tree = set

@@ -186,7 +186,9 @@ impl MockLeaf {
                         Some(PortValue::Entry(key)) => key.clone(),
                         _ => port,
                     };
-                    self.blackboard.set(&key, value);
+                    if let Err(e) = self.blackboard.set(&key, value) {
+                        return cx.fail(Failure::new("PortType", format!("mock output: {e}")));
+                    }
                 }
                 Status::Success
             }

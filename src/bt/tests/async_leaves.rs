@@ -152,8 +152,17 @@ fn missing_and_mistyped_inputs_are_failures() {
     let mut tree = set.instantiate("M", BuildOptions::default()).unwrap();
     assert_eq!(tree.tick_once(), Status::Failure);
     assert_eq!(tree.failure().unwrap().code, "MissingInput");
-    let mut tree = set.instantiate("M", BuildOptions::default()).unwrap();
-    tree.blackboard().set("delay", Value::from("soon"));
+    // The int port fixes the entry's type: text that is no number is refused.
+    let tree = set.instantiate("M", BuildOptions::default()).unwrap();
+    assert!(tree.blackboard().set("delay", Value::from("soon")).is_err());
+    // A value set before the build keeps its kind, and reading it fails.
+    let blackboard = crate::bt::Blackboard::new();
+    blackboard.set("delay", Value::from("soon")).unwrap();
+    let options = BuildOptions {
+        blackboard: Some(blackboard),
+        ..BuildOptions::default()
+    };
+    let mut tree = set.instantiate("M", options).unwrap();
     assert_eq!(tree.tick_once(), Status::Failure);
     assert_eq!(tree.failure().unwrap().code, "PortType");
 }

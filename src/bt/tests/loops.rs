@@ -13,7 +13,15 @@ fn run(kind: &str, queue: &str, entries: &[(&str, Value)]) -> (Status, Option<Va
     let record = Script::parse("sum := sum * 10 + v").unwrap();
     let mut builder = TreeTest::builder(Registry::with_builtins())
         .mock("Record", vec![MockOutcome::Script(record)])
-        .entry("sum", 0);
+        // `sum` keeps the kind of its first value: a real for real elements.
+        .entry(
+            "sum",
+            if kind == "LoopDouble" {
+                Value::from(0.0)
+            } else {
+                Value::from(0)
+            },
+        );
     for (k, v) in entries {
         builder = builder.entry(k, v.clone());
     }

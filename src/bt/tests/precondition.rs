@@ -54,7 +54,7 @@ fn after_a_halt_the_condition_is_checked_again() {
         .load_str(yaml)
         .unwrap();
     assert_eq!(test.tick(), Status::Running);
-    test.blackboard().set("a", Value::from(2));
+    test.blackboard().set("a", Value::from(2)).unwrap();
     assert_eq!(test.tick(), Status::Running, "not checked while running");
     test.halt();
     assert_eq!(test.tick(), Status::Failure);

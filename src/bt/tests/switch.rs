@@ -72,7 +72,7 @@ fn a_changed_match_halts_the_running_child_and_failures_keep_their_reason() {
         .load_str(&switch3("{x}"))
         .unwrap();
     assert_eq!(test.tick(), Status::Running);
-    test.blackboard().set("x", Value::from("none"));
+    test.blackboard().set("x", Value::from("none")).unwrap();
     assert_eq!(test.tick(), Status::Failure);
     assert_eq!(test.halted("A"), 1);
     assert_eq!(

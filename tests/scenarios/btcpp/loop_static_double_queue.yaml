@@ -5,7 +5,7 @@ inline:
     Main:
       root:
         LoopDouble: { queue: "1.5;2.5;3.5", value: "{val}", child: RecordDoubleValue }
-blackboard: { sum: 0 }
+blackboard: { sum: 0.0 }  # a real: the entry keeps the kind of its first value
 mocks:
   # ((1.5 * 10 + 2.5) * 10 + 3.5) = 178.5 only in this order.
   RecordDoubleValue: [{script: "sum := sum * 10 + val"}]
