@@ -17,7 +17,7 @@ pub const JSON_PREFIX: &str = "json:";
 
 /// Built-in kinds that BehaviorTree.CPP v4 has under the same name, with the
 /// same ports: written without a `TreeNodesModel` entry.
-pub const SHARED_BUILTINS: [&str; 36] = [
+pub const SHARED_BUILTINS: [&str; 39] = [
     "Sequence",
     "SequenceWithMemory",
     "ReactiveSequence",
@@ -43,6 +43,8 @@ pub const SHARED_BUILTINS: [&str; 36] = [
     "RunOnce",
     "KeepRunningUntilFailure",
     "Precondition",
+    "SkipUnlessUpdated",
+    "WaitValueUpdate",
     "LoopInt",
     "LoopDouble",
     "LoopString",
@@ -53,6 +55,7 @@ pub const SHARED_BUILTINS: [&str; 36] = [
     "SetBlackboard",
     "Script",
     "ScriptCondition",
+    "WasEntryUpdated",
     "SubTree",
 ];
 

@@ -8,19 +8,19 @@ use super::control::{
     SequenceWithMemory, Switch, TryCatch, WhileDoElse,
 };
 use super::decorator::{
-    Delay, Element, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure, Loop,
-    Precondition, QueueSource, Repeat, RetryUntilSuccessful, RunOnce, Timeout,
+    Delay, Element, EntryUpdated, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure,
+    Loop, Precondition, QueueSource, Repeat, RetryUntilSuccessful, RunOnce, Timeout,
 };
 use super::leaf::{
     AlwaysFailure, AlwaysSuccess, Fail, PortBindings, ScriptCondition, ScriptLeaf, SetBlackboard,
-    Sleep,
+    Sleep, WasEntryUpdated,
 };
 use super::node::{Behavior, TreeNode};
 use super::param::{Param, StatusParam};
 use super::ports::{entry_reference, PortSpec, PortType, PortValue, Value};
 use super::registry::{BuildArgs, Builder, Category, NodeSpec, Registry};
 use super::script::Script;
-use super::status::Failure;
+use super::status::{Failure, Status};
 
 fn param<T: serde::de::DeserializeOwned + Clone>(
     ports: &PortBindings,
@@ -113,6 +113,31 @@ fn literal_script(ports: &PortBindings, name: &str) -> Result<Script, String> {
         }
         _ => Err(format!("{name} must be a literal script")),
     }
+}
+
+/// The entry a port names, written `{key}` or `key` (`output_key`, `entry`).
+fn entry_key(ports: &PortBindings, name: &str) -> Result<String, String> {
+    match ports.values.get(name) {
+        Some(PortValue::Entry(k)) => Ok(k.clone()),
+        Some(PortValue::Literal(Value::String(s))) if !s.trim().is_empty() => {
+            Ok(entry_reference(s, name).unwrap_or(s.trim()).to_string())
+        }
+        Some(PortValue::Literal(v @ (Value::Number(_) | Value::Bool(_)))) => Ok(v.to_string()),
+        _ => Err(format!("{name} must name a blackboard entry")),
+    }
+}
+
+/// The `entry` port of the nodes that watch an entry's updates.
+fn watched_entry() -> PortSpec {
+    PortSpec::input("entry", PortType::Any).describe("the entry to watch: key or {key}")
+}
+
+/// `SkipUnlessUpdated` and `WaitValueUpdate`: one behaviour, told what to
+/// return while the entry is not updated.
+fn entry_updated(a: BuildArgs, if_not_updated: Status) -> Result<Box<dyn Behavior>, String> {
+    let key = entry_key(&a.ports, "entry")?;
+    let (c, a) = only_child(a)?;
+    boxed(EntryUpdated::new(c, key, if_not_updated, a.blackboard))
 }
 
 /// A status port (`else`, `if_empty`) and its default.
@@ -452,14 +477,7 @@ pub fn register(r: &mut Registry) {
                 .describe("a literal, or {key} to copy another entry"),
         ],
         |a| {
-            let key = match a.ports.values.get("output_key") {
-                Some(PortValue::Entry(k)) => k.clone(),
-                Some(PortValue::Literal(Value::String(s))) => entry_reference(s, "output_key")
-                    .unwrap_or(s.as_str())
-                    .to_string(),
-                Some(PortValue::Literal(v @ (Value::Number(_) | Value::Bool(_)))) => v.to_string(),
-                _ => return Err("output_key must name a blackboard entry".into()),
-            };
+            let key = entry_key(&a.ports, "output_key")?;
             let value = a
                 .ports
                 .values
@@ -569,6 +587,7 @@ fn register_btcpp_extras(r: &mut Registry) {
             ))
         },
     );
+    register_update_watchers(r);
     let loops: [(&str, PortType, Build); 4] = [
         ("LoopInt", PortType::Int, |a| queue_loop(a, Element::Int)),
         ("LoopDouble", PortType::Float, |a| {
@@ -591,4 +610,39 @@ fn register_btcpp_extras(r: &mut Registry) {
             build,
         );
     }
+}
+
+/// The nodes that react to an entry's writes (its sequence number).
+fn register_update_watchers(r: &mut Registry) {
+    let mut was_updated = NodeSpec::new(
+        "WasEntryUpdated",
+        Category::Leaf,
+        "Succeeds when the entry was written since this node last looked; fails with \
+         ConditionFalse otherwise (or when it does not exist).",
+    );
+    was_updated.ports = vec![watched_entry()];
+    was_updated.condition = true;
+    r.register(
+        was_updated,
+        Arc::new(|a: BuildArgs| {
+            let key = entry_key(&a.ports, "entry")?;
+            boxed(WasEntryUpdated::new(key, a.blackboard))
+        }) as Builder,
+    );
+    decorator(
+        r,
+        "SkipUnlessUpdated",
+        "Ticks the child when the entry was written since the node last looked, else returns \
+         SKIPPED; a running child is ticked on.",
+        vec![watched_entry()],
+        |a| entry_updated(a, Status::Skipped),
+    );
+    decorator(
+        r,
+        "WaitValueUpdate",
+        "Returns RUNNING until the entry is written (since the node last looked), then ticks \
+         the child; a running child is ticked on.",
+        vec![watched_entry()],
+        |a| entry_updated(a, Status::Running),
+    );
 }

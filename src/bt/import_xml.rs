@@ -55,7 +55,7 @@ const CONTROLS: [(&str, &str); 17] = [
     ("AsyncSequence", "Sequence"),
 ];
 
-const DECORATORS: [(&str, &str); 16] = [
+const DECORATORS: [(&str, &str); 18] = [
     ("Inverter", "Inverter"),
     ("ForceSuccess", "ForceSuccess"),
     ("ForceFailure", "ForceFailure"),
@@ -71,11 +71,10 @@ const DECORATORS: [(&str, &str); 16] = [
     ("LoopDouble", "LoopDouble"),
     ("LoopString", "LoopString"),
     ("LoopBool", "LoopBool"),
+    ("SkipUnlessUpdated", "SkipUnlessUpdated"),
+    ("WaitValueUpdate", "WaitValueUpdate"),
     ("SubTreePlus", "SubTree"),
 ];
-
-/// BehaviorTree.CPP nodes with no jamb equivalent yet.
-const UNSUPPORTED: [&str; 2] = ["SkipUnlessUpdated", "WaitValueUpdate"];
 
 /// v3 attribute names of built-in nodes and their v4 names.
 const RENAMED_ATTRIBUTES: [(&str, &str, &str); 2] = [
@@ -375,14 +374,6 @@ impl Converter<'_> {
                 )
             })
             .collect();
-        if UNSUPPORTED.contains(&kind) {
-            self.issue(
-                node,
-                format!("<{kind}> has no jamb equivalent; replaced by AlwaysFailure"),
-            );
-            let _ = writeln!(out, "{lead}AlwaysFailure");
-            return;
-        }
         if kind == "SubTree" {
             let id = attrs
                 .iter()

@@ -65,12 +65,15 @@ fn crossdoor_with_an_open_door() {
 }
 
 #[test]
-fn remapping_scripts_v3_names_and_reported_leftovers() {
+fn remapping_scripts_v3_names_and_entry_updates() {
     let imported = import_xml(&fixture("remap.xml")).unwrap();
-    assert_eq!(imported.issues.len(), 1, "{:?}", imported.issues);
-    assert_eq!(imported.issues[0].line, 10);
-    assert!(imported.issues[0].message.contains("SkipUnlessUpdated"));
+    assert!(imported.issues.is_empty(), "{:?}", imported.issues);
     assert!(imported.yaml.contains("Switch2:"), "{}", imported.yaml);
+    assert!(
+        imported.yaml.contains("SkipUnlessUpdated:"),
+        "{}",
+        imported.yaml
+    );
     let mut test = TreeTest::builder(Registry::with_builtins())
         .mock(
             "CloseGripper",
@@ -79,8 +82,8 @@ fn remapping_scripts_v3_names_and_reported_leftovers() {
         .mock("Report", vec![MockOutcome::success()])
         .load_str(&imported.yaml)
         .unwrap();
-    // x is unset, so the Switch2 takes its default; the SkipUnlessUpdated became
-    // AlwaysFailure, so the tree fails after everything before it ran.
+    // x is unset, so the Switch2 takes its default, which fails the tree
+    // after everything before it ran.
     assert_eq!(test.run(20), Status::Failure);
     assert_eq!(test.calls("CloseGripper"), 2);
     assert_eq!(test.calls("report_done"), 1);

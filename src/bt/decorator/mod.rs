@@ -1,6 +1,7 @@
 //! Decorators: one child, BehaviorTree.CPP v4 semantics.
 
 mod delay;
+mod entry_updated;
 mod force;
 mod inverter;
 mod keep_running_until_failure;
@@ -14,6 +15,7 @@ mod subtree;
 mod timeout;
 
 pub use delay::Delay;
+pub use entry_updated::EntryUpdated;
 pub use force::{ForceFailure, ForceSuccess};
 pub use inverter::Inverter;
 pub use keep_running_until_failure::KeepRunningUntilFailure;

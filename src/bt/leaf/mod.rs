@@ -6,6 +6,7 @@ mod script_leaf;
 mod set_blackboard;
 mod skill;
 mod sleep;
+mod was_entry_updated;
 
 pub use always::{AlwaysFailure, AlwaysSuccess, Fail};
 pub use context::{LeafContext, PortBindings};
@@ -13,3 +14,4 @@ pub use script_leaf::{ScriptCondition, ScriptLeaf};
 pub use set_blackboard::SetBlackboard;
 pub use skill::{FnSkill, LeafFuture, LeafResult, Skill, SkillLeaf};
 pub use sleep::Sleep;
+pub use was_entry_updated::WasEntryUpdated;
