@@ -27,7 +27,7 @@ pub const JSON_PREFIX: &str = "json:";
 
 /// Built-in kinds that BehaviorTree.CPP v4 has under the same name, with the
 /// same ports: written without a `TreeNodesModel` entry.
-pub const SHARED_BUILTINS: [&str; 38] = [
+pub const SHARED_BUILTINS: [&str; 41] = [
     "Sequence",
     "SequenceWithMemory",
     "AsyncSequence",
@@ -55,6 +55,8 @@ pub const SHARED_BUILTINS: [&str; 38] = [
     "RunOnce",
     "KeepRunningUntilFailure",
     "Precondition",
+    "SkipUnlessUpdated",
+    "WaitValueUpdate",
     "LoopInt",
     "LoopDouble",
     "LoopString",
@@ -65,6 +67,7 @@ pub const SHARED_BUILTINS: [&str; 38] = [
     "SetBlackboard",
     "Script",
     "ScriptCondition",
+    "WasEntryUpdated",
     "SubTree",
 ];
 

@@ -59,7 +59,7 @@ const CONTROLS: [(&str, &str); 18] = [
     ("AsyncFallback", "AsyncFallback"),
 ];
 
-const DECORATORS: [(&str, &str); 16] = [
+const DECORATORS: [(&str, &str); 18] = [
     ("Inverter", "Inverter"),
     ("ForceSuccess", "ForceSuccess"),
     ("ForceFailure", "ForceFailure"),
@@ -75,11 +75,10 @@ const DECORATORS: [(&str, &str); 16] = [
     ("LoopDouble", "LoopDouble"),
     ("LoopString", "LoopString"),
     ("LoopBool", "LoopBool"),
+    ("SkipUnlessUpdated", "SkipUnlessUpdated"),
+    ("WaitValueUpdate", "WaitValueUpdate"),
     ("SubTreePlus", "SubTree"),
 ];
-
-/// BehaviorTree.CPP nodes with no jamb equivalent yet.
-const UNSUPPORTED: [&str; 2] = ["SkipUnlessUpdated", "WaitValueUpdate"];
 
 /// v3 attribute names of built-in nodes and their v4 names.
 const RENAMED_ATTRIBUTES: [(&str, &str, &str); 2] = [
@@ -456,14 +455,6 @@ impl Converter<'_> {
                 )
             })
             .collect();
-        if UNSUPPORTED.contains(&kind) {
-            self.issue(
-                node,
-                format!("<{kind}> has no jamb equivalent; replaced by AlwaysFailure"),
-            );
-            let _ = writeln!(out, "{lead}AlwaysFailure");
-            return;
-        }
         if matches!(kind, "SubTree" | "SubTreePlus") {
             let id = attrs
                 .iter()
