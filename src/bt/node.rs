@@ -7,7 +7,6 @@ use std::time::Duration;
 
 use super::blackboard::Blackboard;
 use super::conditions::{Conditions, Pre};
-use super::ports::Value;
 use super::registry::Role;
 use super::status::{Failure, Status};
 use super::trace::{Observer, TraceEvent};
@@ -121,7 +120,13 @@ impl TreeNode {
     /// `Idle`, as in BehaviorTree.CPP, but reports `Skipped` to its parent.
     pub fn tick(&mut self, cx: &mut TickContext<'_>) -> Status {
         let before = self.status;
-        let outer_reason = cx.failure.take();
+        // Most ticks pass no reason in and get none back: only then is the
+        // (large) reason moved aside and restored.
+        let outer_reason = if cx.failure.is_some() {
+            cx.failure.take()
+        } else {
+            None
+        };
         let mut halted = false;
         let pre = self.conditions.as_ref().map(|c| c.pre(before));
         let mut status = match pre {
@@ -173,23 +178,25 @@ impl TreeNode {
                 ));
             }
         }
-        let reason = if status == Status::Failure {
-            let reason = cx
-                .failure
-                .get_or_insert_with(|| Failure::new("Failed", format!("{} failed", self.info.kind)))
-                .clone();
+        let failed = status == Status::Failure;
+        if failed {
+            let reason = cx.failure.get_or_insert_with(|| {
+                Failure::new("Failed", format!("{} failed", self.info.kind))
+            });
             if let Some(scope) = &self.scope {
                 // A tree that fixed `last_failure` to a non-text kind keeps
                 // its own value there; the reason still travels up in `cx`.
-                let _ = scope.set(LAST_FAILURE_ENTRY, Value::String(reason.code.to_string()));
+                let _ = scope.set_text(LAST_FAILURE_ENTRY, &reason.code);
             }
-            self.last_failure = Some(reason.clone());
-            Some(reason)
-        } else {
+            // The same reason tick after tick is kept, not copied again.
+            if self.last_failure.as_ref() != Some(reason) {
+                self.last_failure = Some(reason.clone());
+            }
+        } else if outer_reason.is_some() || cx.failure.is_some() {
             cx.failure = outer_reason;
-            None
-        };
-        if status != before {
+        }
+        if status != before && cx.observing() {
+            let reason = if failed { cx.failure.clone() } else { None };
             cx.emit(&self.info, before, status, reason, halted);
         }
         self.status = if status == Status::Skipped {
@@ -210,6 +217,7 @@ impl TreeNode {
 
     /// Halts the node if it is running (its running descendants first, then
     /// its `_onHalted`), then resets it to `Idle`.
+    #[inline]
     pub fn halt(&mut self, cx: &mut TickContext<'_>) {
         let before = self.status;
         if before == Status::Running {
@@ -217,13 +225,15 @@ impl TreeNode {
         }
         if before != Status::Idle {
             self.status = Status::Idle;
-            cx.emit(
-                &self.info,
-                before,
-                Status::Idle,
-                None,
-                before == Status::Running,
-            );
+            if cx.observing() {
+                cx.emit(
+                    &self.info,
+                    before,
+                    Status::Idle,
+                    None,
+                    before == Status::Running,
+                );
+            }
         }
     }
 

@@ -131,6 +131,25 @@ impl Entry {
         Ok(())
     }
 
+    /// Writes a text as [`write`](Self::write) would, reusing the text already held: a
+    /// reason code written on every tick allocates nothing once it is there.
+    pub fn write_text(&mut self, key: &str, text: &str) -> Result<(), EntryTypeError> {
+        if !matches!(self.kind, EntryKind::Open | EntryKind::String) {
+            return self.write(key, Value::String(text.to_string()));
+        }
+        match &mut self.value {
+            Some(Value::String(held)) => {
+                if held != text {
+                    held.clear();
+                    held.push_str(text);
+                }
+            }
+            other => *other = Some(Value::String(text.to_string())),
+        }
+        self.sequence += 1;
+        Ok(())
+    }
+
     /// A value of another kind as this entry's kind, when it reads as one.
     fn convert(&self, value: &Value) -> Option<Value> {
         match (self.kind, value) {
@@ -166,6 +185,20 @@ mod tests {
 
     fn entry(kind: EntryKind) -> Entry {
         Entry::empty(kind)
+    }
+
+    #[test]
+    fn a_text_write_counts_and_keeps_the_kind_rules() {
+        let mut e = entry(EntryKind::Open);
+        e.write_text("k", "Slipped").unwrap();
+        e.write_text("k", "Slipped").unwrap();
+        e.write_text("k", "Missed").unwrap();
+        assert_eq!((e.value.clone(), e.sequence), (Some(json!("Missed")), 3));
+        assert_eq!(e.kind, EntryKind::Open);
+        let mut typed = entry(EntryKind::Int);
+        typed.write_text("k", "42").unwrap();
+        assert_eq!(typed.value, Some(json!(42)));
+        assert!(typed.write_text("k", "Hello!").is_err());
     }
 
     #[test]

@@ -104,6 +104,15 @@ impl Blackboard {
         self.with(key, |m, k| write(m, k, value))
     }
 
+    /// [`set`](Self::set) of a text, without allocating when the entry already holds a
+    /// text (the engine writes each failing node's reason code this way).
+    pub fn set_text(&self, key: &str, text: &str) -> Result<(), EntryTypeError> {
+        self.with(key, |m, k| match m.get_mut(k) {
+            Some(e) => e.write_text(k, text),
+            None => write(m, k, Value::String(text.to_string())),
+        })
+    }
+
     /// Sets an entry in this scope itself, never forwarding (used for a
     /// subtree's port defaults and literal port values).
     pub fn set_local(&self, key: &str, value: Value) -> Result<(), EntryTypeError> {

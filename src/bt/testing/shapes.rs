@@ -43,7 +43,7 @@ pub fn alternating(
                 let _ = writeln!(self.out, "{pad}- {kind}");
                 return;
             }
-            let kind = if level % 2 == 0 {
+            let kind = if level.is_multiple_of(2) {
                 "Fallback"
             } else {
                 "Sequence"
