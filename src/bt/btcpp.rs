@@ -27,7 +27,7 @@ pub const JSON_PREFIX: &str = "json:";
 
 /// Built-in kinds that BehaviorTree.CPP v4 has under the same name, with the
 /// same ports: written without a `TreeNodesModel` entry.
-pub const SHARED_BUILTINS: [&str; 41] = [
+pub const SHARED_BUILTINS: [&str; 42] = [
     "Sequence",
     "SequenceWithMemory",
     "AsyncSequence",
@@ -65,6 +65,7 @@ pub const SHARED_BUILTINS: [&str; 41] = [
     "AlwaysFailure",
     "Sleep",
     "SetBlackboard",
+    "UnsetBlackboard",
     "Script",
     "ScriptCondition",
     "WasEntryUpdated",

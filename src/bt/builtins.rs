@@ -13,7 +13,7 @@ use super::decorator::{
 };
 use super::leaf::{
     AlwaysFailure, AlwaysSuccess, Fail, PortBindings, ScriptCondition, ScriptLeaf, SetBlackboard,
-    Sleep, WasEntryUpdated,
+    Sleep, UnsetBlackboard, WasEntryUpdated,
 };
 use super::node::{Behavior, TreeNode};
 use super::param::{Param, StatusParam};
@@ -515,6 +515,16 @@ pub fn register(r: &mut Registry) {
                 .cloned()
                 .ok_or("value is missing")?;
             boxed(SetBlackboard::new(key, value, a.blackboard))
+        },
+    );
+    leaf(
+        r,
+        "UnsetBlackboard",
+        "Removes the entry key (it may not exist), then succeeds.",
+        vec![PortSpec::input("key", PortType::Any).describe("the entry to remove: {key} or key")],
+        |a| {
+            let key = entry_key(&a.ports, "key")?;
+            boxed(UnsetBlackboard::new(key, a.blackboard))
         },
     );
 

@@ -6,6 +6,7 @@ mod script_leaf;
 mod set_blackboard;
 mod skill;
 mod sleep;
+mod unset_blackboard;
 mod was_entry_updated;
 
 pub use always::{AlwaysFailure, AlwaysSuccess, Fail};
@@ -14,4 +15,5 @@ pub use script_leaf::{ScriptCondition, ScriptLeaf};
 pub use set_blackboard::SetBlackboard;
 pub use skill::{FnSkill, LeafFuture, LeafResult, Skill, SkillLeaf};
 pub use sleep::Sleep;
+pub use unset_blackboard::UnsetBlackboard;
 pub use was_entry_updated::WasEntryUpdated;
