@@ -39,22 +39,7 @@ impl OrganizedRoi {
                 reason: "must be at least 1".into(),
             });
         }
-        let (w, h) = (cloud.width() as i64, cloud.height() as i64);
-        let x0 = bbox.x_min.max(0);
-        let y0 = bbox.y_min.max(0);
-        let x1 = bbox.x_max.min(w - 1);
-        let y1 = bbox.y_max.min(h - 1);
-        if x0 > x1 || y0 > y1 {
-            return Err(PerceptionError::BoxOutsideCloud {
-                x_min: bbox.x_min,
-                y_min: bbox.y_min,
-                x_max: bbox.x_max,
-                y_max: bbox.y_max,
-                width: cloud.width(),
-                height: cloud.height(),
-            });
-        }
-        let (x0, y0, x1, y1) = (x0 as usize, y0 as usize, x1 as usize, y1 as usize);
+        let (x0, y0, x1, y1) = bbox.clip_to(cloud)?;
         let cols = (x1 - x0) / stride + 1;
         let rows = (y1 - y0) / stride + 1;
         let cells_total = cols * rows;

@@ -340,18 +340,12 @@ fn plane_band_sums(
     delta: f64,
 ) -> ScatterSums {
     let mut sums = ScatterSums::around(*near);
-    let width = cloud.width() as i64;
-    let (x0, x1) = (pixels.x_min.max(0), pixels.x_max.min(width - 1));
-    let (y0, y1) = (
-        pixels.y_min.max(0),
-        pixels.y_max.min(cloud.height() as i64 - 1),
-    );
-    if x0 > x1 || y0 > y1 {
+    let Ok((x0, y0, x1, y1)) = pixels.clip_to(cloud) else {
         return sums;
-    }
-    let all = cloud.points();
+    };
+    let (width, all) = (cloud.width(), cloud.points());
     for y in y0..=y1 {
-        let row = &all[(y * width + x0) as usize..=(y * width + x1) as usize];
+        let row = &all[y * width + x0..=y * width + x1];
         for p in row.iter().filter_map(super::cloud::finite_point) {
             if plane.signed_distance(&p).abs() <= delta {
                 sums.add(&p);

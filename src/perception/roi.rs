@@ -38,6 +38,28 @@ impl PixelBox {
         (self.x_max - self.x_min + 1).max(0)
     }
 
+    /// The box cut to `cloud`'s grid: `(x_min, y_min, x_max, y_max)`, corners inclusive.
+    ///
+    /// Errors: the box misses the grid.
+    pub fn clip_to(&self, cloud: &OrganizedCloud) -> Result<(usize, usize, usize, usize)> {
+        let (w, h) = (cloud.width() as i64, cloud.height() as i64);
+        let x0 = self.x_min.max(0);
+        let y0 = self.y_min.max(0);
+        let x1 = self.x_max.min(w - 1);
+        let y1 = self.y_max.min(h - 1);
+        if x0 > x1 || y0 > y1 {
+            return Err(PerceptionError::BoxOutsideCloud {
+                x_min: self.x_min,
+                y_min: self.y_min,
+                x_max: self.x_max,
+                y_max: self.y_max,
+                width: cloud.width(),
+                height: cloud.height(),
+            });
+        }
+        Ok((x0 as usize, y0 as usize, x1 as usize, y1 as usize))
+    }
+
     /// Height in pixels (0 if empty).
     pub fn height(&self) -> i64 {
         (self.y_max - self.y_min + 1).max(0)
@@ -73,31 +95,12 @@ pub fn extract_roi_into(
             reason: "must be at least 1".into(),
         });
     }
-    let (w, h) = (cloud.width() as i64, cloud.height() as i64);
-    let x0 = bbox.x_min.max(0);
-    let y0 = bbox.y_min.max(0);
-    let x1 = bbox.x_max.min(w - 1);
-    let y1 = bbox.y_max.min(h - 1);
-    if x0 > x1 || y0 > y1 {
-        return Err(PerceptionError::BoxOutsideCloud {
-            x_min: bbox.x_min,
-            y_min: bbox.y_min,
-            x_max: bbox.x_max,
-            y_max: bbox.y_max,
-            width: cloud.width(),
-            height: cloud.height(),
-        });
-    }
+    let (x0, y0, x1, y1) = bbox.clip_to(cloud)?;
     let points = cloud.points();
     let width = cloud.width();
-    for y in (y0 as usize..=y1 as usize).step_by(stride) {
+    for y in (y0..=y1).step_by(stride) {
         let row = &points[y * width..(y + 1) * width];
-        out.extend(
-            row[x0 as usize..=x1 as usize]
-                .iter()
-                .step_by(stride)
-                .filter_map(finite_point),
-        );
+        out.extend(row[x0..=x1].iter().step_by(stride).filter_map(finite_point));
     }
     if out.is_empty() {
         return Err(PerceptionError::TooFewPoints {
