@@ -10,6 +10,10 @@
 //! `benches/perception_open3d.py` on the frames this bench writes, when a Python with `open3d`
 //! is found (`JAMB_OPEN3D_PYTHON`, else `python3`; `pip install open3d`); otherwise that part
 //! is skipped with a message. `JAMB_BENCH_EXPORT=DIR` keeps the written frames in `DIR`.
+//! The shipped detector's inference is timed beside onnxruntime's on the same input by
+//! `benches/detector_onnxruntime.py` (`JAMB_ORT_PYTHON`, else `python3`; `pip install
+//! onnxruntime`), skipped with a message when none imports it. `-- detector` runs only the
+//! detector's part.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -339,6 +343,16 @@ fn open3d(python: &str, dir: &Path) -> Option<f64> {
 }
 
 fn main() {
+    // `cargo bench --bench perception -- detector` runs the detector's part alone.
+    let detector_only = std::env::args().skip(1).any(|a| a == "detector");
+    if !detector_only {
+        geometric_pipeline();
+    }
+    detector_runtime();
+}
+
+/// The point-cloud pipeline's stages and whole runs on both frames, beside Open3D.
+fn geometric_pipeline() {
     let params = PipelineParams::default();
     let full_resolution = PipelineParams {
         max_door_roi_points: usize::MAX,
@@ -403,7 +417,11 @@ fn main() {
     if keep.is_none() {
         let _ = std::fs::remove_dir_all(&scratch);
     }
+}
 
+/// The detector: letterboxing, the fixture's overhead, the shipped model, and its inference
+/// beside onnxruntime's.
+fn detector_runtime() {
     println!("\n-- detector runtime --");
     let bench = bench_frame("door at 1.5 m", 1.5);
     let image = colour_image(&bench.frame.cloud).unwrap();
@@ -430,8 +448,120 @@ fn main() {
     let detector = Detector::load(&shipped).unwrap();
     let (w, h) = detector.input_size();
     time(
-        &format!("shipped door detector ({w}x{h}), 640x480 frame"),
+        &format!("shipped door detector ({w}x{h}), 640x480 frame, one look"),
         30,
-        || detector.detect(&image).unwrap(),
+        || detector.detect_once(&image).unwrap(),
     );
+    if detector.second_look.is_some() {
+        time(
+            &format!("shipped door detector ({w}x{h}), with its second look"),
+            30,
+            || detector.detect(&image).unwrap(),
+        );
+    }
+    tract_beside_onnxruntime(&detector, &shipped, &image);
+}
+
+/// A Python that can import onnxruntime, or why there is none.
+fn onnxruntime_python() -> Result<String, String> {
+    let python = std::env::var("JAMB_ORT_PYTHON").unwrap_or_else(|_| "python3".into());
+    match Command::new(&python)
+        .args(["-c", "import onnxruntime"])
+        .output()
+    {
+        Ok(out) if out.status.success() => Ok(python),
+        _ => Err(format!(
+            "{python} cannot import onnxruntime (pip install onnxruntime, or set JAMB_ORT_PYTHON)"
+        )),
+    }
+}
+
+/// The shipped model's inference alone, tract against onnxruntime on the same input, one
+/// thread each, alternating in three rounds so a busy machine hits both alike.
+fn tract_beside_onnxruntime(detector: &Detector, model: &Path, image: &image::RgbImage) {
+    let (w, h) = detector.input_size();
+    let mut input = Vec::new();
+    letterbox_into(image, w, h, &mut input);
+    let (output, _) = detector.infer(&input).unwrap();
+    println!("\n-- detector inference: tract beside onnxruntime (one thread each) --");
+    let python = match onnxruntime_python() {
+        Ok(python) => python,
+        Err(why) => {
+            time(&format!("tract inference ({w}x{h})"), 30, || {
+                detector.infer(&input).unwrap()
+            });
+            println!("   onnxruntime skipped: {why}");
+            return;
+        }
+    };
+    println!("tract's time per operator kind, one inference (mean of 10):");
+    if let Ok(rows) = detector.profile_inference(&input, 10) {
+        for (name, time, nodes) in rows.iter().take(12) {
+            println!(
+                "   {name:<28} {:>8.3} ms  ({nodes} nodes)",
+                time.as_secs_f64() * 1e3
+            );
+        }
+    }
+    let dir = std::env::temp_dir().join(format!("jamb-ort-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let to_bytes = |v: &[f32]| v.iter().flat_map(|x| x.to_le_bytes()).collect::<Vec<u8>>();
+    std::fs::write(dir.join("input.f32"), to_bytes(&input)).unwrap();
+    std::fs::write(dir.join("output.f32"), to_bytes(&output)).unwrap();
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/benches/detector_onnxruntime.py"
+    );
+    for round in 1..=3 {
+        let cpu0 = thread_cpu_ns();
+        let tract = time(
+            &format!("round {round}: tract inference ({w}x{h})"),
+            30,
+            || detector.infer(&input).unwrap(),
+        );
+        // `time` runs 3 warm-ups and 30 timed runs on this thread.
+        let tract_cpu_ms = cpu0
+            .zip(thread_cpu_ns())
+            .map(|(a, b)| (b - a) as f64 / 33.0 / 1e6);
+        let out = Command::new(&python)
+            .env("OMP_NUM_THREADS", "1")
+            .arg(script)
+            .arg(model)
+            .arg(dir.join("input.f32"))
+            .arg(dir.join("output.f32"))
+            .arg("30")
+            .output();
+        match out {
+            Ok(out) if out.status.success() => {
+                let line = String::from_utf8_lossy(&out.stdout).trim().to_string();
+                let field = |name: &str| {
+                    let mut words = line.split_whitespace();
+                    words.find(|w| *w == name)?;
+                    words.next()?.parse::<f64>().ok()
+                };
+                match (field("median_ms"), field("cpu_ms")) {
+                    (Some(ms), cpu) => {
+                        println!(
+                            "round {round}: onnxruntime inference ({w}x{h})         median {ms:>9.3} ms   ({line})"
+                        );
+                        let cpu_ratio = tract_cpu_ms
+                            .zip(cpu)
+                            .map(|(t, o)| format!(", CPU time {:.2}", t / o))
+                            .unwrap_or_default();
+                        println!(
+                            "round {round}: tract / onnxruntime: wall median {:.2}{cpu_ratio}",
+                            tract.as_secs_f64() * 1e3 / ms
+                        );
+                    }
+                    _ => println!("   onnxruntime printed: {line}"),
+                }
+            }
+            Ok(out) => println!(
+                "   onnxruntime script failed: {}",
+                String::from_utf8_lossy(&out.stderr).trim()
+            ),
+            Err(e) => println!("   onnxruntime script could not start: {e}"),
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -38,6 +38,12 @@ pub struct DetectArgs {
     /// NMS IoU threshold (default: the card's).
     #[arg(long)]
     pub iou_threshold: Option<f64>,
+    /// Look at each detected door again for its handles, even if the card does not ask.
+    #[arg(long, conflicts_with = "one_look")]
+    pub second_look: bool,
+    /// Look once, even if the card asks for a second look.
+    #[arg(long)]
+    pub one_look: bool,
 }
 
 /// Runs the command.
@@ -50,6 +56,11 @@ pub fn run(args: DetectArgs) -> anyhow::Result<ExitCode> {
     }
     if let Some(t) = args.iou_threshold {
         detector.iou_threshold = t;
+    }
+    if args.one_look {
+        detector.second_look = None;
+    } else if args.second_look && detector.second_look.is_none() {
+        detector.second_look = Some(Default::default());
     }
     let mut images = list_images(&args.images)?;
     if let Some(list) = &args.list {
@@ -101,6 +112,7 @@ pub fn run(args: DetectArgs) -> anyhow::Result<ExitCode> {
         "input_size": [in_w, in_h],
         "score_threshold": detector.score_threshold,
         "iou_threshold": detector.iou_threshold,
+        "second_look": detector.second_look.is_some(),
         "images": per_image,
         "latency_ms": { "median": pick(0.5), "p99": pick(0.99), "max": pick(1.0) },
     });

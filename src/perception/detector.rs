@@ -14,6 +14,7 @@ use super::error::{PerceptionError, Result};
 use super::letterbox::letterbox_into;
 use super::model_card::ModelCard;
 use super::nms::non_max_suppression;
+use super::second_look::{crops_to_look_at, look_again, SecondLookParams};
 use super::yolo_decode::decode_yolo;
 
 /// Most detections returned per image.
@@ -32,6 +33,8 @@ pub struct Detector {
     pub score_threshold: f64,
     /// NMS IoU threshold (from the card unless changed).
     pub iou_threshold: f64,
+    /// The second look at doors for handles (from the card unless changed; `None` looks once).
+    pub second_look: Option<SecondLookParams>,
 }
 
 fn tract_err(e: impl std::fmt::Display) -> PerceptionError {
@@ -86,6 +89,7 @@ impl Detector {
             plan,
             score_threshold: card.score_threshold,
             iou_threshold: card.iou_threshold,
+            second_look: card.second_look,
             card,
             input_w: w as u32,
             input_h: h as u32,
@@ -102,22 +106,89 @@ impl Detector {
         (self.input_w, self.input_h)
     }
 
-    /// Detects objects in `image`; boxes are in its pixels, highest score first.
-    pub fn detect(&self, image: &RgbImage) -> Result<Vec<Detection>> {
-        if image.width() == 0 || image.height() == 0 {
-            return Err(PerceptionError::Detector("empty image".into()));
-        }
-        let mut data = Vec::new();
-        let lb = letterbox_into(image, self.input_w, self.input_h, &mut data);
+    /// Runs the network alone on a letterboxed, normalised `[1, 3, h, w]` input (what
+    /// [`letterbox_into`] writes): the raw output values and their shape. Public so the
+    /// benchmark can time inference apart from letterboxing, decoding and NMS.
+    pub fn infer(&self, input: &[f32]) -> Result<(Vec<f32>, Vec<usize>)> {
         let shape = [1, 3, self.input_h as usize, self.input_w as usize];
-        let input = Tensor::from_shape(&shape, &data).map_err(tract_err)?;
+        let input = Tensor::from_shape(&shape, input).map_err(tract_err)?;
         let outputs = self.plan.run(tvec!(input.into())).map_err(tract_err)?;
         let output = outputs
             .first()
             .ok_or_else(|| PerceptionError::Detector("the model has no output".into()))?;
         let view = output.to_plain_array_view::<f32>().map_err(tract_err)?;
-        let out_shape = view.shape().to_vec();
-        let values: Vec<f32> = view.iter().copied().collect();
+        Ok((view.iter().copied().collect(), view.shape().to_vec()))
+    }
+
+    /// Time spent in each kind of operator of the optimised plan over `runs` inferences on
+    /// `input`, most expensive first: `(operator name, total time, nodes of that kind)`. For
+    /// finding where tract's time goes (`cargo bench --bench perception -- detector`).
+    pub fn profile_inference(
+        &self,
+        input: &[f32],
+        runs: usize,
+    ) -> Result<Vec<(String, std::time::Duration, usize)>> {
+        use std::collections::HashMap;
+        use std::time::{Duration, Instant};
+        let shape = [1, 3, self.input_h as usize, self.input_w as usize];
+        let tensor = Tensor::from_shape(&shape, input).map_err(tract_err)?;
+        let mut state = self.plan.spawn().map_err(tract_err)?;
+        let mut per_op: HashMap<String, (Duration, std::collections::HashSet<usize>)> =
+            HashMap::new();
+        for _ in 0..runs {
+            state
+                .run_plan_with_eval(
+                    tvec!(tensor.clone().into()),
+                    |ctx, op_state, node, inputs| {
+                        let t0 = Instant::now();
+                        let out = tract_onnx::tract_core::plan::eval(ctx, op_state, node, inputs);
+                        let entry = per_op.entry(node.op().name().to_string()).or_default();
+                        entry.0 += t0.elapsed();
+                        entry.1.insert(node.id);
+                        out
+                    },
+                )
+                .map_err(tract_err)?;
+        }
+        let mut rows: Vec<_> = per_op
+            .into_iter()
+            .map(|(name, (time, nodes))| (name, time / runs.max(1) as u32, nodes.len()))
+            .collect();
+        rows.sort_by(|a, b| b.1.cmp(&a.1));
+        Ok(rows)
+    }
+
+    /// Detects objects in `image`; boxes are in its pixels, highest score first. With a
+    /// second look configured, the doors found are looked at again for their handles.
+    pub fn detect(&self, image: &RgbImage) -> Result<Vec<Detection>> {
+        let first = self.detect_once(image)?;
+        let Some(params) = &self.second_look else {
+            return Ok(first);
+        };
+        let crops = crops_to_look_at(
+            &first,
+            (image.width(), image.height()),
+            self.input_size(),
+            params,
+        );
+        look_again(
+            image,
+            first,
+            &crops,
+            self.iou_threshold,
+            MAX_DETECTIONS,
+            |crop| self.detect_once(crop),
+        )
+    }
+
+    /// One look: letterbox, inference, decode, NMS.
+    pub fn detect_once(&self, image: &RgbImage) -> Result<Vec<Detection>> {
+        if image.width() == 0 || image.height() == 0 {
+            return Err(PerceptionError::Detector("empty image".into()));
+        }
+        let mut data = Vec::new();
+        let lb = letterbox_into(image, self.input_w, self.input_h, &mut data);
+        let (values, out_shape) = self.infer(&data)?;
         let candidates = decode_yolo(
             &values,
             &out_shape,

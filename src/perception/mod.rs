@@ -25,6 +25,7 @@ pub mod pipeline;
 pub mod plane;
 pub mod ransac_plane;
 pub mod roi;
+pub mod second_look;
 pub mod synthetic;
 pub mod voc_eval;
 pub mod voxel_grid;

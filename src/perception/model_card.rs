@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::error::{PerceptionError, Result};
+use super::second_look::SecondLookParams;
 
 /// The machine-read part of a model card.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -22,6 +23,10 @@ pub struct ModelCard {
     /// IoU above which a lower-scored box of the same class is suppressed.
     #[serde(default = "default_iou_threshold")]
     pub iou_threshold: f64,
+    /// A second look at each detected door for its handles (see
+    /// [`super::second_look`]); absent, the detector looks once.
+    #[serde(default)]
+    pub second_look: Option<SecondLookParams>,
 }
 
 fn default_score_threshold() -> f64 {
