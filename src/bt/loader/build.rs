@@ -18,6 +18,9 @@ use super::resolved::{ResolvedNode, ResolvedTree};
 /// What a leaf override sees of the node it may replace.
 pub struct OverrideArgs<'a> {
     pub info: &'a NodeInfo,
+    /// For a subtree call: the tree it calls, so a mock can replace every
+    /// call of that tree whatever the call's instance name.
+    pub subtree: Option<&'a str>,
     pub ports: &'a PortBindings,
     pub blackboard: &'a Arc<Blackboard>,
     pub enums: &'a Arc<Enums>,
@@ -45,12 +48,15 @@ pub struct Builder<'a> {
 
 impl Builder<'_> {
     /// Builds a tree's root in the scope `blackboard`, setting the tree's
-    /// port defaults there for entries not set yet.
+    /// literal port defaults there for entries not set yet when `defaults`
+    /// (not for an auto-remapped call: BehaviorTree.CPP applies no model
+    /// default there, the parent's entries are the subtree's).
     pub fn tree(
         &mut self,
         name: &str,
         blackboard: &Arc<Blackboard>,
         path: &str,
+        defaults: bool,
     ) -> Result<TreeNode, BuildError> {
         let tree = self.trees.get(name).ok_or_else(|| BuildError {
             location: String::new(),
@@ -61,7 +67,7 @@ impl Builder<'_> {
             let Some(default) = port
                 .default
                 .as_ref()
-                .filter(|_| port.default_entry().is_none())
+                .filter(|_| defaults && port.default_entry().is_none())
             else {
                 continue;
             };
@@ -117,6 +123,7 @@ impl Builder<'_> {
         let overridden = match (def.category, self.leaf_override) {
             (Category::Leaf | Category::SubTree, Some(f)) => f(OverrideArgs {
                 info: &info,
+                subtree: def.subtree.as_ref().map(|(tree, _)| tree.as_str()),
                 ports: &def.ports,
                 blackboard,
                 enums: &self.enums,
@@ -158,7 +165,7 @@ impl Builder<'_> {
                     message: format!("port '{port}': {e}"),
                 })?;
             }
-            let root = self.tree(tree, &scope, &path)?;
+            let root = self.tree(tree, &scope, &path, !*auto_remap)?;
             return Ok(self.finish(
                 TreeNode::new(info, Box::new(SubTree::new(root))),
                 def,

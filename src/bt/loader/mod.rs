@@ -31,7 +31,7 @@ use ast::TreeDef;
 use document::RawSet;
 use error::Diagnostics;
 use parse_node::{Kinds, NodeParser};
-use validate::{check_cycles, Validator};
+use validate::{check_cycles, check_subtree_names, Validator};
 
 /// A validated set of trees (a file and everything it includes).
 #[derive(Clone)]
@@ -114,6 +114,21 @@ impl TreeSet {
         mut diag: Diagnostics,
     ) -> Result<TreeSet, LoadErrors> {
         let tree_names: Vec<&str> = raw.trees.iter().map(|t| t.name.as_str()).collect();
+        // A tree named like a node kind would be called as that kind by
+        // `Name:` and as the tree by `SubTree: {id: Name}`; BehaviorTree.CPP
+        // refuses the name too. A mock's open declaration does not count.
+        for t in &raw.trees {
+            if registry.spec(&t.name).is_some_and(|s| !s.open_ports) {
+                diag.error(
+                    &raw.files[t.file],
+                    t.mark,
+                    format!(
+                        "tree '{}' has the name of a node kind; give the tree another name",
+                        t.name
+                    ),
+                );
+            }
+        }
         let mut all_names: Vec<&str> = registry.specs().map(|s| s.kind.as_str()).collect();
         all_names.extend(tree_names.iter().copied());
         // A tree's name is a subtree node, unless a real kind has that name
@@ -170,6 +185,7 @@ impl TreeSet {
             }
         }
         check_cycles(&trees, &mut diag);
+        check_subtree_names(&trees, &mut diag);
         let entry = raw.files.first().cloned().unwrap_or_default();
         let chosen = match (main, &raw.main) {
             (Some(m), _) => Some((m.to_string(), entry.clone(), Mark::default())),
@@ -289,7 +305,7 @@ impl TreeSet {
             leaf_override: options.leaf_override,
             next_id: 0,
         };
-        let root = builder.tree(tree, &blackboard, tree)?;
+        let root = builder.tree(tree, &blackboard, tree, true)?;
         Ok(Tree::new(root, blackboard, clock))
     }
 }

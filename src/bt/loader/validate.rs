@@ -338,9 +338,16 @@ impl Validator<'_> {
         keys.sort();
         for key in keys {
             let list = &uses[key];
+            // The first typed use fixes the entry's type, as BehaviorTree.CPP
+            // creates the entry with the first port that names it. A string
+            // entry feeds ports of any type (their reads convert the text), so
+            // only a first use of another type can conflict.
             let Some(first) = list.iter().find(|u| u.ty != PortType::Any) else {
                 continue;
             };
+            if first.ty == PortType::String {
+                continue;
+            }
             for other in list {
                 if !first.ty.compatible(&other.ty) {
                     diag.error(
@@ -455,6 +462,39 @@ pub fn check_cycles(trees: &BTreeMap<String, ResolvedTree>, diag: &mut Diagnosti
         if state.get(name).copied().unwrap_or(0) == 0 {
             dfs(name, &edges, &mut state, &mut Vec::new(), diag);
         }
+    }
+}
+
+/// Two subtree calls in one tree with the same written `name:` would have
+/// the same path (BehaviorTree.CPP's "Duplicate SubTree path", which Groot2
+/// needs unique); each is reported at the second call. Calls without a
+/// `name:` get distinct paths by position and are never reported.
+pub fn check_subtree_names(trees: &BTreeMap<String, ResolvedTree>, diag: &mut Diagnostics) {
+    fn walk<'a>(
+        node: &'a ResolvedNode,
+        tree: &str,
+        seen: &mut HashMap<&'a str, &'a str>,
+        diag: &mut Diagnostics,
+    ) {
+        if let (Some(name), Some(_)) = (&node.name, &node.subtree) {
+            if let Some(first) = seen.insert(name, &node.location) {
+                let (file, mark) = split_location(&node.location);
+                diag.error(
+                    &file,
+                    mark,
+                    format!(
+                        "duplicate subtree name '{name}' in tree '{tree}' (also at {first}); \
+                         give each subtree call its own `name:`"
+                    ),
+                );
+            }
+        }
+        for c in &node.children {
+            walk(c, tree, seen, diag);
+        }
+    }
+    for (name, tree) in trees {
+        walk(&tree.root, name, &mut HashMap::new(), diag);
     }
 }
 

@@ -207,3 +207,260 @@ fn script_errors_are_load_errors_with_positions() {
             .contains("did you mean '_skipIf'")
     );
 }
+
+// From BehaviorTree.CPP 4.10, tests/gtest_subtree.cpp, TEST(SubTree, RecursiveSubtree).
+#[test]
+fn a_tree_calling_itself_is_a_cycle() {
+    let yaml = "\
+main: MainTree
+trees:
+  MainTree:
+    root:
+      Sequence:
+        - AlwaysSuccess
+        - SubTree: { id: MainTree }
+";
+    assert_eq!(
+        errors(yaml, &registry()),
+        "test.yaml:7:11: trees use each other in a cycle: MainTree -> MainTree"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_subtree.cpp, TEST(SubTree, RecursiveCycle).
+#[test]
+fn a_cycle_through_three_trees_is_reported_where_it_closes() {
+    let yaml = "\
+main: MainTree
+trees:
+  MainTree:
+    root: { Sequence: [AlwaysSuccess, { SubTree: { id: TreeA } }] }
+  TreeA:
+    root: { Sequence: [AlwaysSuccess, { SubTree: { id: TreeB } }] }
+  TreeB:
+    root: { Sequence: [AlwaysSuccess, { SubTree: { id: MainTree } }] }
+";
+    assert_eq!(
+        errors(yaml, &registry()),
+        "test.yaml:8:41: trees use each other in a cycle: MainTree -> TreeA -> TreeB -> MainTree"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_subtree.cpp,
+// TEST(SubTree, SubstringTreeIDsAreNotRecursive): `Tree` calling `TreeABC`
+// is no cycle, the names only share a prefix.
+#[test]
+fn tree_names_sharing_a_prefix_are_no_cycle() {
+    let yaml = "\
+main: Tree
+trees:
+  Tree: { root: { SubTree: { id: TreeABC } } }
+  TreeABC: { root: AlwaysSuccess }
+";
+    let set = crate::bt::TreeSet::load_str(yaml, "test.yaml", &registry(), None).unwrap();
+    let mut tree = set.instantiate(&set.main, Default::default()).unwrap();
+    assert_eq!(tree.tick_once(), crate::bt::Status::Success);
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_subtree.cpp,
+// TEST(SubTree, SubtreeNameNotRegistered): a tree may not take the name of
+// a node kind (here the leaf `Say`), or `Say:` would mean two things.
+#[test]
+fn a_tree_named_like_a_node_kind_is_refused() {
+    let yaml = "\
+main: MainTree
+trees:
+  Say:
+    root: { Sequence: [{ Say: { text: world } }] }
+  MainTree:
+    root: { Sequence: [{ Say: { text: hello } }, { SubTree: { id: Say } }] }
+";
+    assert_eq!(
+        errors(yaml, &registry()),
+        "test.yaml:3:3: tree 'Say' has the name of a node kind; give the tree another name"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_subtree.cpp,
+// TEST(SubTree, DuplicateSubTreeName_Groot2Issue56),
+// TEST(SubTree, DuplicateSubTreeName_ErrorMessage) and
+// TEST(SubTree, NestedDuplicateNames_ShouldFail): two calls in one tree with
+// the same `name:` are refused, naming both places.
+#[test]
+fn two_subtree_calls_with_one_name_are_refused() {
+    for control in ["ParallelAll", "Sequence"] {
+        let yaml = format!(
+            "\
+main: MainTree
+trees:
+  MainTree:
+    root:
+      {control}:
+        - SubTree: {{ id: Worker, name: my_worker }}
+        - SubTree: {{ id: Worker, name: my_worker }}
+  Worker: {{ root: {{ AlwaysSuccess: {{ name: do_work }} }} }}
+"
+        );
+        assert_eq!(
+            errors(&yaml, &registry()),
+            "test.yaml:7:11: duplicate subtree name 'my_worker' in tree 'MainTree' \
+             (also at test.yaml:6:11); give each subtree call its own `name:`"
+        );
+    }
+    // Not siblings, still one tree: the paths would collide all the same.
+    let nested = "\
+main: MainTree
+trees:
+  MainTree:
+    root:
+      Sequence:
+        - Inverter: { SubTree: { id: Task, name: task } }
+        - Task: { name: task }
+  Task: { root: AlwaysFailure }
+";
+    assert!(
+        errors(nested, &registry()).contains("duplicate subtree name 'task' in tree 'MainTree'"),
+        "{}",
+        errors(nested, &registry())
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_subtree.cpp,
+// TEST(SubTree, UniqueSubTreeNames_WorksCorrectly) and
+// TEST(SubTree, NoNameAttribute_AutoGeneratesUniquePaths): distinct names,
+// or none, load, every node has its own path, and the tree runs.
+#[test]
+fn subtree_calls_with_distinct_names_or_none_have_distinct_paths() {
+    for calls in [
+        "[{ SubTree: { id: Worker, name: worker_1 } }, { SubTree: { id: Worker, name: worker_2 } }]",
+        "[{ SubTree: { id: Worker } }, { SubTree: { id: Worker } }]",
+    ] {
+        let yaml = format!(
+            "main: MainTree\ntrees:\n  MainTree: {{ root: {{ ParallelAll: {calls} }} }}\n  Worker: {{ root: {{ AlwaysSuccess: {{ name: do_work }} }} }}\n"
+        );
+        let set = crate::bt::TreeSet::load_str(&yaml, "test.yaml", &registry(), None).unwrap();
+        let mut tree = set.instantiate(&set.main, Default::default()).unwrap();
+        let mut paths: Vec<String> = tree.outline().into_iter().map(|n| n.path).collect();
+        let count = paths.len();
+        paths.sort();
+        paths.dedup();
+        assert_eq!(paths.len(), count, "{paths:?}");
+        // ParallelAll, two calls, two leaves.
+        assert_eq!(count, 5, "{paths:?}");
+        assert_eq!(tree.tick_once(), crate::bt::Status::Success);
+    }
+}
+
+/// Trees standing in for the typed C++ nodes of BehaviorTree.CPP's
+/// gtest_port_type_rules.cpp, and a main tree calling them.
+fn typed_nodes(main: &str) -> String {
+    format!(
+        "\
+main: Main
+trees:
+  NodeWithIntPorts:
+    ports: {{ input: {{ type: int }}, output: {{ type: int, direction: output }} }}
+    root: {{ Script: {{ code: \"output := input * 2\" }} }}
+  NodeWithStringPorts:
+    ports: {{ input: {{ type: string }}, output: {{ type: string, direction: output }} }}
+    root: {{ Script: {{ code: \"output := input\" }} }}
+  NodeWithPointPorts:
+    ports: {{ input: {{ type: TestPoint }}, output: {{ type: TestPoint, direction: output }} }}
+    root: AlwaysSuccess
+  NodeWithMapPorts:
+    ports: {{ input: {{ type: map }} }}
+    root: AlwaysSuccess
+  Main:
+    root:
+{main}"
+    )
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp,
+// TEST(PortTypeRules, TypeLock_XMLTreeCreation_TypeMismatch).
+#[test]
+fn an_int_entry_read_by_a_string_port_is_a_load_error() {
+    let yaml = typed_nodes(
+        "      Sequence:
+        - NodeWithIntPorts: { input: \"42\", output: \"{value}\" }
+        - NodeWithStringPorts: { input: \"{value}\", output: \"{result}\" }
+",
+    );
+    assert_eq!(
+        errors(&yaml, &registry()),
+        "test.yaml:20:46: blackboard entry 'value' is string for port 'input' of tree \
+         NodeWithStringPorts, but int for port 'output' of tree NodeWithIntPorts at test.yaml:19:60"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp,
+// TEST(PortTypeRules, StringToDifferentTypes): the other way round loads, as
+// an entry a string port created first feeds typed ports (they convert the
+// text; the scenario port_type_rules_string_to_different_types runs it).
+#[test]
+fn a_string_entry_may_feed_an_int_port() {
+    let yaml = typed_nodes(
+        "      Sequence:
+        - NodeWithStringPorts: { input: \"42\", output: \"{value}\" }
+        - NodeWithIntPorts: { input: \"{value}\", output: \"{result}\" }
+",
+    );
+    assert_eq!(errors(&yaml, &registry()), "<loaded without errors>");
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp,
+// TEST(PortTypeRules, TypeLock_CustomTypeChange_Fails).
+#[test]
+fn a_named_type_entry_read_by_an_int_port_is_a_load_error() {
+    let yaml = typed_nodes(
+        "      Sequence:
+        - NodeWithPointPorts: { input: { x: 1, y: 2 }, output: \"{value}\" }
+        - NodeWithIntPorts: { input: \"{value}\", output: \"{result}\" }
+",
+    );
+    let text = errors(&yaml, &registry());
+    assert!(
+        text.starts_with("test.yaml:20:43: blackboard entry 'value' is int for port 'input' of tree NodeWithIntPorts, but TestPoint"),
+        "{text}"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp,
+// TEST(PortTypeRules, StringLiteralValidation_InvalidFormat).
+#[test]
+fn a_literal_that_is_not_an_int_is_refused_on_an_int_port() {
+    let yaml = typed_nodes(
+        "      NodeWithIntPorts: { input: not_a_number, output: \"{result}\" }\n",
+    );
+    assert_eq!(
+        errors(&yaml, &registry()),
+        "test.yaml:18:34: port 'input' of tree 'NodeWithIntPorts': expected an integer, found 'not_a_number'"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp,
+// TEST(PortTypeRules, CustomTypeStringLiteral_InvalidFormat). jamb checks no
+// structure of a named type's literal (its fields are the skill's business),
+// so the closest check is a `map` port given a number.
+#[test]
+fn a_literal_of_the_wrong_shape_is_refused_on_a_map_port() {
+    let yaml = typed_nodes("      NodeWithMapPorts: { input: \"1.5\" }\n");
+    assert_eq!(
+        errors(&yaml, &registry()),
+        "test.yaml:18:34: port 'input' of tree 'NodeWithMapPorts': expected a mapping, found text"
+    );
+}
+
+// From BehaviorTree.CPP 4.10, tests/gtest_ports.cpp,
+// TEST(PortTest, DefaultWronglyOverriden): a port with a default is not
+// overridden by an empty text that is not of its type; left out, it loads.
+#[test]
+fn an_empty_text_does_not_stand_for_a_default() {
+    let port = "  NodeWithDefaultNull:\n    ports: { input: { type: map, default: null } }\n    root: AlwaysSuccess\n";
+    let wrong = format!("main: Main\ntrees:\n{port}  Main:\n    root: {{ NodeWithDefaultNull: {{ input: \"\" }} }}\n");
+    assert_eq!(
+        errors(&wrong, &registry()),
+        "test.yaml:6:42: port 'input' of tree 'NodeWithDefaultNull': expected a mapping, found text"
+    );
+    let correct = format!("main: Main\ntrees:\n{port}  Main:\n    root: NodeWithDefaultNull\n");
+    assert_eq!(errors(&correct, &registry()), "<loaded without errors>");
+}
