@@ -427,13 +427,16 @@ pub fn declare_mock(registry: &mut crate::bt::Registry, key: &str, outcomes: &[M
 }
 
 /// The leaf override that replaces every leaf whose instance name (first) or
-/// kind has a script by a [`MockLeaf`] playing it.
+/// kind has a script by a [`MockLeaf`] playing it; a subtree call is replaced
+/// when its instance name or the tree it calls has one (the call's ports are
+/// the mock's, in the caller's scope; the subtree is not built).
 pub fn mock_override(
     scripts: std::collections::HashMap<String, Arc<Mutex<MockScript>>>,
 ) -> impl Fn(crate::bt::loader::OverrideArgs<'_>) -> Option<Box<dyn Behavior>> + Send + Sync {
     move |args| {
         let script = scripts
             .get(&args.info.name)
+            .or_else(|| args.subtree.and_then(|tree| scripts.get(tree)))
             .or_else(|| scripts.get(&args.info.kind))?;
         Some(Box::new(MockLeaf::new(
             script.clone(),
