@@ -1,0 +1,21 @@
+description: "A mock keyed by a tree's name replaces every call of that tree, whatever the call's name, and writes the call's outputs to the caller's entries; other trees run."
+inline:
+  main: Main
+  trees:
+    Main:
+      root:
+        Sequence:
+          - SubTree: { id: Grasp, name: first_grasp, handle: "{h1}" }
+          - Grasp: { name: second_grasp, handle: "{h2}" }
+          - Check
+    Grasp:
+      ports: { handle: { type: string, direction: output } }
+      root: AlwaysFailure
+    Check:
+      root: { ScriptCondition: { code: "h1 == 'lever' && h2 == 'lever'" } }
+mocks:
+  Grasp: [{ success: { outputs: { handle: lever } } }]
+expect:
+  status: success
+  calls: { first_grasp: 1, second_grasp: 1 }
+  blackboard: { h1: lever, h2: lever }
