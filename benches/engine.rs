@@ -12,9 +12,9 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-use jamb::bt::testing::shapes;
+use jamb::bt::testing::{shapes, tick_rate};
 use jamb::bt::{BuildOptions, Observer, Registry, TraceEvent, Tree, TreeSet};
 
 /// Counts every allocation and reallocation; frees are not counted.
@@ -67,22 +67,6 @@ fn tree_yaml(name: &str) -> (String, String) {
     (text, "generated".into())
 }
 
-/// Ticks from Idle for `budget`; returns root ticks per second.
-fn rate(tree: &mut Tree, budget: Duration) -> f64 {
-    let start = Instant::now();
-    let mut ticks = 0u64;
-    let mut batch = 16u64;
-    while start.elapsed() < budget {
-        for _ in 0..batch {
-            tree.tick_once();
-            tree.halt();
-        }
-        ticks += batch;
-        batch = (batch * 2).min(4096);
-    }
-    ticks as f64 / start.elapsed().as_secs_f64()
-}
-
 /// Median ticks per second of 5 runs, and allocations per tick over 1000 ticks after them.
 fn measure(tree: &mut Tree) -> (f64, f64) {
     for _ in 0..100 {
@@ -90,7 +74,7 @@ fn measure(tree: &mut Tree) -> (f64, f64) {
         tree.halt();
     }
     let mut rates: Vec<f64> = (0..5)
-        .map(|_| rate(tree, Duration::from_millis(500)))
+        .map(|_| tick_rate(tree, Duration::from_millis(500)))
         .collect();
     rates.sort_by(f64::total_cmp);
     let before = ALLOCATIONS.load(Ordering::Relaxed);

@@ -8,6 +8,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::anyhow;
 
+use crate::bt::testing::tick_rate;
 use crate::bt::{BuildOptions, Registry, Tree, TreeSet};
 use crate::mission::episodes::DoorSet;
 
@@ -88,26 +89,14 @@ pub enum BenchWhat {
     },
 }
 
-/// Ticks from Idle for about `seconds`; returns root ticks per second.
-fn tick_rate(tree: &mut Tree, seconds: f64) -> f64 {
-    let budget = Duration::from_secs_f64(seconds.max(0.05));
+/// Ticks from Idle for about `seconds`, after a warm-up; returns root ticks per second.
+fn warm_tick_rate(tree: &mut Tree, seconds: f64) -> f64 {
     // Warm up caches and branch predictors.
     for _ in 0..100 {
         tree.tick_once();
         tree.halt();
     }
-    let start = Instant::now();
-    let mut ticks = 0u64;
-    let mut batch = 16u64;
-    while start.elapsed() < budget {
-        for _ in 0..batch {
-            tree.tick_once();
-            tree.halt();
-        }
-        ticks += batch;
-        batch = (batch * 2).min(4096);
-    }
-    ticks as f64 / start.elapsed().as_secs_f64()
+    tick_rate(tree, Duration::from_secs_f64(seconds.max(0.05)))
 }
 
 /// A realistic 1,000-node file: retry/fallback blocks of leaves with ports.
@@ -203,7 +192,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 }
             };
             let mut t = set.instantiate(&set.main, BuildOptions::default())?;
-            let rate = tick_rate(&mut t, seconds);
+            let rate = warm_tick_rate(&mut t, seconds);
             println!("tree: {} (main {})", tree.display(), set.main);
             println!("ticks_per_second: {rate:.0}");
             Ok(ExitCode::SUCCESS)
@@ -235,7 +224,7 @@ fn engine(seconds: f64) -> anyhow::Result<ExitCode> {
             n
         };
         let mut tree = set.instantiate(&set.main, BuildOptions::default())?;
-        let rate = tick_rate(&mut tree, seconds);
+        let rate = warm_tick_rate(&mut tree, seconds);
         println!(
             "{name}: {rate:.0} ticks/s, {:.1} us/tick ({shape}; {ticked} nodes ticked per root tick, {:.1} ns each)",
             1e6 / rate,

@@ -3,6 +3,7 @@
 
 mod harness;
 mod mock;
+mod rate;
 mod scenario;
 pub mod shapes;
 mod stats;
@@ -12,6 +13,7 @@ pub use mock::{
     declare_mock, mock_override, parse_outcome_list, MockLeaf, MockOutcome, MockScript,
     ScriptedStatus,
 };
+pub use rate::tick_rate;
 pub use scenario::{
     run_scenario_file, run_scenarios, run_scenarios_converted, scenario_files, ScenarioReport,
 };
