@@ -4,8 +4,8 @@
 use std::sync::Arc;
 
 use super::control::{
-    AsyncFallback, AsyncSequence, Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback,
-    ReactiveSequence, Sequence, SequenceWithMemory, Switch, TryCatch, WhileDoElse,
+    Fallback, IfThenElse, Parallel, ParallelAll, ReactiveFallback, ReactiveSequence, Sequence,
+    Switch, TryCatch, WhileDoElse, YieldingChain,
 };
 use super::decorator::{
     Delay, Element, EntryUpdated, ForceFailure, ForceSuccess, Inverter, KeepRunningUntilFailure,
@@ -244,7 +244,7 @@ pub fn register(r: &mut Registry) {
         None,
         "A Sequence that resumes at the failed child instead of starting over; yields between children.",
         vec![],
-        |a| boxed(SequenceWithMemory::new(a.children)),
+        |a| boxed(YieldingChain::sequence_with_memory(a.children)),
     );
     control(
         r,
@@ -252,7 +252,7 @@ pub fn register(r: &mut Registry) {
         None,
         "A Sequence that yields (Running, woken at once) after each child that succeeds at once.",
         vec![],
-        |a| boxed(AsyncSequence::new(a.children)),
+        |a| boxed(YieldingChain::async_sequence(a.children)),
     );
     control(
         r,
@@ -290,7 +290,7 @@ pub fn register(r: &mut Registry) {
         None,
         "A Fallback that yields (Running, woken at once) after each child that fails at once.",
         vec![],
-        |a| boxed(AsyncFallback::new(a.children)),
+        |a| boxed(YieldingChain::async_fallback(a.children)),
     );
     control(
         r,

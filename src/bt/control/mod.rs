@@ -1,7 +1,5 @@
 //! Control nodes: several children, BehaviorTree.CPP v4 semantics.
 
-mod async_fallback;
-mod async_sequence;
 mod case_match;
 mod fallback;
 mod if_then_else;
@@ -10,13 +8,11 @@ mod parallel_all;
 mod reactive_fallback;
 mod reactive_sequence;
 mod sequence;
-mod sequence_with_memory;
 mod switch;
 mod try_catch;
 mod while_do_else;
+mod yielding_chain;
 
-pub use async_fallback::AsyncFallback;
-pub use async_sequence::AsyncSequence;
 pub use fallback::Fallback;
 pub use if_then_else::IfThenElse;
 pub use parallel::Parallel;
@@ -24,10 +20,10 @@ pub use parallel_all::ParallelAll;
 pub use reactive_fallback::ReactiveFallback;
 pub use reactive_sequence::ReactiveSequence;
 pub use sequence::Sequence;
-pub use sequence_with_memory::SequenceWithMemory;
 pub use switch::Switch;
 pub use try_catch::TryCatch;
 pub use while_do_else::WhileDoElse;
+pub use yielding_chain::YieldingChain;
 
 use super::node::{TickContext, TreeNode};
 
