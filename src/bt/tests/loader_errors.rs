@@ -428,9 +428,8 @@ fn a_named_type_entry_read_by_an_int_port_is_a_load_error() {
 // TEST(PortTypeRules, StringLiteralValidation_InvalidFormat).
 #[test]
 fn a_literal_that_is_not_an_int_is_refused_on_an_int_port() {
-    let yaml = typed_nodes(
-        "      NodeWithIntPorts: { input: not_a_number, output: \"{result}\" }\n",
-    );
+    let yaml =
+        typed_nodes("      NodeWithIntPorts: { input: not_a_number, output: \"{result}\" }\n");
     assert_eq!(
         errors(&yaml, &registry()),
         "test.yaml:18:34: port 'input' of tree 'NodeWithIntPorts': expected an integer, found 'not_a_number'"

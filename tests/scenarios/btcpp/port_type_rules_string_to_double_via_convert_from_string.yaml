@@ -1,6 +1,4 @@
 # From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp, TEST(PortTypeRules, StringToDouble_ViaConvertFromString).
-# The test's C++ nodes are trees with the same typed ports here, whose script does
-# what the node's tick does.
 # jamb's reader of a converted real is a built-in one (LoopDouble's queue, which
 # writes what it read to its float output).
 description: "SetBlackboard writes the text '3.14'; a float reader reads it as 3.14."

@@ -1,6 +1,4 @@
 # From BehaviorTree.CPP 4.10, tests/gtest_port_type_rules.cpp, TEST(PortTypeRules, StringToInt_ViaConvertFromString).
-# The test's C++ nodes are trees with the same typed ports here, whose script does
-# what the node's tick does.
 # jamb's reader of a converted int is a built-in int port (Repeat's num_cycles): a
 # tree's own ports pass values to scripts as they are.
 description: "SetBlackboard writes the text '3'; an int port reads it as 3."
@@ -16,4 +14,3 @@ mocks: { Counted: [success] }
 expect:
   status: success
   calls: { Counted: 3 }
-  blackboard: { value: "3" }

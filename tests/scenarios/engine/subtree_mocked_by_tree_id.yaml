@@ -5,16 +5,14 @@ inline:
     Main:
       root:
         Sequence:
-          - SubTree: { id: Grasp, name: first_grasp, handle: "{h1}" }
-          - Grasp: { name: second_grasp, handle: "{h2}" }
-          - Check
-    Grasp:
+          - SubTree: { id: Pick, name: first_grasp, handle: "{h1}" }
+          - Pick: { name: second_grasp, handle: "{h2}" }
+          - ScriptCondition: { code: "h1 == 'lever' && h2 == 'lever'" }
+    Pick:
       ports: { handle: { type: string, direction: output } }
       root: AlwaysFailure
-    Check:
-      root: { ScriptCondition: { code: "h1 == 'lever' && h2 == 'lever'" } }
 mocks:
-  Grasp: [{ success: { outputs: { handle: lever } } }]
+  Pick: [{ success: { outputs: { handle: lever } } }]
 expect:
   status: success
   calls: { first_grasp: 1, second_grasp: 1 }
