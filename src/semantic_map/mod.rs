@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use rusqlite::Connection;
 
 pub use error::MapError;
-pub use missions::MissionRecord;
+pub use missions::{MissionRecord, MISSION_INTERRUPTED, MISSION_RUNNING};
 pub use record::{DoorRecord, HandlePose, MapDocument};
 pub use schema::SCHEMA_VERSION;
 
