@@ -3,5 +3,6 @@
 //! mission slot; none holds robot state of its own.
 
 pub mod http;
+pub mod mission_log;
 pub mod mqtt;
 pub mod ros2_action;

@@ -11,8 +11,12 @@
 //! goal response cannot carry a reason. Nothing moves for such a goal: it is checked with
 //! [`Executive::start`] before the tree starts. Busy means the executive's mission slot is
 //! taken, whichever front-end took it.
+//!
+//! Every goal that runs is recorded in the semantic map (see [`mission_log`]): as running
+//! before its tree starts, refreshed while it runs, with its report when it ends. Serving
+//! starts by marking what a killed predecessor left running as interrupted.
 
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use futures::future::{pending, LocalBoxFuture};
 use futures::FutureExt;
@@ -25,6 +29,8 @@ use crate::backends::ros2::msg::jamb::{RunTreeFeedback, RunTreeGoal, RunTreeResu
 use crate::backends::ros2::qos;
 use crate::backends::ros2::Ros2Error;
 use crate::bt::{Clock as _, Value};
+use crate::frontends::mission_log;
+use crate::semantic_map::MissionRecord;
 use crate::mission::robot_time::RobotTime;
 use crate::mission::{
     Executive, Mission, MissionError, MissionHandle, MissionReport, Outcome, Params, Progress,
@@ -106,11 +112,15 @@ pub fn mission_result(report: &MissionReport) -> RunTreeResult {
 struct Running {
     handle: ExecutingGoalHandle<RunTreeGoal>,
     mission: MissionHandle,
-    work: LocalBoxFuture<'static, (GoalEndStatus, RunTreeResult)>,
+    tree: String,
+    started_unix: i64,
+    /// When its record was last refreshed.
+    recorded: Instant,
+    work: LocalBoxFuture<'static, MissionReport>,
 }
 
 enum Event {
-    Done((GoalEndStatus, RunTreeResult)),
+    Done(MissionReport),
     New(ros2_client::ReadResult<ros2_client::action::NewGoalHandle<RunTreeGoal>>),
     Cancel(ros2_client::ReadResult<ros2_client::action::CancelHandle>),
     Feedback,
@@ -165,15 +175,66 @@ fn goal_end(report: &MissionReport) -> (GoalEndStatus, RunTreeResult) {
     (status, mission_result(report))
 }
 
-/// Runs a started mission for a goal.
-fn run_goal(handle: ExecutingGoalHandle<RunTreeGoal>, mission: Mission) -> Running {
+/// Runs a started mission for a goal, recorded as running first.
+fn run_goal(
+    executive: &Executive,
+    handle: ExecutingGoalHandle<RunTreeGoal>,
+    tree: &str,
+    mission: Mission,
+) -> Running {
+    let started_unix = mission_log::unix_now();
+    if let Err(e) = mission_log::begin(executive, mission.id(), tree, started_unix) {
+        log(format_args!("mission {}: not recorded: {e}", mission.id()));
+    }
     let watch = mission.handle();
-    let work = async move { goal_end(&mission.run().await) }.boxed_local();
+    let work = async move { mission.run().await }.boxed_local();
     Running {
         handle,
         mission: watch,
+        tree: tree.to_string(),
+        started_unix,
+        recorded: Instant::now(),
         work,
     }
+}
+
+/// Replaces a goal's running record with its report (its tree has stopped ticking).
+fn record_end(executive: &Executive, running: &Running, report: &MissionReport) {
+    let outcome = match report.outcome {
+        Outcome::Success => "success",
+        Outcome::Failure => "failure",
+        Outcome::Cancelled => "cancelled",
+    };
+    let record = MissionRecord {
+        id: running.mission.id().to_string(),
+        tree: running.tree.clone(),
+        outcome: outcome.to_string(),
+        started_unix: running.started_unix,
+        finished_unix: mission_log::unix_now(),
+        report: serde_json::to_value(report).unwrap_or(Value::Null),
+    };
+    if let Err(e) = mission_log::finish(executive, &record) {
+        log(format_args!("mission {}: report not stored: {e}", record.id));
+    }
+}
+
+/// Refreshes a running goal's record every [`mission_log::SEEN_EVERY`], on a blocking
+/// thread: the tree ticks on this one.
+fn refresh_record(executive: &Executive, running: &mut Running) {
+    if running.recorded.elapsed() < mission_log::SEEN_EVERY {
+        return;
+    }
+    running.recorded = Instant::now();
+    let (executive, id, progress) = (
+        executive.clone(),
+        running.mission.id().to_string(),
+        running.mission.progress(),
+    );
+    tokio::task::spawn_blocking(move || {
+        if let Err(e) = mission_log::seen(&executive, &id, &progress) {
+            log(format_args!("mission {id}: progress not stored: {e}"));
+        }
+    });
 }
 
 /// Why a goal was refused, as `failure_reason` says it.
@@ -199,6 +260,9 @@ pub async fn serve_run_tree(
     executive: Executive,
     config: RunTreeConfig,
 ) {
+    if let Err(e) = mission_log::interrupt_and_log(&executive, "jamb serve") {
+        log(format_args!("the semantic map's mission records: {e}"));
+    }
     let mut current: Option<Running> = None;
     // Feedback is paced on the robot's clock, the tree's own (`/clock` under use_sim_time).
     let period = Duration::from_secs_f64(1.0 / config.feedback_hz);
@@ -221,15 +285,18 @@ pub async fn serve_run_tree(
             }
         };
         match event {
-            Event::Done((status, result)) => {
+            Event::Done(report) => {
                 if let Some(r) = current.take() {
+                    record_end(&executive, &r, &report);
+                    let (status, result) = goal_end(&report);
                     finish(&server, r.handle, status, result).await;
                 }
                 last_sent = None;
             }
             Event::Feedback => {
                 feedback_due = robot_time.sleep(period).fuse();
-                let Some(r) = current.as_ref() else { continue };
+                let Some(r) = current.as_mut() else { continue };
+                refresh_record(&executive, r);
                 let p = r.mission.progress();
                 if p != Progress::default() && last_sent.as_ref() != Some(&p) {
                     let _ = server
@@ -292,7 +359,9 @@ pub async fn serve_run_tree(
                 {
                     if let Some(mut running) = current.take() {
                         running.mission.cancel();
-                        let (_, mut result) = (&mut running.work).await;
+                        let report = (&mut running.work).await;
+                        record_end(&executive, &running, &report);
+                        let (_, mut result) = goal_end(&report);
                         result.failure_reason =
                             format!("preempted by a new goal ({})", result.failure_reason);
                         finish(&server, running.handle, GoalEndStatus::Canceled, result).await;
@@ -312,7 +381,7 @@ pub async fn serve_run_tree(
                     short_id(&handle),
                     goal.tree
                 ));
-                current = Some(run_goal(handle, mission));
+                current = Some(run_goal(&executive, handle, &goal.tree, mission));
                 last_sent = None;
             }
         }
