@@ -24,6 +24,7 @@ pub struct Metrics {
     running: Gauge,
     recoveries: Family<Labels, Counter>,
     skills: Family<Labels, Histogram, fn() -> Histogram>,
+    tick_period: Histogram,
 }
 
 impl Default for Metrics {
@@ -61,12 +62,20 @@ impl Metrics {
             "Robot time from a skill's start to its end, by skill kind",
             skills.clone(),
         );
+        // 1 ms .. ~4 s of wall time; the default tick period is 20 ms.
+        let tick_period = Histogram::new(exponential_buckets(0.001, 2.0, 13));
+        registry.register(
+            "tick_period_seconds",
+            "Wall time between a running tree's root ticks",
+            tick_period.clone(),
+        );
         Metrics {
             registry,
             missions,
             running,
             recoveries,
             skills,
+            tick_period,
         }
     }
 
@@ -98,6 +107,13 @@ impl Metrics {
         }
     }
 
+    /// One period (s) between a running tree's root ticks.
+    pub fn tick_period(&self, seconds: f64) {
+        if seconds.is_finite() && seconds >= 0.0 {
+            self.tick_period.observe(seconds);
+        }
+    }
+
     /// The text exposition.
     pub fn render(&self) -> String {
         let mut text = String::new();
@@ -120,8 +136,10 @@ mod tests {
         m.mission_started();
         m.skill_ran("ReachIK", 1.5);
         m.skill_ran("ReachIK", f64::NAN);
+        m.tick_period(0.02);
         m.mission_finished("success", None);
         let text = m.render();
+        assert!(text.contains("jamb_tick_period_seconds_count 1"), "{text}");
         assert!(
             text.contains("jamb_missions_total{outcome=\"success\"} 1"),
             "{text}"

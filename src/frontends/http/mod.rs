@@ -27,6 +27,7 @@ pub mod routes;
 pub mod runner;
 pub mod sse;
 pub mod state;
+pub mod tick_periods;
 
 use std::net::SocketAddr;
 use std::sync::{Arc, Mutex};
@@ -70,6 +71,8 @@ impl Settings {
 pub enum HttpError {
     #[error(transparent)]
     Auth(#[from] AuthError),
+    #[error("the semantic map's mission records: {0}")]
+    Journal(String),
     #[error("cannot listen on {addr}: {source}")]
     Bind {
         addr: SocketAddr,
@@ -109,9 +112,17 @@ pub struct HttpServer {
 
 impl HttpServer {
     /// Binds (port 0 picks a free one) and serves in the background of the current
-    /// tokio runtime. Refuses a non-loopback address without a token.
+    /// tokio runtime. Refuses a non-loopback address without a token. First marks the
+    /// missions a previous server on the same data directory left running as interrupted.
     pub async fn start(executive: Arc<Executive>, settings: Settings) -> Result<Self, HttpError> {
         auth::check_bind(settings.bind, settings.token.as_ref())?;
+        let exec = executive.clone();
+        tokio::task::spawn_blocking(move || {
+            crate::frontends::mission_log::interrupt_and_log(&exec, "jamb serve")
+        })
+        .await
+        .map_err(|e| HttpError::Journal(e.to_string()))?
+        .map_err(|e| HttpError::Journal(e.to_string()))?;
         let state = AppState {
             executive,
             registry: Arc::new(Mutex::new(Registry::default())),

@@ -73,15 +73,27 @@ fn schemas() -> Value {
             "properties": {
                 "id": { "type": "string" },
                 "tree": { "type": "string" },
-                "status": { "type": "string", "enum": ["running", "success", "failure", "cancelled", "error"] },
+                "status": { "type": "string", "enum": ["running", "success", "failure", "cancelled", "error", "interrupted"], "description": "`interrupted`: the server stopped (was killed) while the mission ran; the server started next found it so" },
                 "active_path": { "type": "string", "description": "The node path running now (or last active)" },
                 "last_event": { "type": "string" },
                 "recoveries": { "type": "integer", "description": "Skill faults the tree carried on from so far" },
                 "ticks": { "type": "integer" },
                 "started_unix": { "type": "integer" },
-                "finished_unix": { "type": ["integer", "null"] },
-                "error": { "type": "string" },
-                "report": { "type": ["object", "null"], "description": "The mission report as `jamb run --json` prints it, once finished" }
+                "finished_unix": { "type": ["integer", "null"], "description": "When it ended; for an interrupted mission, when it was last seen running" },
+                "error": { "type": "string", "description": "Why the run did not complete (error, interrupted)" },
+                "report": { "type": ["object", "null"], "description": "The mission report as `jamb run --json` prints it, once finished (none for an interrupted mission)" },
+                "tick_period": { "$ref": "#/components/schemas/TickPeriod" }
+            }
+        },
+        "TickPeriod": {
+            "type": "object",
+            "description": "Wall time between the tree's root ticks, for a mission this server ran to its end",
+            "required": ["ticks", "p50_ms", "p99_ms", "max_ms"],
+            "properties": {
+                "ticks": { "type": "integer" },
+                "p50_ms": { "type": "number" },
+                "p99_ms": { "type": "number" },
+                "max_ms": { "type": "number" }
             }
         }
     })
@@ -127,7 +139,15 @@ pub fn document() -> Value {
                     "401": unauthorized
                 }
             }},
-            "/v1/missions": { "post": {
+            "/v1/missions": { "get": {
+                "operationId": "listMissions", "summary": "The 50 missions started last, newest first: running, finished and interrupted ones",
+                "responses": {
+                    "200": { "description": "Missions", "content": { "application/json": { "schema": {
+                        "type": "object", "properties": { "missions": { "type": "array", "items": { "$ref": "#/components/schemas/Mission" } } }
+                    } } } },
+                    "401": unauthorized
+                }
+            }, "post": {
                 "operationId": "startMission", "summary": "Start a mission",
                 "requestBody": { "required": true, "content": { "application/json": { "schema": { "$ref": "#/components/schemas/StartRequest" } } } },
                 "responses": {

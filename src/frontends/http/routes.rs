@@ -50,6 +50,10 @@ pub(super) fn table() -> Vec<(Route, MethodRouter<AppState>)> {
             post(start_mission),
         ),
         (
+            route(Method::GET, "/v1/missions", false),
+            get(list_missions),
+        ),
+        (
             route(Method::GET, "/v1/missions/{id}", false),
             get(get_mission),
         ),
@@ -139,6 +143,31 @@ async fn start_mission(
         Json(serde_json::json!({ "id": entry.id, "status": "running" })),
     )
         .into_response())
+}
+
+/// Missions `GET /v1/missions` lists at most.
+pub const LISTED_MISSIONS: usize = 50;
+
+/// The missions started last, newest first: this server's (live) ones, then those read
+/// back from the database (finished, or interrupted by a server that stopped).
+async fn list_missions(
+    State(state): State<AppState>,
+) -> Result<Json<serde_json::Value>, ApiError> {
+    let live: Vec<MissionView> = state.registry().recent().iter().map(|m| m.view()).collect();
+    let executive = state.executive.clone();
+    let stored = blocking(move || {
+        persistence::recent(&executive, LISTED_MISSIONS).map_err(|e| ApiError::internal(e.to_string()))
+    })
+    .await?;
+    let mut missions = live;
+    for view in stored {
+        if !missions.iter().any(|m| m.id == view.id) {
+            missions.push(view);
+        }
+    }
+    missions.sort_by(|a, b| b.started_unix.cmp(&a.started_unix));
+    missions.truncate(LISTED_MISSIONS);
+    Ok(Json(serde_json::json!({ "missions": missions })))
 }
 
 /// A mission this process ran, or one read back from the database.

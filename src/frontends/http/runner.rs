@@ -6,6 +6,10 @@
 //! A mission runs on a blocking tokio task with its own current-thread runtime: the
 //! simulator's discrete-event clock wants a single-threaded executor, and the HTTP workers
 //! stay free however long a skill computes.
+//!
+//! Its record in the semantic map (see [`mission_log`]) is written as running before the
+//! start is acknowledged, refreshed every [`mission_log::SEEN_EVERY`] from an HTTP worker
+//! (never from the tick thread), and replaced by the report when the run ends.
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -13,10 +17,10 @@ use std::time::Duration;
 
 use super::error::ApiError;
 use super::metrics::Metrics;
-use super::persistence;
 use super::state::{unix_now, AppState, MissionEntry, MissionStatus};
 use crate::bt::visual::TraceLine;
 use crate::bt::{Observer, Status, TraceEvent};
+use crate::frontends::mission_log;
 use crate::mission::{BusyPolicy, Executive, Mission, MissionError, Outcome, Params, RunOptions};
 use crate::robot::interface::Clock;
 use crate::semantic_map::MissionRecord;
@@ -34,6 +38,12 @@ struct StreamObserver {
 }
 
 impl Observer for StreamObserver {
+    fn on_root_tick(&mut self, _tick: u64, _status: Status) {
+        if let Some(period) = self.entry.ticked() {
+            self.metrics.tick_period(period);
+        }
+    }
+
     fn on_event(&mut self, e: &TraceEvent) {
         if e.node.is_leaf {
             if e.to == Status::Running && e.from != Status::Running {
@@ -58,6 +68,27 @@ fn status_of(outcome: Outcome) -> MissionStatus {
     }
 }
 
+/// Replaces the mission's running record with how it ended. The outcome stays readable in
+/// memory if the database refuses it.
+fn record_end(
+    executive: &Executive,
+    entry: &MissionEntry,
+    status: MissionStatus,
+    report: serde_json::Value,
+) {
+    let record = MissionRecord {
+        id: entry.id.clone(),
+        tree: entry.tree.clone(),
+        outcome: status.name().to_string(),
+        started_unix: entry.started_unix,
+        finished_unix: unix_now(),
+        report,
+    };
+    if let Err(e) = mission_log::finish(executive, &record) {
+        eprintln!("mission {}: report not stored: {e}", entry.id);
+    }
+}
+
 /// Runs the mission to its end on this (blocking) thread, stores the report, then marks
 /// the entry finished.
 fn run_to_end(
@@ -74,28 +105,25 @@ fn run_to_end(
         Err(e) => {
             // Dropping the mission frees the executive's slot.
             drop(mission);
+            let why = format!("runtime: {e}");
+            record_end(
+                executive,
+                entry,
+                MissionStatus::Error,
+                serde_json::json!({ "error": why }),
+            );
             metrics.mission_finished("error", None);
-            entry.finish(MissionStatus::Error, None, Some(format!("runtime: {e}")));
+            entry.finish(MissionStatus::Error, None, Some(why));
             return;
         }
     };
     let report = runtime.block_on(mission.run());
     let status = status_of(report.outcome);
     let json = serde_json::to_value(&report).ok();
-    if let Some(json) = &json {
-        let record = MissionRecord {
-            id: entry.id.clone(),
-            tree: entry.tree.clone(),
-            outcome: status.name().to_string(),
-            started_unix: entry.started_unix,
-            finished_unix: unix_now(),
-            report: json.clone(),
-        };
-        // The outcome stays readable in memory if the database refuses it.
-        if let Err(e) = persistence::store(executive, &record) {
-            eprintln!("mission {}: report not stored: {e}", entry.id);
-        }
-    }
+    let stored = json.clone().unwrap_or_else(
+        || serde_json::json!({ "outcome": status.name(), "error": "report not serialisable" }),
+    );
+    record_end(executive, entry, status, stored);
     metrics.mission_finished(status.name(), Some(&report));
     entry.finish(status, json, None);
 }
@@ -109,16 +137,50 @@ fn launch(state: &AppState, entry: Arc<MissionEntry>, mission: Mission) {
     let task = tokio::task::spawn_blocking(move || {
         run_to_end(&executive, &run_metrics, &run_entry, mission)
     });
+    tokio::spawn(refresh_record(state.executive.clone(), entry.clone()));
+    let executive = state.executive.clone();
     tokio::spawn(async move {
         if let Err(join) = task.await {
-            metrics.mission_finished("error", None);
-            entry.finish(
-                MissionStatus::Error,
-                None,
-                Some(format!("the mission runner stopped: {join}")),
+            let why = format!("the mission runner stopped: {join}");
+            let (record_exec, record_entry, report) = (
+                executive.clone(),
+                entry.clone(),
+                serde_json::json!({ "error": why }),
             );
+            let _ = tokio::task::spawn_blocking(move || {
+                record_end(&record_exec, &record_entry, MissionStatus::Error, report)
+            })
+            .await;
+            metrics.mission_finished("error", None);
+            entry.finish(MissionStatus::Error, None, Some(why));
         }
     });
+}
+
+/// Refreshes the running mission's record every [`mission_log::SEEN_EVERY`] until it
+/// ends, so that after a crash its record says how far it got and when it was last seen.
+async fn refresh_record(executive: Arc<Executive>, entry: Arc<MissionEntry>) {
+    let mut every = tokio::time::interval(mission_log::SEEN_EVERY);
+    every.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    every.tick().await;
+    loop {
+        tokio::select! {
+            _ = entry.finished() => return,
+            _ = every.tick() => {}
+        }
+        let progress = entry.live().progress.clone();
+        let (executive, id) = (executive.clone(), entry.id.clone());
+        let refreshed =
+            tokio::task::spawn_blocking(move || mission_log::seen(&executive, &id, &progress))
+                .await;
+        match refreshed {
+            // Not running any more in the database: it has just ended.
+            Ok(Ok(false)) => return,
+            Ok(Ok(true)) => {}
+            Ok(Err(e)) => eprintln!("mission {}: progress not stored: {e}", entry.id),
+            Err(e) => eprintln!("mission {}: progress not stored: {e}", entry.id),
+        }
+    }
 }
 
 /// Cancels a running mission and waits (at most [`STOP_WAIT`]) until it has stopped.
@@ -182,6 +244,26 @@ pub async fn start(
     // A preempted mission has ended; its record is written a moment later.
     if let Some(previous) = previous.filter(|_| preempt) {
         let _ = tokio::time::timeout(STOP_WAIT, previous.finished()).await;
+    }
+    // Durable before the start is acknowledged: a server killed from now on leaves a record
+    // the next one reports as interrupted. Dropping the mission frees the robot.
+    let (executive, id, tree, started) = (
+        state.executive.clone(),
+        entry.id.clone(),
+        entry.tree.clone(),
+        entry.started_unix,
+    );
+    let recorded = tokio::task::spawn_blocking(move || {
+        mission_log::begin(&executive, &id, &tree, started).map_err(|e| e.to_string())
+    })
+    .await
+    .map_err(|e| e.to_string())
+    .and_then(|r| r);
+    if let Err(e) = recorded {
+        drop(mission);
+        return Err(ApiError::internal(format!(
+            "the mission was not started: its record could not be written: {e}"
+        )));
     }
     state.registry().insert_running(entry.clone());
     launch(state, entry.clone(), mission);

@@ -3,12 +3,14 @@
 
 use std::collections::VecDeque;
 use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::Instant;
 
 use serde::Serialize;
 use tokio::sync::{broadcast, watch};
 
 use super::auth::Auth;
 use super::metrics::Metrics;
+use super::tick_periods::{TickPeriods, TickRecorder};
 use crate::mission::{CancelToken, Executive, Progress};
 
 /// Missions kept in memory (with their traces); older ones are read from the database.
@@ -26,6 +28,8 @@ pub enum MissionStatus {
     Cancelled,
     /// The run could not complete (the tree stopped loading, the runner failed).
     Error,
+    /// The server stopped (was killed) while the mission ran; a later server found it so.
+    Interrupted,
 }
 
 impl MissionStatus {
@@ -36,6 +40,7 @@ impl MissionStatus {
             MissionStatus::Failure => "failure",
             MissionStatus::Cancelled => "cancelled",
             MissionStatus::Error => "error",
+            MissionStatus::Interrupted => "interrupted",
         }
     }
 
@@ -46,6 +51,7 @@ impl MissionStatus {
             MissionStatus::Failure,
             MissionStatus::Cancelled,
             MissionStatus::Error,
+            MissionStatus::Interrupted,
         ]
         .into_iter()
         .find(|s| s.name() == name)
@@ -72,6 +78,8 @@ pub struct MissionLive {
     pub report: Option<serde_json::Value>,
     pub error: Option<String>,
     pub finished_unix: Option<i64>,
+    /// The tick periods' summary, once finished.
+    pub tick_period: Option<TickPeriods>,
 }
 
 /// One mission started by this server.
@@ -84,6 +92,8 @@ pub struct MissionEntry {
     pub started_unix: i64,
     pub cancel: CancelToken,
     live: Mutex<MissionLive>,
+    /// Apart from `live`, so that the tick thread never waits for a reader of the view.
+    ticks: Mutex<TickRecorder>,
     stream: broadcast::Sender<StreamMessage>,
     done: watch::Sender<bool>,
 }
@@ -99,19 +109,18 @@ pub struct MissionView {
     pub recoveries: u32,
     pub ticks: u64,
     pub started_unix: i64,
+    /// When it ended; for an interrupted mission, when it was last seen running.
     pub finished_unix: Option<i64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
     /// The full report (as `jamb run --json` prints it) once finished.
     pub report: Option<serde_json::Value>,
+    /// How steadily the tree ticked (wall time), for a mission this server ran to its end.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tick_period: Option<TickPeriods>,
 }
 
-pub fn unix_now() -> i64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map(|d| d.as_secs() as i64)
-        .unwrap_or(0)
-}
+pub use crate::frontends::mission_log::unix_now;
 
 impl MissionEntry {
     pub fn new(tree: &str, main: Option<String>) -> Arc<Self> {
@@ -131,7 +140,9 @@ impl MissionEntry {
                 report: None,
                 error: None,
                 finished_unix: None,
+                tick_period: None,
             }),
+            ticks: Mutex::new(TickRecorder::default()),
             stream,
             done,
         })
@@ -143,6 +154,14 @@ impl MissionEntry {
 
     pub fn status(&self) -> MissionStatus {
         self.live().status
+    }
+
+    /// A root tick happened now; the period since the previous one (s).
+    pub fn ticked(&self) -> Option<f64> {
+        self.ticks
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .tick(Instant::now())
     }
 
     /// The progress after a leaf's event.
@@ -185,8 +204,14 @@ impl MissionEntry {
         report: Option<serde_json::Value>,
         error: Option<String>,
     ) {
+        let tick_period = self
+            .ticks
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .summary();
         {
             let mut live = self.live();
+            live.tick_period = tick_period;
             live.status = status;
             live.report = report;
             live.error = error;
@@ -217,6 +242,7 @@ impl MissionEntry {
             finished_unix: live.finished_unix,
             error: live.error.clone(),
             report: live.report.clone(),
+            tick_period: live.tick_period,
         }
     }
 }
@@ -253,6 +279,11 @@ impl Registry {
     /// The mission started last.
     pub fn latest(&self) -> Option<Arc<MissionEntry>> {
         self.recent.back().cloned()
+    }
+
+    /// The missions kept in memory, newest first.
+    pub fn recent(&self) -> Vec<Arc<MissionEntry>> {
+        self.recent.iter().rev().cloned().collect()
     }
 }
 
