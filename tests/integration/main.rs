@@ -42,6 +42,7 @@ mod schema;
 mod semantic_map_cli;
 mod semantic_map_crash;
 mod semantic_map_store;
+mod serve_killed;
 mod sim_camera;
 mod sim_cli;
 mod sim_contacts;
