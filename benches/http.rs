@@ -92,7 +92,10 @@ async fn poller(
             _ => false,
         };
         if ok {
-            latencies.entry(route).or_default().push(t.elapsed().as_secs_f64());
+            latencies
+                .entry(route)
+                .or_default()
+                .push(t.elapsed().as_secs_f64());
         } else {
             failed += 1;
         }
@@ -195,9 +198,7 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 }
 
 fn ms(v: &Value, key: &str) -> String {
-    v[key]
-        .as_f64()
-        .map_or("-".into(), |x| format!("{x:.2}"))
+    v[key].as_f64().map_or("-".into(), |x| format!("{x:.2}"))
 }
 
 fn main() {

@@ -93,7 +93,10 @@ impl Server {
             }
         }
         let _ = child.kill();
-        panic!("jamb serve did not announce its address:\n{}", seen.join("\n"));
+        panic!(
+            "jamb serve did not announce its address:\n{}",
+            seen.join("\n")
+        );
     }
 
     /// SIGKILL: no handler runs, nothing is flushed or cancelled.
@@ -181,7 +184,10 @@ async fn a_mission_killed_with_its_server_is_reported_interrupted_after_a_restar
     let view = server.get(&client, &format!("/v1/missions/{id}")).await;
     assert_eq!(view["status"], "interrupted", "{view}");
     assert_eq!(view["tree"], "keep_moving");
-    assert!(view["ticks"].as_u64() > Some(0), "its last progress: {view}");
+    assert!(
+        view["ticks"].as_u64() > Some(0),
+        "its last progress: {view}"
+    );
     assert!(
         view["finished_unix"].as_i64() >= view["started_unix"].as_i64(),
         "last seen: {view}"
@@ -246,7 +252,11 @@ fn a_goal_killed_with_the_ros2_server_is_marked_interrupted_after_a_restart() {
         call_run_tree, create_run_tree_client, CallError, CallOptions, CallOutcome,
     };
 
-    fn call(domain: u16, goal: RunTreeGoal, options: CallOptions) -> Result<CallOutcome, CallError> {
+    fn call(
+        domain: u16,
+        goal: RunTreeGoal,
+        options: CallOptions,
+    ) -> Result<CallOutcome, CallError> {
         let runtime = tokio::runtime::Builder::new_multi_thread()
             .worker_threads(1)
             .enable_all()
@@ -309,7 +319,10 @@ fn a_goal_killed_with_the_ros2_server_is_marked_interrupted_after_a_restart() {
         .as_ref()
         .map(|s| s.stderr_text())
         .unwrap_or_default();
-    assert!(server.borrow().is_none(), "the server was never killed: {killed:?}\n{log}");
+    assert!(
+        server.borrow().is_none(),
+        "the server was never killed: {killed:?}\n{log}"
+    );
     assert!(killed.is_err(), "{killed:?}");
     let before = std::fs::read_to_string(dir.join("serve.log")).unwrap_or_default();
 
@@ -325,7 +338,10 @@ fn a_goal_killed_with_the_ros2_server_is_marked_interrupted_after_a_restart() {
     }
     let map = SemanticMap::open_in(dir.join("data")).unwrap();
     map.integrity_check().unwrap();
-    let record = map.latest_mission().unwrap().expect("the killed goal's record");
+    let record = map
+        .latest_mission()
+        .unwrap()
+        .expect("the killed goal's record");
     assert_eq!(record.outcome, "interrupted");
     assert_eq!(record.tree, "keep_moving");
     assert!(

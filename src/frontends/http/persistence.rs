@@ -8,10 +8,7 @@ use crate::mission::Executive;
 use crate::semantic_map::{MapError, MissionRecord};
 
 fn text(report: &serde_json::Value, key: &str) -> Option<String> {
-    report
-        .get(key)
-        .and_then(|v| v.as_str())
-        .map(str::to_string)
+    report.get(key).and_then(|v| v.as_str()).map(str::to_string)
 }
 
 /// The view of a stored mission: a finished one's report, or an interrupted one's last

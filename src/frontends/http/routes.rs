@@ -150,13 +150,12 @@ pub const LISTED_MISSIONS: usize = 50;
 
 /// The missions started last, newest first: this server's (live) ones, then those read
 /// back from the database (finished, or interrupted by a server that stopped).
-async fn list_missions(
-    State(state): State<AppState>,
-) -> Result<Json<serde_json::Value>, ApiError> {
+async fn list_missions(State(state): State<AppState>) -> Result<Json<serde_json::Value>, ApiError> {
     let live: Vec<MissionView> = state.registry().recent().iter().map(|m| m.view()).collect();
     let executive = state.executive.clone();
     let stored = blocking(move || {
-        persistence::recent(&executive, LISTED_MISSIONS).map_err(|e| ApiError::internal(e.to_string()))
+        persistence::recent(&executive, LISTED_MISSIONS)
+            .map_err(|e| ApiError::internal(e.to_string()))
     })
     .await?;
     let mut missions = live;

@@ -30,12 +30,12 @@ use crate::backends::ros2::qos;
 use crate::backends::ros2::Ros2Error;
 use crate::bt::{Clock as _, Value};
 use crate::frontends::mission_log;
-use crate::semantic_map::MissionRecord;
 use crate::mission::robot_time::RobotTime;
 use crate::mission::{
     Executive, Mission, MissionError, MissionHandle, MissionReport, Outcome, Params, Progress,
     RunOptions,
 };
+use crate::semantic_map::MissionRecord;
 
 /// The action server type.
 pub type RunTreeActionServer = AsyncActionServer<RunTreeGoal, RunTreeResult, RunTreeFeedback>;
@@ -214,7 +214,10 @@ fn record_end(executive: &Executive, running: &Running, report: &MissionReport) 
         report: serde_json::to_value(report).unwrap_or(Value::Null),
     };
     if let Err(e) = mission_log::finish(executive, &record) {
-        log(format_args!("mission {}: report not stored: {e}", record.id));
+        log(format_args!(
+            "mission {}: report not stored: {e}",
+            record.id
+        ));
     }
 }
 
