@@ -253,12 +253,14 @@ pub async fn start(
         entry.tree.clone(),
         entry.started_unix,
     );
-    let recorded = tokio::task::spawn_blocking(move || {
+    let recorded = match tokio::task::spawn_blocking(move || {
         mission_log::begin(&executive, &id, &tree, started).map_err(|e| e.to_string())
     })
     .await
-    .map_err(|e| e.to_string())
-    .and_then(|r| r);
+    {
+        Ok(result) => result,
+        Err(join) => Err(join.to_string()),
+    };
     if let Err(e) = recorded {
         drop(mission);
         return Err(ApiError::internal(format!(
