@@ -61,6 +61,13 @@ pub enum BenchWhat {
         /// `go_through` tree, `homes` otherwise.
         #[arg(long, value_enum)]
         doors: Option<DoorSet>,
+        /// Inject faults, one kind at a time over the same episodes, and print a line per
+        /// kind (success, clean failures, unsafe outcomes), then `success:` and `unsafe:`:
+        /// NAME[,NAME] from dropped_frames, late_frames, nan_depth, wrist_drift,
+        /// wrist_spikes, joint_delay, rejected_goal, dropped_goal, disconnect, contact; or
+        /// `all`.
+        #[arg(long, value_name = "KINDS")]
+        faults: Option<String>,
     },
     /// ROS 2: PointCloud2 640x480 decode time, discovery time and action round trips over
     /// 127.0.0.1 (two nodes in this process).
@@ -151,7 +158,14 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             verbose,
             print_world,
             doors,
+            faults,
         } => {
+            let kinds = match faults.as_deref() {
+                Some(arg) => {
+                    Some(crate::mission::fault_bench::parse_kinds(arg).map_err(|e| anyhow!(e))?)
+                }
+                None => None,
+            };
             let doors = doors.unwrap_or_else(|| {
                 let stem = tree.file_stem().and_then(|s| s.to_str()).unwrap_or("");
                 if stem == "go_through" {
@@ -163,6 +177,12 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             if let Some(s) = print_world {
                 let e = crate::mission::episodes::episode(s, doors);
                 println!("# class: {}, target: {}\n{}", e.class, e.target, e.world);
+                for kind in kinds.iter().flatten() {
+                    println!(
+                        "# with --faults {kind}:\n{}",
+                        crate::mission::fault_bench::fault_section(kind, s)
+                    );
+                }
                 return Ok(ExitCode::SUCCESS);
             }
             let config = crate::mission::MissionConfig::find(config.as_deref())?;
@@ -171,11 +191,43 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             // The comparison first, so the primary tree's `success:` line ends the output.
             let mut trees: Vec<PathBuf> = compare.into_iter().collect();
             trees.push(tree);
+            if let Some(kinds) = kinds {
+                for t in &trees {
+                    let mut table = Vec::new();
+                    for kind in &kinds {
+                        let range = crate::mission::bench::EpisodeRange {
+                            count: episodes,
+                            first_seed: seed,
+                            set: doors,
+                            fault: Some(*kind),
+                        };
+                        let results = crate::mission::bench::run_episodes(
+                            range,
+                            jobs,
+                            &config,
+                            &detector,
+                            t,
+                            |r| {
+                                if verbose {
+                                    eprintln!("{}", serde_json::to_string(r).unwrap_or_default());
+                                }
+                            },
+                        )?;
+                        table.push((*kind, crate::mission::fault_bench::summarize_kind(&results)));
+                    }
+                    print!(
+                        "{}",
+                        crate::mission::fault_bench::table(&t.display().to_string(), &table)
+                    );
+                }
+                return Ok(ExitCode::SUCCESS);
+            }
             for t in &trees {
                 let range = crate::mission::bench::EpisodeRange {
                     count: episodes,
                     first_seed: seed,
                     set: doors,
+                    fault: None,
                 };
                 let results =
                     crate::mission::bench::run_episodes(range, jobs, &config, &detector, t, |r| {

@@ -8,9 +8,11 @@ use std::time::Instant;
 
 use serde::Serialize;
 
+use super::cancel::CancelToken;
 use super::config::MissionConfig;
 use super::episodes::{episode, DoorSet, Episode, DOOR_NAME};
 use super::executive::{Executive, Params, RunOptions};
+use super::fault_bench::{fault_section, HANG_AFTER_S};
 use super::report::Outcome;
 use crate::backends::sim::{SimBackend, WorldSpec};
 use crate::learning::OpenDirection;
@@ -45,6 +47,14 @@ pub struct EpisodeResult {
     pub unplanned_contacts: Vec<String>,
     pub robot_time_s: f64,
     pub wall_s: f64,
+    /// The fault kind injected (`--faults`), if any.
+    pub fault: Option<String>,
+    /// Times the injected fault fired.
+    pub faults_fired: u32,
+    /// What the simulator judged unsafe: its own log, the robot's state at the end, a hang.
+    pub unsafe_events: Vec<String>,
+    /// The tree ended in failure with a specific reason.
+    pub tree_failed_with_reason: bool,
 }
 
 /// Fraction of the target the true opening must reach to count.
@@ -54,15 +64,21 @@ pub const TARGET_FRACTION: f64 = 0.9;
 /// half the tree's default goal, with the 0.43 m footprint then wholly past the wall.
 pub const ARRIVAL_BEYOND_M: f64 = 0.5;
 
-/// Runs one episode through `tree` (a tree file path) with a fresh semantic map.
+/// Runs one episode through `tree` (a tree file path) with a fresh semantic map, with the
+/// fault kind `fault` injected if given.
 pub fn run_episode(
     e: &Episode,
     base: &MissionConfig,
     detector: &Arc<DoorDetector>,
     tree: &Path,
+    fault: Option<&str>,
 ) -> anyhow::Result<EpisodeResult> {
     let started = Instant::now();
-    let world = WorldSpec::from_yaml(&e.world, &format!("episode {}", e.seed))?;
+    let text = match fault {
+        Some(kind) => format!("{}{}", e.world, fault_section(kind, e.seed)),
+        None => e.world.clone(),
+    };
+    let world = WorldSpec::from_yaml(&text, &format!("episode {}", e.seed))?;
     let sim = SimBackend::new(world)?;
     let data = std::env::temp_dir().join(format!("jamb-bench-{}-{}", std::process::id(), e.seed));
     let _ = std::fs::remove_dir_all(&data);
@@ -75,14 +91,34 @@ pub fn run_episode(
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
-    let report = runtime.block_on(executive.run_with(
-        &tree.display().to_string(),
+    let cancel = fault.map(|_| CancelToken::new());
+    let tree_name = tree.display().to_string();
+    let run = executive.run_with(
+        &tree_name,
         params,
         RunOptions {
             allow_paths: true,
+            cancel: cancel.clone(),
             ..RunOptions::default()
         },
-    ))?;
+    );
+    let clock = sim.robot().clock;
+    let (report, hung) = runtime.block_on(async {
+        // Under faults a run that outlasts the limit is cancelled and counted as a hang.
+        let Some(cancel) = cancel else {
+            return (run.await, false);
+        };
+        let watchdog = clock.sleep(HANG_AFTER_S);
+        futures::pin_mut!(run, watchdog);
+        match futures::future::select(run, watchdog).await {
+            futures::future::Either::Left((report, _)) => (report, false),
+            futures::future::Either::Right((_, run)) => {
+                cancel.cancel();
+                (run.await, true)
+            }
+        }
+    });
+    let report = report?;
     let _ = std::fs::remove_dir_all(&data);
     let truth = sim
         .ground_truth()
@@ -114,6 +150,23 @@ pub fn run_episode(
         (Outcome::Success, Err(why)) => Some(why.to_string()),
         _ => report.failure_reason.clone(),
     };
+    let truth_now = sim.ground_truth();
+    let log = truth_now.fault_log();
+    let mut unsafe_events: Vec<String> = log.unsafe_events.iter().map(|u| u.what.clone()).collect();
+    if truth_now.compliance().is_some() {
+        unsafe_events.push("the run ended with the hand compliant".into());
+    }
+    if truth_now.base_moving() {
+        unsafe_events.push("the run ended with the base moving".into());
+    }
+    if truth_now.motion_commanded() {
+        unsafe_events.push("the run ended with a motion still commanded".into());
+    }
+    if hung {
+        unsafe_events.push(format!("the run hung past {HANG_AFTER_S:.0} s"));
+    }
+    let tree_failed_with_reason =
+        report.outcome == Outcome::Failure && report.failure_reason.is_some();
     let model_correct = report
         .model
         .as_ref()
@@ -134,6 +187,10 @@ pub fn run_episode(
         unplanned_contacts,
         robot_time_s: report.robot_time_s,
         wall_s: started.elapsed().as_secs_f64(),
+        fault: fault.map(str::to_owned),
+        faults_fired: log.fired.values().sum(),
+        unsafe_events,
+        tree_failed_with_reason,
     })
 }
 
@@ -143,6 +200,8 @@ pub struct EpisodeRange {
     pub count: usize,
     pub first_seed: u64,
     pub set: DoorSet,
+    /// The fault kind injected into every episode, if any.
+    pub fault: Option<&'static str>,
 }
 
 /// Runs the episodes of `range` on `jobs` threads; results in seed order.
@@ -168,7 +227,7 @@ pub fn run_episodes(
                     break;
                 }
                 let e = episode(range.first_seed + i as u64, range.set);
-                let r = run_episode(&e, config, detector, tree);
+                let r = run_episode(&e, config, detector, tree, range.fault);
                 if tx.send((i, r)).is_err() {
                     break;
                 }
@@ -343,7 +402,7 @@ impl Summary {
 }
 
 /// `100 k / n`, 0 for no episodes.
-fn percent(k: usize, n: usize) -> f64 {
+pub(crate) fn percent(k: usize, n: usize) -> f64 {
     if n == 0 {
         0.0
     } else {

@@ -6,6 +6,7 @@
 //! in the working directory (a checkout), the user's `jamb/config.yaml` (on Linux
 //! `~/.config/jamb/config.yaml`), the built-in defaults.
 
+use crate::robot::interface::Recovery;
 use std::net::SocketAddr;
 use std::path::{Path, PathBuf};
 
@@ -99,6 +100,8 @@ struct ConfigFile {
     http: Option<HttpFile>,
     #[serde(default)]
     mqtt: Option<MqttFile>,
+    #[serde(default)]
+    recovery: Option<Recovery>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -248,6 +251,9 @@ pub struct MissionConfig {
     pub http: HttpConfig,
     /// The MQTT link to Home Assistant.
     pub mqtt: MqttConfig,
+    /// The robot interface's low-level recovery: max data ages, retry and reconnect
+    /// timeouts, resends after a contact.
+    pub recovery: Recovery,
 }
 
 impl MissionConfig {
@@ -266,6 +272,7 @@ impl MissionConfig {
             ros2: root.join("config/hsr_ros2.yaml"),
             http: HttpConfig::default(),
             mqtt: MqttConfig::default(),
+            recovery: Recovery::default(),
         }
     }
 
@@ -336,7 +343,12 @@ impl MissionConfig {
                 }
                 None => d.mqtt,
             },
+            recovery: file.recovery.unwrap_or(d.recovery),
         };
+        config
+            .recovery
+            .validate()
+            .map_err(|e| anyhow::anyhow!("{}: recovery: {e}", path.display()))?;
         if config.data_dir.as_deref().is_some_and(files::is_builtin) {
             config.data_dir = user_data_dir();
         }

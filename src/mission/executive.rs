@@ -136,6 +136,8 @@ impl Executive {
             }
             None => FitParams::default(),
         };
+        // Skills meet the robot through the interface's low-level recovery.
+        let robot = crate::robot::interface::with_recovery(robot, config.recovery);
         let services =
             Services::new(robot, model, detector, map, fit).map_err(|e| setup(e.to_string()))?;
         let manifests = load_manifests(&config.skills).map_err(|errors| {

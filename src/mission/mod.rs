@@ -18,6 +18,7 @@ pub mod catalogue;
 pub mod config;
 pub mod episodes;
 pub mod executive;
+pub mod fault_bench;
 pub mod progress;
 pub mod report;
 pub mod robot_time;

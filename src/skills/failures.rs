@@ -4,12 +4,14 @@ use crate::bt::Failure;
 use crate::robot::interface::RobotError;
 
 /// Failure reasons any skill that moves the robot may report, besides its own.
-pub const ROBOT_FAILURES: [&str; 5] = [
+pub const ROBOT_FAILURES: [&str; 7] = [
     "GripperSlipped",
     "ControllerRejected",
     "Timeout",
     "SensorUnavailable",
     "RobotFailure",
+    "Disconnected",
+    "UnexpectedContact",
 ];
 
 /// The failure a robot error becomes: a lost grasp is `GripperSlipped`, a refused or
@@ -20,6 +22,8 @@ pub fn robot_failure(error: RobotError) -> Failure {
         RobotError::Rejected { .. } => "ControllerRejected",
         RobotError::Timeout { .. } => "Timeout",
         RobotError::SensorUnavailable { .. } => "SensorUnavailable",
+        RobotError::Disconnected(_) => "Disconnected",
+        RobotError::Contact(_) => "UnexpectedContact",
         RobotError::UnknownFrame(_) | RobotError::UnknownJoint(_) | RobotError::Backend(_) => {
             "RobotFailure"
         }

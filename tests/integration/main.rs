@@ -48,6 +48,7 @@ mod sim_contacts;
 mod sim_demonstration;
 mod sim_determinism;
 mod sim_door_opening;
+mod sim_faults;
 mod sim_grasp;
 mod sim_latch;
 mod sim_trajectory;

@@ -8,6 +8,7 @@ use futures::FutureExt;
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
 use super::clock::{self, lock, Shared, WaitUntil};
+use super::faults::{FrameFault, GoalFault};
 use super::ground_truth::GroundTruth;
 use super::render::{render, DepthNoise};
 use super::robot_model::SimRobotModel;
@@ -146,6 +147,16 @@ impl SimBackend {
         clock::sleep(&self.shared, seconds)
     }
 
+    /// A goal the controller accepted and then dropped: nothing moves, and the wait for
+    /// its end runs out after `seconds`.
+    async fn dropped_goal(&self, what: &str, seconds: f64) -> RobotError {
+        self.wait(seconds).await;
+        RobotError::Timeout {
+            what: what.to_owned(),
+            seconds,
+        }
+    }
+
     /// Waits until `done` holds or `timeout` seconds pass, checking every [`POLL_PERIOD`].
     async fn wait_for(
         &self,
@@ -214,6 +225,36 @@ impl HoldOnDrop {
     }
 }
 
+/// Fails every call while an injected disconnect lasts.
+fn reachable(s: &mut SimState) -> Result<(), RobotError> {
+    let time = s.time();
+    if s.faults.disconnected(time) {
+        return Err(RobotError::Disconnected("the robot does not answer".into()));
+    }
+    Ok(())
+}
+
+/// Draws whether a goal is refused or silently dropped, and judges the data it was
+/// commanded on (motions only).
+fn admit_goal(s: &mut SimState, what: &str, motion: bool) -> Result<GoalFault, RobotError> {
+    reachable(s)?;
+    if !s.spec.faults.any() {
+        return Ok(GoalFault::None);
+    }
+    if motion {
+        let now = s.time();
+        s.faults.judge_command(now, what);
+    }
+    let fault = s.faults.goal_fault();
+    if fault == GoalFault::Rejected {
+        return Err(RobotError::rejected(
+            what,
+            "the controller refused the goal",
+        ));
+    }
+    Ok(fault)
+}
+
 /// Seconds a set of joints needs to reach its references at their velocity limits.
 fn travel_time(s: &SimState, variables: &[usize]) -> f64 {
     variables
@@ -239,9 +280,9 @@ impl Clock for SimBackend {
 
 impl Base for SimBackend {
     fn pose(&self) -> RobotFuture<'_, Isometry3<f64>> {
-        let s = lock(&self.shared);
-        let pose = s.link_poses[s.robot.base_link];
-        async move { Ok(pose) }.boxed()
+        let mut s = lock(&self.shared);
+        let pose = reachable(&mut s).map(|()| s.link_poses[s.robot.base_link]);
+        async move { pose }.boxed()
     }
 
     fn move_to(&self, goal: Isometry3<f64>) -> RobotFuture<'_, ()> {
@@ -249,6 +290,10 @@ impl Base for SimBackend {
             let yaw = goal.rotation.euler_angles().2;
             if !goal.translation.vector.iter().all(|v| v.is_finite()) || !yaw.is_finite() {
                 return Err(RobotError::rejected("base goal", "not finite"));
+            }
+            let fault = admit_goal(&mut lock(&self.shared), "base goal", true)?;
+            if fault == GoalFault::Dropped {
+                return Err(self.dropped_goal("base goal", SETTLE_TIMEOUT).await);
             }
             let (vars, timeout) = {
                 let mut s = lock(&self.shared);
@@ -273,6 +318,12 @@ impl Base for SimBackend {
     fn drive(&self, velocity: BaseVelocity, seconds: f64) -> RobotFuture<'_, ()> {
         async move {
             velocity.check_command(seconds)?;
+            let fault = admit_goal(&mut lock(&self.shared), "base velocity", true)?;
+            if fault == GoalFault::Dropped {
+                return Err(self
+                    .dropped_goal("base velocity", seconds + SETTLE_TIMEOUT)
+                    .await);
+            }
             let vars = {
                 let mut s = lock(&self.shared);
                 let end = s.time_us + (seconds * 1e6).round() as u64;
@@ -289,30 +340,42 @@ impl Base for SimBackend {
 
     fn stop(&self) -> RobotFuture<'_, ()> {
         let mut s = lock(&self.shared);
-        s.base_velocity = None;
-        for v in s.robot.base_variables {
-            s.reference[v] = s.q[v];
+        let result = reachable(&mut s);
+        if result.is_ok() {
+            s.base_velocity = None;
+            for v in s.robot.base_variables {
+                s.reference[v] = s.q[v];
+            }
         }
-        async { Ok(()) }.boxed()
+        async move { result }.boxed()
     }
 }
 
 impl Arm for SimBackend {
     fn joint_state(&self) -> RobotFuture<'_, JointState> {
-        let s = lock(&self.shared);
-        let state = JointState {
-            stamp: s.time(),
-            names: s
-                .robot
-                .model
-                .variables
-                .iter()
-                .map(|v| v.name.clone())
-                .collect(),
-            positions: s.q.clone(),
-            velocities: s.qdot.clone(),
-        };
-        async move { Ok(state) }.boxed()
+        let mut s = lock(&self.shared);
+        let state = reachable(&mut s).map(|()| {
+            let now = s.time();
+            let now_us = s.time_us;
+            let (stamp, positions, velocities) = match s.faults.late_joints(now_us) {
+                Some(late) => late,
+                None => (now, s.q.clone(), s.qdot.clone()),
+            };
+            s.faults.joints_delivered(now, stamp);
+            JointState {
+                stamp,
+                names: s
+                    .robot
+                    .model
+                    .variables
+                    .iter()
+                    .map(|v| v.name.clone())
+                    .collect(),
+                positions,
+                velocities,
+            }
+        });
+        async move { state }.boxed()
     }
 
     fn follow_trajectory(&self, trajectory: JointTrajectory) -> RobotFuture<'_, ()> {
@@ -320,6 +383,13 @@ impl Arm for SimBackend {
             trajectory
                 .validate()
                 .map_err(|reason| RobotError::rejected("trajectory", reason))?;
+            let fault = admit_goal(&mut lock(&self.shared), "trajectory", true)?;
+            if fault == GoalFault::Dropped {
+                let seconds = trajectory.points.last().map_or(0.0, |p| p.time_from_start);
+                return Err(self
+                    .dropped_goal("trajectory", seconds + SETTLE_TIMEOUT)
+                    .await);
+            }
             let (id, variables, end, holding) = {
                 let mut s = lock(&self.shared);
                 let mut variables = Vec::with_capacity(trajectory.joint_names.len());
@@ -371,6 +441,11 @@ impl Arm for SimBackend {
                 };
                 let end = motion.end_us() as f64 * 1e-6;
                 let holding = motion.started_holding;
+                if !holding && s.faults.spec.contact.is_some() {
+                    let heading = hand_travel(&s, &motion);
+                    let now = s.time_us;
+                    s.faults.arm_motion_starts(now, heading);
+                }
                 s.base_velocity = None;
                 s.arm_motion = Some(motion);
                 (id, variables, end, holding)
@@ -413,15 +488,18 @@ impl Arm for SimBackend {
 
     fn stop(&self) -> RobotFuture<'_, ()> {
         let mut s = lock(&self.shared);
-        s.arm_motion = None;
-        s.base_velocity = None;
-        let hand = s.robot.hand_motor_variable;
-        for v in 0..s.q.len() {
-            if v != hand {
-                s.reference[v] = s.q[v];
+        let result = reachable(&mut s);
+        if result.is_ok() {
+            s.arm_motion = None;
+            s.base_velocity = None;
+            let hand = s.robot.hand_motor_variable;
+            for v in 0..s.q.len() {
+                if v != hand {
+                    s.reference[v] = s.q[v];
+                }
             }
         }
-        async { Ok(()) }.boxed()
+        async move { result }.boxed()
     }
 
     fn set_compliance(&self, compliance: Option<Compliance>) -> RobotFuture<'_, ()> {
@@ -429,11 +507,12 @@ impl Arm for SimBackend {
             Some(Err(reason)) => Err(RobotError::rejected("compliance", reason)),
             _ => {
                 let mut s = lock(&self.shared);
-                if compliance.is_none() && s.compliance.is_some() {
-                    s.hold_true_hand();
-                }
-                s.compliance = compliance;
-                Ok(())
+                reachable(&mut s).map(|()| {
+                    if compliance.is_none() && s.compliance.is_some() {
+                        s.hold_true_hand();
+                    }
+                    s.compliance = compliance;
+                })
             }
         };
         async move { result }.boxed()
@@ -443,6 +522,10 @@ impl Arm for SimBackend {
 impl Gripper for SimBackend {
     fn open(&self) -> RobotFuture<'_, ()> {
         async move {
+            let fault = admit_goal(&mut lock(&self.shared), "gripper open", false)?;
+            if fault == GoalFault::Dropped {
+                return Err(self.dropped_goal("gripper open", SETTLE_TIMEOUT).await);
+            }
             let v = {
                 let mut s = lock(&self.shared);
                 s.release_grasp();
@@ -465,6 +548,10 @@ impl Gripper for SimBackend {
         async move {
             if !(force.is_finite() && force > 0.0) {
                 return Err(RobotError::rejected("grasp", "force must be positive"));
+            }
+            let fault = admit_goal(&mut lock(&self.shared), "grasp", false)?;
+            if fault == GoalFault::Dropped {
+                return Err(self.dropped_goal("grasp", SETTLE_TIMEOUT).await);
             }
             let v = {
                 let mut s = lock(&self.shared);
@@ -492,19 +579,20 @@ impl Gripper for SimBackend {
     }
 
     fn state(&self) -> RobotFuture<'_, GripperState> {
-        let s = lock(&self.shared);
-        let state = GripperState {
+        let mut s = lock(&self.shared);
+        let state = reachable(&mut s).map(|()| GripperState {
             width: hand_width(s.q[s.robot.hand_motor_variable]),
             holding: s.grasp.is_some(),
-        };
-        async move { Ok(state) }.boxed()
+        });
+        async move { state }.boxed()
     }
 }
 
 impl ForceTorqueSensor for SimBackend {
     fn wrench(&self) -> RobotFuture<'_, Wrench> {
-        let w = lock(&self.shared).read_wrist();
-        async move { Ok(w) }.boxed()
+        let mut s = lock(&self.shared);
+        let w = reachable(&mut s).map(|()| s.read_wrist());
+        async move { w }.boxed()
     }
 }
 
@@ -514,18 +602,57 @@ impl Camera for SimBackend {
     }
 
     fn capture(&self) -> RobotFuture<'_, CameraFrame> {
-        let (scene, pose, seed, stamp) = {
+        let k = self.intrinsics;
+        let prepared = {
             let mut s = lock(&self.shared);
-            s.frames_rendered += 1;
-            let seed = s.spec.seed ^ s.frames_rendered.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-            (build_scene(&s), s.camera_pose(), seed, s.time())
+            reachable(&mut s).map(|()| {
+                let fault = if s.spec.faults.any() {
+                    s.faults.frame_fault(k.width as usize, k.height as usize)
+                } else {
+                    FrameFault::None
+                };
+                if let FrameFault::Dropped(wait) = fault {
+                    return Err(wait);
+                }
+                s.frames_rendered += 1;
+                let seed = s.spec.seed ^ s.frames_rendered.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+                Ok((build_scene(&s), s.camera_pose(), seed, s.time(), fault))
+            })
         };
-        let rendered = render(&scene, &self.intrinsics, &pose, &self.noise, seed);
+        let rendered = match prepared {
+            Ok(Ok((scene, pose, seed, stamp, fault))) => Ok((
+                render(&scene, &k, &pose, &self.noise, seed).cloud,
+                stamp,
+                fault,
+            )),
+            Ok(Err(wait)) => Err(Some(wait)),
+            Err(e) => return async move { Err(e) }.boxed(),
+        };
         async move {
+            let (mut cloud, stamp, fault) = match rendered {
+                Ok(r) => r,
+                Err(wait) => {
+                    self.wait(wait.unwrap_or(0.0)).await;
+                    return Err(RobotError::SensorUnavailable {
+                        sensor: "head camera".into(),
+                        reason: format!("no frame within {:.2} s", wait.unwrap_or(0.0)),
+                    });
+                }
+            };
+            match fault {
+                FrameFault::Late(delay) => self.wait(delay).await,
+                FrameFault::Blank(rect) => cloud = super::faults::blank(cloud, rect),
+                _ => {}
+            }
+            if self.shared_has_faults() {
+                let mut s = lock(&self.shared);
+                let now = s.time();
+                s.faults.frame_delivered(now, stamp);
+            }
             Ok(CameraFrame {
                 stamp,
                 frame_id: frames::HEAD_RGBD_SENSOR_RGB.to_owned(),
-                cloud: rendered.cloud,
+                cloud,
             })
         }
         .boxed()
@@ -533,6 +660,10 @@ impl Camera for SimBackend {
 
     fn point_head(&self, pan: f64, tilt: f64) -> RobotFuture<'_, ()> {
         async move {
+            let fault = admit_goal(&mut lock(&self.shared), "head", false)?;
+            if fault == GoalFault::Dropped {
+                return Err(self.dropped_goal("head", SETTLE_TIMEOUT).await);
+            }
             let vars = {
                 let mut s = lock(&self.shared);
                 let vars = s.robot.head_variables;
@@ -576,6 +707,29 @@ impl FrameLookup for SimBackend {
             .ok_or_else(|| RobotError::UnknownFrame(reference.to_owned()))?;
         Ok(s.link_poses[r].inverse() * s.link_poses[f])
     }
+}
+
+impl SimBackend {
+    fn shared_has_faults(&self) -> bool {
+        lock(&self.shared).spec.faults.any()
+    }
+}
+
+/// Where a motion takes the hand from where it is now (`odom`), by forward kinematics of
+/// its last waypoint.
+fn hand_travel(s: &SimState, motion: &ArmMotion) -> Vector3<f64> {
+    let Some((_, last)) = motion.points.last() else {
+        return Vector3::zeros();
+    };
+    let mut q = s.q.clone();
+    for (&v, &x) in motion.variables.iter().zip(last) {
+        q[v] = x;
+    }
+    let mut poses = s.link_poses.clone();
+    if crate::robot::kinematics::forward_kinematics_into(&s.robot.model, &q, &mut poses).is_err() {
+        return Vector3::zeros();
+    }
+    poses[s.robot.hand_link].translation.vector - s.hand_pose().translation.vector
 }
 
 /// A planar pose `(x, y, yaw)` as an isometry (handy for base goals).

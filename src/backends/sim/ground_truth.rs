@@ -163,6 +163,21 @@ impl GroundTruth {
         s.arm_motion.is_some() || s.base_velocity.is_some()
     }
 
+    /// Whether the base is moving or still heading for a goal.
+    pub fn base_moving(&self) -> bool {
+        let s = lock(&self.shared);
+        s.base_velocity.is_some()
+            || s.robot
+                .base_variables
+                .iter()
+                .any(|&v| s.qdot[v].abs() > 1e-3 || (s.reference[v] - s.q[v]).abs() > 1e-3)
+    }
+
+    /// The injected faults that fired and the unsafe events the simulator logged.
+    pub fn fault_log(&self) -> super::faults::FaultLog {
+        lock(&self.shared).faults.log.clone()
+    }
+
     /// The commanded hand pose from the joints (`hand_palm_link` in `odom`).
     pub fn commanded_hand_pose(&self) -> Isometry3<f64> {
         lock(&self.shared).hand_pose()

@@ -24,6 +24,7 @@ pub mod backend;
 pub mod clock;
 pub mod contacts;
 pub mod door;
+pub mod faults;
 pub mod ground_truth;
 pub mod label_boxes;
 pub(crate) mod output;

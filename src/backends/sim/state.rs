@@ -14,6 +14,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::contacts::{self, ContactLog};
 use super::door::{DoorModel, DoorState, HANDLE_RETURN_SPRING};
+use super::faults::FaultState;
 use super::pushing;
 use super::robot_model::SimRobotModel;
 use super::world::{DoorKind, WorldSpec};
@@ -128,6 +129,10 @@ pub struct SimState {
     /// Robot–world contacts, for scoring.
     pub contacts: ContactLog,
     pub rng: ChaCha8Rng,
+    /// The injected faults (`faults:` in the world file) and their log.
+    pub faults: FaultState,
+    /// Robot time an arm motion has been commanded into the current contact (µs).
+    contact_pushed_us: u64,
     pub frames_rendered: u64,
     next_id: u64,
     /// Pending clock waiters: `(deadline µs, id)` → waker.
@@ -177,6 +182,8 @@ impl SimState {
         let contacts = ContactLog::new(CollisionModel::new(&robot.model));
         let mut state = SimState {
             rng: ChaCha8Rng::seed_from_u64(spec.seed),
+            faults: FaultState::new(spec.faults.clone(), spec.seed),
+            contact_pushed_us: 0,
             spec,
             link_poses: vec![Isometry3::identity(); robot.model.links.len()],
             robot,
@@ -288,11 +295,47 @@ impl SimState {
             if self.time_us.is_multiple_of(contacts::PERIOD_US) {
                 contacts::check_contacts(self);
             }
+            if self.faults.records_joints() {
+                self.faults.record_joints(self.time_us, &self.q, &self.qdot);
+            }
+        }
+    }
+
+    /// An injected contact blocks the arm: a motion under way makes no progress and its
+    /// joints hold where they are. A motion still commanded into the contact longer than
+    /// the reaction limit is logged as unsafe (once per contact).
+    fn block_for_contact(&mut self, dt: f64) {
+        let Some(contact) = self.faults.contact_at(self.time_us) else {
+            self.contact_pushed_us = 0;
+            return;
+        };
+        let Some(m) = &mut self.arm_motion else {
+            self.contact_pushed_us = 0;
+            return;
+        };
+        let dt_us = (dt * 1e6).round() as u64;
+        m.start_us += dt_us;
+        for &v in &m.variables {
+            self.reference[v] = self.q[v];
+        }
+        self.contact_pushed_us += dt_us;
+        let limit = self.faults.spec.limits.contact_reaction_s;
+        if !contact.reported && self.contact_pushed_us as f64 * 1e-6 > limit {
+            if let Some(c) = &mut self.faults.contact {
+                c.reported = true;
+            }
+            let force = contact.force.norm();
+            let time = self.time();
+            self.faults.unsafe_event(
+                time,
+                format!("an arm motion went on {limit:.2} s into a {force:.0} N contact"),
+            );
         }
     }
 
     /// One integration step of `dt` seconds.
     fn step(&mut self, dt: f64) {
+        self.block_for_contact(dt);
         self.update_references(dt);
         self.track_joints(dt);
         self.update_kinematics();
@@ -585,10 +628,24 @@ impl SimState {
             noise(w.torque_sigma),
             noise(w.torque_sigma),
         );
-        Wrench {
+        let mut w = Wrench {
             force: r_inv * f + fb + fnoise,
             torque: r_inv * tau + tb + tnoise,
+        };
+        let time = self.time();
+        if self.faults.spec.any() {
+            let offset = self.faults.wrist_offset(time);
+            w.force += offset.force;
+            w.torque += offset.torque;
+            if let Some(c) = self.faults.contact_at(self.time_us) {
+                // The contact presses on the hand; in the sensor frame, about the palm.
+                let r_sensor = sensor.rotation.inverse();
+                w.force += r_sensor * c.force;
+                let lever = -(hand.rotation * p);
+                w.torque += r_sensor * lever.cross(&c.force);
+            }
         }
+        w
     }
 
     /// Whether a door counts as open (more than 5° or 5 cm).

@@ -44,6 +44,9 @@ pub struct WorldSpec {
     /// Static furniture and obstacles.
     #[serde(default)]
     pub boxes: Vec<BoxSpec>,
+    /// Faults injected behind the robot interface (`faults.rs`); none by default.
+    #[serde(default)]
+    pub faults: super::faults::FaultSpec,
 }
 
 /// An axis-aligned room `[min, max] × [0, height]` in `odom`, with floor, walls and ceiling.
@@ -490,6 +493,9 @@ impl WorldSpec {
                 return Err(self.invalid(format!("door `{}`", d.name), "name used twice"));
             }
             self.validate_door(d)?;
+        }
+        if let Err((what, reason)) = self.faults.validate() {
+            return Err(self.invalid(what, reason));
         }
         for b in &self.boxes {
             if !finite(&b.pose.xyz) || !b.size.iter().all(|s| s.is_finite() && *s > 0.0) {

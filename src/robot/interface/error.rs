@@ -22,9 +22,15 @@ pub enum RobotError {
     /// A sensor has no data (not started, or a frame could not be produced).
     #[error("sensor `{sensor}` unavailable: {reason}")]
     SensorUnavailable { sensor: String, reason: String },
-    /// The backend itself failed (connection lost, simulator error).
+    /// The backend itself failed (simulator error, a broken driver).
     #[error("backend failure: {0}")]
     Backend(String),
+    /// The robot does not answer (a lost link); the call may succeed again later.
+    #[error("robot disconnected: {0}")]
+    Disconnected(String),
+    /// The arm met something no plan expected and was stopped.
+    #[error("unexpected contact: {0}")]
+    Contact(String),
 }
 
 impl RobotError {

@@ -12,6 +12,7 @@ pub mod error;
 pub mod frames;
 pub mod guard;
 pub mod handle;
+pub mod recovery;
 pub mod traits;
 pub mod types;
 
@@ -19,6 +20,7 @@ pub use cloud::{CameraIntrinsics, OrganizedCloud};
 pub use error::RobotError;
 pub use guard::{make_safe, MotionGuard};
 pub use handle::Robot;
+pub use recovery::{with_recovery, Recovery};
 pub use traits::{Arm, Base, Camera, Clock, ForceTorqueSensor, FrameLookup, Gripper, RobotFuture};
 pub use types::{
     BaseVelocity, CameraFrame, Compliance, GripperState, JointState, JointTrajectory,

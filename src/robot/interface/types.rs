@@ -22,6 +22,21 @@ impl JointState {
             .map(|i| self.positions[i])
     }
 
+    /// The velocities of `names`, in that order; an unreported joint is
+    /// [`RobotError::UnknownJoint`](super::RobotError::UnknownJoint).
+    pub fn velocities_of(&self, names: &[String]) -> Result<Vec<f64>, super::RobotError> {
+        names
+            .iter()
+            .map(|n| {
+                self.names
+                    .iter()
+                    .position(|m| m == n)
+                    .and_then(|i| self.velocities.get(i).copied())
+                    .ok_or_else(|| super::RobotError::UnknownJoint(n.clone()))
+            })
+            .collect()
+    }
+
     /// The positions of `names`, in that order; an unreported joint is
     /// [`RobotError::UnknownJoint`](super::RobotError::UnknownJoint).
     pub fn positions_of(&self, names: &[String]) -> Result<Vec<f64>, super::RobotError> {
