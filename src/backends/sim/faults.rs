@@ -439,9 +439,13 @@ impl FaultState {
     /// The bias drift and any spike to add to a wrist reading at `time` (sensor frame).
     pub fn wrist_offset(&mut self, time: f64) -> Wrench {
         let mut w = Wrench::zero();
-        if let Some(d) = &self.spec.wrist_drift {
+        if let Some(d) = self.spec.wrist_drift.clone() {
             w.force += self.drift_force * d.force_n_per_s * time;
             w.torque += self.drift_torque * d.torque_nm_per_s * time;
+            // Drift never stops: it counts once, on the first reading it is felt in.
+            if time > 0.0 && !self.log.fired.contains_key("wrist_drift") {
+                self.fired("wrist_drift");
+            }
         }
         if let Some(s) = self.spec.wrist_spikes.clone() {
             if self.rng.random_bool(s.rate) {

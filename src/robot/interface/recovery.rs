@@ -1,8 +1,8 @@
 //! Low-level recovery between the skills and a backend, the same for every robot: a call
 //! that meets a lost link is tried again until the link is back (within a timeout), a goal
 //! the controller refuses at once is sent again once, a camera frame or joint state older
-//! than its max age (or no frame at all) is read again, and an arm motion whose joints stop
-//! moving under way is stopped at once, waited out and resent (twice, the wait doubling),
+//! than its max age (or no frame at all) is read again, and a free arm motion (no handle
+//! held) whose joints stop moving under way is stopped at once, waited out and resent (twice, the wait doubling),
 //! then fails with [`RobotError::Contact`]. What cannot be recovered here reaches the skill
 //! as the error it is, and the tree decides.
 
@@ -29,9 +29,9 @@ const WATCH_LAG: f64 = 0.1;
 /// Planned speeds below this are not judged (rad/s or m/s).
 const WATCH_MIN_SPEED: f64 = 0.05;
 /// A joint moving at less than this fraction of its planned speed is blocked.
-const BLOCKED_FRACTION: f64 = 0.25;
+const BLOCKED_FRACTION: f64 = 0.1;
 /// Checks in a row that must find the joint blocked.
-const BLOCKED_CHECKS: u32 = 2;
+const BLOCKED_CHECKS: u32 = 3;
 
 /// The limits and timeouts of the recovery.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
@@ -212,10 +212,16 @@ impl Recovering {
         }
     }
 
-    /// One try of a trajectory with its joints watched.
+    /// One try of a trajectory with its joints watched. A motion that holds a handle is
+    /// not watched: the door it moves is in contact by design, and the compliant motions
+    /// watch their own forces.
     fn watched(&self, trajectory: JointTrajectory) -> RobotFuture<'_, ()> {
         async move {
-            let start = self.inner.arm.joint_state().await?;
+            if self.ride_out(|| self.inner.gripper.state()).await?.holding {
+                return self.inner.arm.follow_trajectory(trajectory).await;
+            }
+            // Fresh readings only: nothing is judged on a stale one.
+            let start = self.fresh_joints().await?;
             let q0 = start.positions_of(&trajectory.joint_names)?;
             let motion = self.inner.arm.follow_trajectory(trajectory.clone());
             let watch = self.watch(&trajectory, q0);
@@ -268,7 +274,7 @@ impl Recovering {
                 strikes = 0;
                 continue;
             }
-            let Ok(state) = self.inner.arm.joint_state().await else {
+            let Ok(state) = self.fresh_joints().await else {
                 continue;
             };
             let name = &trajectory.joint_names[j];
