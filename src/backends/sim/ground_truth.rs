@@ -163,14 +163,16 @@ impl GroundTruth {
         s.arm_motion.is_some() || s.base_velocity.is_some()
     }
 
-    /// Whether the base is moving or still heading for a goal.
+    /// Whether the base is still commanded to move: a velocity command, or a goal it has
+    /// not reached. (A base stopped as the run ended keeps its last step's velocity, as no
+    /// time has passed for it to settle; that is not motion commanded.)
     pub fn base_moving(&self) -> bool {
         let s = lock(&self.shared);
         s.base_velocity.is_some()
             || s.robot
                 .base_variables
                 .iter()
-                .any(|&v| s.qdot[v].abs() > 1e-3 || (s.reference[v] - s.q[v]).abs() > 1e-3)
+                .any(|&v| (s.reference[v] - s.q[v]).abs() > 1e-3)
     }
 
     /// The injected faults that fired and the unsafe events the simulator logged.
