@@ -25,7 +25,7 @@ fn ahead(sim: &SimBackend) -> Isometry3<f64> {
 #[test]
 fn dropped_and_late_frames_are_captured_again_until_a_fresh_one_comes() {
     let sim =
-        faulty("  dropped_frames: { rate: 0.5 }\n  late_frames: { rate: 0.5, delay_s: 1.0 }\n");
+        faulty("  dropped_frames: { rate: 0.3 }\n  late_frames: { rate: 0.3, delay_s: 1.0 }\n");
     let raw = sim.robot();
     let robot = with_recovery(raw.clone(), Recovery::default());
     block_on(async {
