@@ -6,7 +6,12 @@
 //!   0–20 % outliers) against the number of observations, from positions and from
 //!   poses (orientation noise 1°, 2°, 5°; `-- poses` runs only these);
 //! - `priors`: the prior experiments of thesis 6.7.2 (Algorithm 6.2) on synthetic doors;
-//! - `real`: the 20 real trajectories of `../shared/data/articulation/`.
+//! - `real`: the 20 real trajectories of `../shared/data/articulation/`;
+//! - `short`: short openings (10°–20° arcs, 5 cm drawers) learned from positions only and
+//!   from poses on the same episodes: right, ambiguous, confidently wrong, and the
+//!   observations until the selection stays right;
+//! - `visits`: one model per real mechanism, its posterior fused over the recorded
+//!   openings, against the spread of the single openings.
 //!
 //! `cargo bench --bench learning` runs all; `cargo bench --bench learning -- priors`
 //! runs one section.
@@ -16,8 +21,8 @@ use std::time::Instant;
 use jamb::learning::synthetic::{observe, observe_poses, random_pose, Mechanism, Observation};
 use jamb::learning::trajectory::read_trajectory;
 use jamb::learning::{
-    fit_model, learn, learn_poses, ArticulationModel, DoorClass, ExperienceStore, FitParams,
-    IncrementalLearner, ModelKind, ParameterCount,
+    fit_model, learn, learn_poses, ArticulationModel, DoorClass, DoorPosterior, ExperienceStore,
+    FitParams, Geometry, IncrementalLearner, ModelKind, ParameterCount,
 };
 use nalgebra::{Isometry3, Vector3};
 use rand::{Rng, SeedableRng};
@@ -571,6 +576,252 @@ fn real() {
     }
 }
 
+/// One short opening of `short()`: the truth and its observed poses.
+struct ShortEpisode {
+    label: String,
+    truth: ModelKind,
+    points: Vec<Vector3<f64>>,
+    orientations: Vec<nalgebra::UnitQuaternion<f64>>,
+    params: FitParams,
+}
+
+/// What one learner made of one episode: the full opening's selection, and after how many
+/// observations (checked every 5) the selection was right for good.
+struct ShortResult {
+    right: bool,
+    ambiguous: bool,
+    converged_after: Option<usize>,
+}
+
+fn short_result(e: &ShortEpisode, poses: bool) -> ShortResult {
+    let fit = |n: usize| {
+        let o = poses.then(|| &e.orientations[..n]);
+        learn_poses(&e.points[..n], o, &e.params, &[]).expect("fit")
+    };
+    let full = fit(e.points.len());
+    let mut converged_after = None;
+    for n in (5..=e.points.len()).step_by(5) {
+        let sel = fit(n);
+        if sel.best == e.truth && !sel.is_ambiguous() {
+            converged_after.get_or_insert(n);
+        } else {
+            converged_after = None;
+        }
+    }
+    ShortResult {
+        right: full.best == e.truth,
+        ambiguous: full.is_ambiguous(),
+        converged_after,
+    }
+}
+
+fn short() {
+    const SIGMA_ROTATION_DEG: f64 = 2.0;
+    const COUNT: usize = 40;
+    const TRIALS: usize = 10;
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    let mut episodes = Vec::new();
+    for sigma in [0.002, 0.005] {
+        for arc in [10.0f64, 15.0, 20.0] {
+            for radius in [0.4, 0.6, 0.8, 1.0] {
+                for _ in 0..TRIALS {
+                    let pose = random_pose(&mut rng);
+                    let model = Mechanism::Revolute {
+                        radius,
+                        hinge_left: rng.random(),
+                    }
+                    .model(&pose);
+                    episodes.push((
+                        format!("{arc:.0}° arc, σ {:.0} mm", sigma * 1e3),
+                        ModelKind::Revolute,
+                        model,
+                        arc.to_radians(),
+                        sigma,
+                        pose,
+                    ));
+                }
+            }
+        }
+        for _ in 0..4 * TRIALS {
+            let pose = random_pose(&mut rng);
+            let model = Mechanism::Prismatic.model(&pose);
+            episodes.push((
+                format!("5 cm drawer, σ {:.0} mm", sigma * 1e3),
+                ModelKind::Prismatic,
+                model,
+                0.05,
+                sigma,
+                pose,
+            ));
+        }
+    }
+    let episodes: Vec<ShortEpisode> = episodes
+        .into_iter()
+        .map(|(label, truth, model, q_end, sigma, pose)| {
+            let obs = Observation {
+                count: COUNT,
+                sigma,
+                outlier_ratio: 0.0,
+                outlier_extent: 0.25,
+            };
+            let sr = SIGMA_ROTATION_DEG.to_radians();
+            let (points, orientations) =
+                observe_poses(&model, q_end, &obs, pose.rotation, sr, &mut rng);
+            ShortEpisode {
+                label,
+                truth,
+                points,
+                orientations,
+                params: FitParams {
+                    sigma,
+                    sigma_rotation: sr,
+                    seed: rng.random(),
+                    ..FitParams::default()
+                },
+            }
+        })
+        .collect();
+    println!(
+        "## short openings: {} episodes of {COUNT} observations, orientation σ {SIGMA_ROTATION_DEG}°, \
+         positions only against poses on the same episodes\n",
+        episodes.len()
+    );
+    println!("| episodes | learned from | right | ambiguous | confidently wrong | stays right from n (median) | never settles |\n|---|---|---|---|---|---|---|");
+    let mut labels: Vec<String> = episodes.iter().map(|e| e.label.clone()).collect();
+    labels.dedup();
+    for label in &labels {
+        let group: Vec<&ShortEpisode> = episodes.iter().filter(|e| &e.label == label).collect();
+        for poses in [false, true] {
+            let results: Vec<ShortResult> = group.iter().map(|e| short_result(e, poses)).collect();
+            let n = results.len() as f64;
+            let pct = |f: &dyn Fn(&ShortResult) -> bool| {
+                100.0 * results.iter().filter(|r| f(r)).count() as f64 / n
+            };
+            let settled: Vec<f64> = results
+                .iter()
+                .filter_map(|r| r.converged_after.map(|c| c as f64))
+                .collect();
+            println!(
+                "| {label} ({}) | {} | {:.0} % | {:.0} % | {:.0} % | {} | {} |",
+                results.len(),
+                if poses { "poses" } else { "positions" },
+                pct(&|r| r.right),
+                pct(&|r| r.ambiguous),
+                pct(&|r| !r.right && !r.ambiguous),
+                if settled.is_empty() {
+                    "-".to_string()
+                } else {
+                    format!("{:.0}", percentile(&sorted(settled.clone()), 0.5))
+                },
+                results.len() - settled.len(),
+            );
+        }
+    }
+    println!();
+}
+
+fn visits() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/articulation");
+    if !std::path::Path::new(root).exists() {
+        println!("## visits: {root} absent, skipped\n");
+        return;
+    }
+    let params = FitParams::default();
+    for (dir, kind) in [
+        ("cabinet_one", ModelKind::Revolute),
+        ("drawer_one", ModelKind::Prismatic),
+    ] {
+        println!("## one model per mechanism: {dir}, its 10 openings fused in order\n");
+        println!("| opening | single: radius / axis | agrees with the posterior | posterior: radius ± sd | hinge sd (p₁, p₂) | axis tilt sd |\n|---|---|---|---|---|---|");
+        let mut posterior: Option<DoorPosterior> = None;
+        let mut radii = Vec::new();
+        let mut axes = Vec::new();
+        for i in 1..=10 {
+            let path = format!("{root}/{dir}/{i:03}.log");
+            let t = read_trajectory(std::path::Path::new(&path)).unwrap();
+            let sel = learn(&t.positions, &params).unwrap();
+            let Some(c) = sel.candidate(kind) else {
+                println!("| {i:03} | no {} fit | | | | |", kind.name());
+                continue;
+            };
+            let model = c.fit.model;
+            let Some(own) =
+                DoorPosterior::from_fit(&model, &t.positions, params.sigma, &Vector3::x())
+            else {
+                println!("| {i:03} | undetermined | | | | |");
+                continue;
+            };
+            if let Some(r) = radius_of(&model) {
+                radii.push(r);
+            }
+            axes.push(own.axis());
+            let agrees = posterior.as_ref().map_or("first".to_string(), |p| {
+                format!(
+                    "{} (d² {:.1})",
+                    if p.agrees_with(&own, Geometry::Axis) {
+                        "yes"
+                    } else {
+                        "no"
+                    },
+                    p.distance(&own, Geometry::Axis).unwrap_or(f64::NAN)
+                )
+            });
+            posterior = Some(match posterior {
+                Some(p) => p.fused(&own).unwrap_or(p),
+                None => own.clone(),
+            });
+            let p = posterior.as_ref().unwrap();
+            let a = own.axis();
+            let single = match radius_of(&model) {
+                Some(r) => format!("{r:.3} m / [{:.3}, {:.3}, {:.3}]", a.x, a.y, a.z),
+                None => format!("- / [{:.3}, {:.3}, {:.3}]", a.x, a.y, a.z),
+            };
+            let (radius, hinge, tilt) = match p.radius() {
+                Some((r, sd)) => (
+                    format!("{r:.4} ± {sd:.4} m"),
+                    format!("{:.4}, {:.4} m", p.sd(0), p.sd(1)),
+                    format!("{:.2}°, {:.2}°", p.sd(2).to_degrees(), p.sd(3).to_degrees()),
+                ),
+                None => (
+                    "-".into(),
+                    "-".into(),
+                    format!("{:.2}°, {:.2}°", p.sd(0).to_degrees(), p.sd(1).to_degrees()),
+                ),
+            };
+            println!("| {i:03} | {single} | {agrees} | {radius} | {hinge} | {tilt} |");
+        }
+        let p = posterior.expect("at least one opening");
+        if !radii.is_empty() {
+            let (lo, hi) = (
+                radii.iter().copied().fold(f64::INFINITY, f64::min),
+                radii.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            );
+            let (r, sd) = p.radius().unwrap();
+            println!(
+                "\nsingle openings: radius mean {:.4} m, sd {:.4} m, range {:.4}–{:.4} m (spread {:.1} cm); \
+                 merged {r:.4} ± {sd:.4} m after {} openings, {:.1} mm from the mean of the single openings\n",
+                mean(&radii),
+                std_dev(&radii),
+                lo,
+                hi,
+                (hi - lo) * 100.0,
+                p.visits,
+                (r - mean(&radii)).abs() * 1e3
+            );
+        } else {
+            let merged = p.axis();
+            let spread = axes
+                .iter()
+                .map(|a| a.dot(&merged).abs().min(1.0).acos().to_degrees())
+                .fold(0.0, f64::max);
+            println!(
+                "\nmerged direction [{:.4}, {:.4}, {:.4}] after {} openings; single openings within {spread:.2}° of it\n",
+                merged.x, merged.y, merged.z, p.visits
+            );
+        }
+    }
+}
+
 fn main() {
     let wanted: Vec<String> = std::env::args()
         .skip(1)
@@ -594,5 +845,11 @@ fn main() {
     }
     if run("real") {
         real();
+    }
+    if run("short") {
+        short();
+    }
+    if run("visits") {
+        visits();
     }
 }

@@ -118,6 +118,7 @@ pub fn selection_json(file: &str, selection: &Selection, micros: f64) -> Value {
     json!({
         "file": file,
         "model": selection.best.name(),
+        "ambiguous": selection.is_ambiguous(),
         "observations": selection.observations,
         "posterior": posterior,
         "params": params,

@@ -6,6 +6,7 @@
 pub mod config;
 pub mod demonstrations;
 mod direction;
+pub mod door_posterior;
 mod error;
 pub mod hypotheses;
 pub mod incremental;
@@ -21,6 +22,7 @@ pub mod synthetic;
 pub mod trajectory;
 
 pub use direction::OpenDirection;
+pub use door_posterior::{DoorPosterior, Geometry};
 pub use error::LearningError;
 pub use incremental::IncrementalLearner;
 pub use mlesac::{fit_model, fit_model_to_poses, ModelFit};

@@ -8,11 +8,19 @@
 //! trajectory founds a new experience. Trajectories are compared in the handle
 //! frame of their opening (see [`in_handle_frame`]), so that doors of one kind
 //! at different places coincide.
+//!
+//! Eq. 6.11 asks one circle to explain both trajectories, so two openings of one door
+//! grasped a few centimetres apart along the lever (two radii) never merge by it. Each
+//! experience therefore also keeps its door's geometry in the handle frame (a
+//! [`DoorPosterior`]: the hinge's tilt and its offset from the door plane, or the slide
+//! direction; not the radius, which is where the hand held): a decided opening whose
+//! geometry agrees joins the experience on geometry when no joint fit passes.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::models::ArticulationModel;
+use super::door_posterior::{DoorPosterior, Geometry};
+use super::models::{ArticulationModel, ModelKind};
 use super::params::FitParams;
 use super::selection::{learn_openings, learn_with_seeds, Selection};
 use super::LearningError;
@@ -76,6 +84,32 @@ pub struct Experience {
     pub opening_starts: Vec<usize>,
     /// `Kinematic_Model(D_s)`: the selection fitted to `points`.
     pub selection: Selection,
+    /// The door geometry of all its openings (handle frame, fused), also of those joined
+    /// on geometry alone, whose points are not in `points`.
+    #[serde(default)]
+    pub geometry: Option<DoorPosterior>,
+}
+
+/// The door's normal in the handle frame (the frame's `z` points into the door).
+pub const HANDLE_FRAME_NORMAL: Vector3<f64> = Vector3::new(0.0, 0.0, 1.0);
+
+/// The door geometry a selection decides (handle frame), `None` when it does not: rigid,
+/// ambiguous between kinds, or too short an opening to place the hinge.
+pub fn decided_geometry(
+    selection: &Selection,
+    points: &[Vector3<f64>],
+    params: &FitParams,
+) -> Option<DoorPosterior> {
+    if selection.best == ModelKind::Rigid || selection.is_ambiguous() {
+        return None;
+    }
+    DoorPosterior::from_fit(
+        &selection.best_candidate().fit.model,
+        points,
+        params.sigma,
+        &HANDLE_FRAME_NORMAL,
+    )
+    .filter(|g| g.is_determined(Geometry::Kind))
 }
 
 impl Experience {
@@ -89,6 +123,14 @@ impl Experience {
     }
 }
 
+/// `a` refined by `b` (either alone when the other is missing or they cannot be fused).
+fn fuse(a: Option<DoorPosterior>, b: Option<DoorPosterior>) -> Option<DoorPosterior> {
+    match (a, b) {
+        (Some(a), Some(b)) => a.fused(&b).or(Some(a)),
+        (a, b) => a.or(b),
+    }
+}
+
 /// The outcome of Algorithm 6.2 for one new trajectory.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PriorDecision {
@@ -98,8 +140,14 @@ pub struct PriorDecision {
     pub selection: Selection,
     /// The new data's own fit, `Kinematic_Model(D_new)`.
     pub own: Selection,
-    /// `BIC(M_new) + BIC(M_s) − BIC(M_new+s)` of the chosen merge (0 if none).
+    /// `BIC(M_new) + BIC(M_s) − BIC(M_new+s)` of the chosen merge (0 if none, or merged on
+    /// geometry).
     pub bic_gain: f64,
+    /// Squared Mahalanobis distance of the door geometries when the merge is on geometry
+    /// (no joint fit passed eq. 6.11, the hinge agreed); `None` otherwise.
+    pub geometry_distance: Option<f64>,
+    /// The new data's door geometry, when its fit decides one.
+    pub own_geometry: Option<DoorPosterior>,
 }
 
 /// All experiences, of every class.
@@ -150,19 +198,36 @@ impl ExperienceStore {
                 best = Some((index, fit, gain));
             }
         }
-        Ok(match best {
-            Some((index, selection, bic_gain)) => PriorDecision {
+        let own_geometry = decided_geometry(&own, new, params);
+        if let Some((index, selection, bic_gain)) = best {
+            return Ok(PriorDecision {
                 merged_with: Some(index),
                 selection,
                 own,
                 bic_gain,
-            },
-            None => PriorDecision {
-                merged_with: None,
-                selection: own.clone(),
-                own,
-                bic_gain: 0.0,
-            },
+                geometry_distance: None,
+                own_geometry,
+            });
+        }
+        let on_geometry = own_geometry.as_ref().and_then(|g| {
+            self.of_class(class)
+                .filter(|(_, e)| e.selection.best == own.best)
+                .filter_map(|(i, e)| {
+                    let stored = e.geometry.as_ref()?;
+                    stored
+                        .agrees_with(g, Geometry::Kind)
+                        .then(|| (i, stored.distance(g, Geometry::Kind)))
+                        .and_then(|(i, d)| Some((i, d?)))
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+        });
+        Ok(PriorDecision {
+            merged_with: on_geometry.map(|(i, _)| i),
+            selection: own.clone(),
+            own,
+            bic_gain: 0.0,
+            geometry_distance: on_geometry.map(|(_, d)| d),
+            own_geometry,
         })
     }
 
@@ -174,9 +239,19 @@ impl ExperienceStore {
         new: &[Vector3<f64>],
         decision: PriorDecision,
     ) -> usize {
+        let geometry = decision.own_geometry.clone();
         match decision.merged_with {
+            Some(index) if decision.geometry_distance.is_some() => {
+                // Joined on geometry: another circle (grasp) of the same kind of hinge. Its
+                // points would not fit the experience's circle; its geometry refines it.
+                let exp = &mut self.experiences[index];
+                exp.openings += 1;
+                exp.geometry = fuse(exp.geometry.take(), geometry);
+                index
+            }
             Some(index) => {
                 let exp = &mut self.experiences[index];
+                exp.geometry = fuse(exp.geometry.take(), geometry);
                 exp.opening_starts = exp.starts();
                 exp.opening_starts.push(exp.points.len());
                 exp.points.extend_from_slice(new);
@@ -191,6 +266,7 @@ impl ExperienceStore {
                     openings: 1,
                     opening_starts: vec![0],
                     selection: decision.own,
+                    geometry,
                 });
                 self.experiences.len() - 1
             }
@@ -270,6 +346,37 @@ mod tests {
             .add(DoorClass::Drawer, &opening(door, 1.0, 30, 4), &params)
             .unwrap();
         assert_eq!((i3, d3.merged_with), (2, None));
+    }
+
+    #[test]
+    fn one_door_grasped_elsewhere_on_its_lever_merges_on_its_hinge() {
+        let params = FitParams::default();
+        let at = |radius: f64| Mechanism::Revolute {
+            radius,
+            hinge_left: true,
+        };
+        let mut store = ExperienceStore::new();
+        let (_, d0) = store
+            .add(DoorClass::Door, &opening(at(0.75), 1.3, 50, 7), &params)
+            .unwrap();
+        assert!(d0.own_geometry.is_some(), "a long arc decides the hinge");
+        // The hinge stays where it is; the hand held the lever 4 cm further out.
+        let (i1, d1) = store
+            .add(DoorClass::Door, &opening(at(0.79), 1.2, 50, 8), &params)
+            .unwrap();
+        assert_eq!((i1, d1.merged_with), (0, Some(0)), "{d1:?}");
+        let e = &store.experiences[0];
+        assert_eq!(e.openings, 2);
+        assert_eq!(e.geometry.as_ref().map(|g| g.visits), Some(2));
+        // A drawer of the same class is another kind of door.
+        let (i2, d2) = store
+            .add(
+                DoorClass::Door,
+                &opening(Mechanism::Prismatic, 0.4, 40, 9),
+                &params,
+            )
+            .unwrap();
+        assert_eq!((i2, d2.merged_with), (1, None));
     }
 
     #[test]

@@ -35,6 +35,10 @@ pub fn posteriors_from_bic(bics: &[f64]) -> Vec<f64> {
     weights.iter().map(|w| w / total).collect()
 }
 
+/// Below this posterior the selected model is not decided: the data fit another candidate
+/// nearly as well (a short arc and its chord from positions alone), and the learner says so.
+pub const DECIDED_POSTERIOR: f64 = 0.9;
+
 /// One fitted candidate with its BIC and posterior.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
@@ -80,6 +84,21 @@ impl Selection {
     /// BIC of the selected model.
     pub fn best_bic(&self) -> f64 {
         self.best_candidate().bic
+    }
+
+    /// True when the data cannot decide: the selected model's posterior is below
+    /// [`DECIDED_POSTERIOR`], so another candidate explains them nearly as well.
+    pub fn is_ambiguous(&self) -> bool {
+        self.best_candidate().posterior < DECIDED_POSTERIOR
+    }
+
+    /// The most probable moving candidate other than the selected one, when the selection
+    /// is ambiguous: the hypothesis the data could not rule out.
+    pub fn runner_up(&self) -> Option<&Candidate> {
+        self.candidates
+            .iter()
+            .filter(|c| c.kind() != self.best)
+            .max_by(|a, b| a.posterior.total_cmp(&b.posterior))
     }
 
     /// The fitted models, e.g. to warm-start the next incremental fit.

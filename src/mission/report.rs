@@ -33,6 +33,10 @@ pub struct LearnedModel {
     pub converged_after: Option<usize>,
     /// The stored experience the trajectory merged with (Alg. 6.2), if any.
     pub merged_with_experience: Option<usize>,
+    /// The data could not decide between the candidates (the selected one's posterior
+    /// below 0.9): the model reported is the safer hypothesis kept, not a confident one.
+    #[serde(default)]
+    pub ambiguous: bool,
 }
 
 /// The simulator's truth about one door after the mission: for scoring runs only (the
@@ -188,18 +192,38 @@ impl MissionReport {
         if let Some(m) = &self.model {
             let _ = writeln!(
                 s,
-                "  model: {} (posterior {:.3}, {} observations, converged after {}){}",
+                "  model: {} (posterior {:.3}, {} observations, converged after {}){}{}",
                 m.kind,
                 m.posterior,
                 m.observations,
                 m.converged_after.map_or("-".to_string(), |n| n.to_string()),
                 m.merged_with_experience
                     .map(|i| format!(", merged with experience {i}"))
-                    .unwrap_or_default()
+                    .unwrap_or_default(),
+                if m.ambiguous {
+                    ", AMBIGUOUS: the data could not decide"
+                } else {
+                    ""
+                }
             );
         }
         if let Some(d) = &self.door {
-            let _ = writeln!(s, "  semantic map: door '{}' ({})", d.id, d.class.name());
+            let posterior = d
+                .posterior
+                .as_ref()
+                .map(|p| match p.radius() {
+                    Some((r, sd)) => {
+                        format!(", radius {r:.3} ± {sd:.3} m over {} openings", p.visits)
+                    }
+                    None => format!(", {} openings", p.visits),
+                })
+                .unwrap_or_default();
+            let _ = writeln!(
+                s,
+                "  semantic map: door '{}' ({}){posterior}",
+                d.id,
+                d.class.name()
+            );
         }
         if let Some(e) = &self.safe_stop_error {
             let _ = writeln!(

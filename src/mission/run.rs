@@ -371,6 +371,7 @@ fn build_report(
             .unwrap_or_default(),
         converged_after: memory.converged_after(),
         merged_with_experience: memory.prior_used.map(|(i, _)| i),
+        ambiguous: memory.selection.as_ref().is_some_and(|s| s.is_ambiguous()),
     });
     let door_id = memory.known_door.clone();
     let closer = memory.closer;

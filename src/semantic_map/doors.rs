@@ -6,10 +6,10 @@ use rusqlite::{params, OptionalExtension, Row, Transaction};
 
 use super::record::{DoorRecord, HandlePose};
 use super::{MapError, SemanticMap};
-use crate::learning::{ArticulationModel, DoorClass, OpenDirection};
+use crate::learning::{ArticulationModel, DoorClass, DoorPosterior, OpenDirection};
 
 const COLUMNS: &str =
-    "id, class, x, y, z, orientation, parameters, trajectory, opening, last_opened_unix, failures, self_closing, opens";
+    "id, class, x, y, z, orientation, parameters, trajectory, opening, last_opened_unix, failures, self_closing, opens, posterior";
 
 /// How many [`COLUMNS`] there are: a query's first extra column has this index.
 fn column_count() -> usize {
@@ -29,6 +29,7 @@ struct RawDoor {
     failures: i64,
     self_closing: Option<bool>,
     opens: Option<String>,
+    posterior: Option<String>,
 }
 
 fn raw_from_row(row: &Row<'_>) -> rusqlite::Result<RawDoor> {
@@ -44,6 +45,7 @@ fn raw_from_row(row: &Row<'_>) -> rusqlite::Result<RawDoor> {
         failures: row.get(10)?,
         self_closing: row.get(11)?,
         opens: row.get(12)?,
+        posterior: row.get(13)?,
     })
 }
 
@@ -56,6 +58,10 @@ fn decode(raw: RawDoor) -> Result<DoorRecord, MapError> {
         None => None,
     };
     let trajectory: Vec<Vector3<f64>> = serde_json::from_str(&raw.trajectory)?;
+    let posterior: Option<DoorPosterior> = match raw.posterior {
+        Some(text) => Some(serde_json::from_str(&text)?),
+        None => None,
+    };
     let opens = match raw.opens {
         Some(name) => {
             Some(
@@ -81,6 +87,7 @@ fn decode(raw: RawDoor) -> Result<DoorRecord, MapError> {
         failures: u32::try_from(raw.failures).unwrap_or(u32::MAX),
         self_closing: raw.self_closing,
         opens,
+        posterior,
     })
 }
 
@@ -111,6 +118,12 @@ fn validate(door: &DoorRecord) -> Result<(), MapError> {
     if door.opening.is_some_and(|o| !o.is_finite()) {
         return bad("opening is not finite");
     }
+    if door.posterior.as_ref().is_some_and(|p| {
+        let n = p.mean.len();
+        p.covariance.len() != n * n || !p.mean.iter().chain(&p.covariance).all(|v| v.is_finite())
+    }) {
+        return bad("model posterior is not finite or its covariance is not square");
+    }
     Ok(())
 }
 
@@ -120,7 +133,7 @@ pub(super) fn upsert_in(tx: &Transaction<'_>, door: &DoorRecord) -> Result<(), M
     let p = door.handle_pose.position;
     tx.execute(
         &format!(
-            "INSERT OR REPLACE INTO doors ({COLUMNS}, model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)"
+            "INSERT OR REPLACE INTO doors ({COLUMNS}, model) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)"
         ),
         params![
             door.id,
@@ -136,6 +149,7 @@ pub(super) fn upsert_in(tx: &Transaction<'_>, door: &DoorRecord) -> Result<(), M
             i64::from(door.failures),
             door.self_closing,
             door.opens.map(|o| o.name()),
+            door.posterior.as_ref().map(serde_json::to_string).transpose()?,
             door.model.map(|m| m.kind().name()),
         ],
     )?;

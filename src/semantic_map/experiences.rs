@@ -21,14 +21,15 @@ pub(super) fn replace_experiences_in(
             });
         }
         tx.execute(
-            "INSERT INTO experiences (class, openings, points, selection, opening_starts) \
-             VALUES (?1, ?2, ?3, ?4, ?5)",
+            "INSERT INTO experiences (class, openings, points, selection, opening_starts, geometry) \
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
             params![
                 e.class.name(),
                 e.openings as i64,
                 serde_json::to_string(&e.points)?,
                 serde_json::to_string(&e.selection)?,
                 serde_json::to_string(&e.opening_starts)?,
+                e.geometry.as_ref().map(serde_json::to_string).transpose()?,
             ],
         )?;
     }
@@ -39,7 +40,7 @@ impl SemanticMap {
     /// The whole experience store, in insertion order.
     pub fn experiences(&self) -> Result<ExperienceStore, MapError> {
         let mut stmt = self.conn.prepare(
-            "SELECT class, openings, points, selection, opening_starts \
+            "SELECT class, openings, points, selection, opening_starts, geometry \
                  FROM experiences ORDER BY id",
         )?;
         let rows = stmt
@@ -50,11 +51,12 @@ impl SemanticMap {
                     r.get::<_, String>(2)?,
                     r.get::<_, String>(3)?,
                     r.get::<_, Option<String>>(4)?,
+                    r.get::<_, Option<String>>(5)?,
                 ))
             })?
             .collect::<Result<Vec<_>, _>>()?;
         let mut experiences = Vec::with_capacity(rows.len());
-        for (class, openings, points, selection, starts) in rows {
+        for (class, openings, points, selection, starts, geometry) in rows {
             let class = DoorClass::from_name(&class).ok_or(MapError::UnknownClass(class))?;
             let points: Vec<Vector3<f64>> = serde_json::from_str(&points)?;
             let selection: Selection = serde_json::from_str(&selection)?;
@@ -62,12 +64,17 @@ impl SemanticMap {
                 Some(text) => serde_json::from_str(&text)?,
                 None => Vec::new(),
             };
+            let geometry = match geometry {
+                Some(text) => Some(serde_json::from_str(&text)?),
+                None => None,
+            };
             experiences.push(Experience {
                 class,
                 points,
                 openings: usize::try_from(openings).unwrap_or(0),
                 opening_starts,
                 selection,
+                geometry,
             });
         }
         Ok(ExperienceStore { experiences })

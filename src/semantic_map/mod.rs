@@ -8,6 +8,7 @@
 mod doors;
 mod error;
 mod experiences;
+mod migrate;
 mod missions;
 pub mod record;
 mod schema;
@@ -37,7 +38,9 @@ impl SemanticMap {
     pub fn open(path: impl AsRef<Path>) -> Result<Self, MapError> {
         let path = path.as_ref().to_path_buf();
         let conn = schema::open_connection(&path)?;
-        Ok(SemanticMap { conn, path })
+        let mut map = SemanticMap { conn, path };
+        map.migrate()?;
+        Ok(map)
     }
 
     /// Opens or creates `DATA_DIR/semantic_map.sqlite`.

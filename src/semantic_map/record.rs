@@ -3,7 +3,7 @@
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::learning::{ArticulationModel, DoorClass, Experience, OpenDirection};
+use crate::learning::{ArticulationModel, DoorClass, DoorPosterior, Experience, OpenDirection};
 
 /// A handle pose in the map frame: position (m) and orientation quaternion
 /// `[qx, qy, qz, qw]`.
@@ -70,9 +70,57 @@ pub struct DoorRecord {
     /// Which way it opens from the side the robot grasps it, as last found by the wrist.
     #[serde(default)]
     pub opens: Option<OpenDirection>,
+    /// The door's geometry over all its openings (map frame) with its uncertainty: one
+    /// door, one model, refined by each visit. `model` is its mean.
+    #[serde(default)]
+    pub posterior: Option<DoorPosterior>,
 }
 
 impl DoorRecord {
+    /// The door's normal in the map frame: the handle frame's `z` points into the door.
+    pub fn normal(&self) -> Vector3<f64> {
+        self.handle_pose
+            .to_isometry()
+            .map_or(Vector3::x(), |p| p.rotation * Vector3::z())
+    }
+
+    /// Refines the door's model with one more opening (`model` fitted to `trajectory`,
+    /// noise `sigma`): when the new fit's hinge (or slide) agrees with the stored
+    /// posterior, the two fuse and `model` becomes their mean; otherwise (another kind,
+    /// another hinge: the door was replaced, or the old fit was wrong) the new opening
+    /// starts the posterior again. Returns whether it fused.
+    pub fn refine_model(
+        &mut self,
+        model: Option<ArticulationModel>,
+        trajectory: &[Vector3<f64>],
+        sigma: f64,
+    ) -> bool {
+        self.trajectory = trajectory.to_vec();
+        let Some(model) = model else {
+            self.model = None;
+            self.posterior = None;
+            return false;
+        };
+        let own = DoorPosterior::from_fit(&model, trajectory, sigma, &self.normal());
+        let fused = match (&self.posterior, &own) {
+            (Some(stored), Some(own))
+                if stored.agrees_with(own, crate::learning::Geometry::Axis) =>
+            {
+                stored.fused(own)
+            }
+            _ => None,
+        };
+        let merged = fused.is_some();
+        self.posterior = fused.or(own);
+        self.model = Some(
+            self.posterior
+                .as_ref()
+                .and_then(|p| p.applied_to(&model))
+                .unwrap_or(model),
+        );
+        merged
+    }
+
     /// A door known by its class and handle pose only.
     pub fn new(id: impl Into<String>, class: DoorClass, handle_pose: HandlePose) -> Self {
         DoorRecord {
@@ -86,6 +134,7 @@ impl DoorRecord {
             failures: 0,
             self_closing: None,
             opens: None,
+            posterior: None,
         }
     }
 }

@@ -8,7 +8,9 @@ use rusqlite::Connection;
 use super::MapError;
 
 /// Schema version stored in `meta`.
-pub const SCHEMA_VERSION: i64 = 1;
+/// 2: a door's model posterior (`doors.posterior`) and an experience's door geometry
+/// (`experiences.geometry`), filled in for older rows on open.
+pub const SCHEMA_VERSION: i64 = 2;
 
 const SCHEMA: &str = "
 CREATE TABLE IF NOT EXISTS meta (
@@ -29,7 +31,8 @@ CREATE TABLE IF NOT EXISTS doors (
     last_opened_unix INTEGER,
     failures         INTEGER NOT NULL DEFAULT 0,
     self_closing     INTEGER,
-    opens            TEXT
+    opens            TEXT,
+    posterior        TEXT
 );
 CREATE INDEX IF NOT EXISTS doors_by_class ON doors(class);
 CREATE TABLE IF NOT EXISTS experiences (
@@ -38,7 +41,8 @@ CREATE TABLE IF NOT EXISTS experiences (
     openings  INTEGER NOT NULL,
     points    TEXT NOT NULL,
     selection TEXT NOT NULL,
-    opening_starts TEXT
+    opening_starts TEXT,
+    geometry  TEXT
 );
 CREATE INDEX IF NOT EXISTS experiences_by_class ON experiences(class);
 CREATE TABLE IF NOT EXISTS missions (
@@ -53,10 +57,12 @@ CREATE INDEX IF NOT EXISTS missions_by_finish ON missions(finished_unix);
 ";
 
 /// Columns added since version 1 (table, column, type), for databases created before them.
-const ADDED_COLUMNS: [(&str, &str, &str); 3] = [
+const ADDED_COLUMNS: [(&str, &str, &str); 5] = [
     ("experiences", "opening_starts", "TEXT"),
     ("doors", "self_closing", "INTEGER"),
     ("doors", "opens", "TEXT"),
+    ("doors", "posterior", "TEXT"),
+    ("experiences", "geometry", "TEXT"),
 ];
 
 /// Adds each of [`ADDED_COLUMNS`] a database lacks.
@@ -98,9 +104,28 @@ pub fn open_connection(path: &Path) -> Result<Connection, MapError> {
     conn.execute_batch("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;")?;
     conn.execute_batch(SCHEMA)?;
     add_missing_columns(&conn)?;
+    // `schema_version` is written by the migration ([`mark_current`]), after it has read
+    // which version the rows are of.
+    Ok(conn)
+}
+
+/// The `schema_version` a database was written with (1 when it predates the key's updates).
+pub fn stored_version(conn: &Connection) -> Result<i64, MapError> {
+    let text: Option<String> = conn
+        .query_row(
+            "SELECT value FROM meta WHERE key = 'schema_version'",
+            [],
+            |r| r.get(0),
+        )
+        .ok();
+    Ok(text.and_then(|t| t.parse().ok()).unwrap_or(1))
+}
+
+/// Records that the database now holds [`SCHEMA_VERSION`]'s data.
+pub fn mark_current(conn: &Connection) -> Result<(), MapError> {
     conn.execute(
-        "INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', ?1)",
+        "INSERT OR REPLACE INTO meta(key, value) VALUES ('schema_version', ?1)",
         [SCHEMA_VERSION.to_string()],
     )?;
-    Ok(conn)
+    Ok(())
 }

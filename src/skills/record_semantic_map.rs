@@ -1,6 +1,6 @@
 //! `RecordSemanticMap`: stores the opened door — class, the handle pose when it was first
-//! grasped, the learned model, the trajectory, the opening, which way it opens and whether it
-//! closes by itself —
+//! grasped, the learned model refined by this opening (its posterior over visits), the
+//! trajectory, the opening, which way it opens and whether it closes by itself —
 //! and adds the trajectory to the class's experiences (Algorithm 6.2), so the next opening
 //! starts with a prior.
 
@@ -67,8 +67,8 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             if known.is_none() {
                 record.handle_pose = HandlePose::from_isometry(&handle_frame);
             }
-            record.model = model.map(|m| m.model);
-            record.trajectory = points.clone();
+            // One door, one model: this opening refines the stored posterior.
+            record.refine_model(model.map(|m| m.model), &points, fit.sigma);
             record.opening = Some(opening);
             if self_closing.is_some() {
                 record.self_closing = self_closing;

@@ -112,12 +112,31 @@ fn open_door_opens_the_room_door_and_a_second_run_uses_what_was_learned() {
         b < a,
         "converged after {b} observations with the prior, {a} without"
     );
-    // The final fit merges with the stored experience only when both runs grasped the same
-    // point of the handle: experiences live in the grasp frame, and a grasp a few
-    // centimetres along the lever is another circle to the merge test (eq. 6.11).
-    eprintln!(
-        "second run merged with experience: {:?}",
-        second.model.as_ref().unwrap().merged_with_experience
+    // The final fit merges with the first run's experience: on the hinge's geometry when
+    // the hand held the lever elsewhere (another circle to eq. 6.11).
+    assert_eq!(
+        second.model.as_ref().unwrap().merged_with_experience,
+        Some(0),
+        "{}",
+        second.summary()
+    );
+    // One door, one model: the second opening refined the first's posterior.
+    let (p1, p2) = (
+        door.posterior
+            .as_ref()
+            .expect("a posterior after one opening"),
+        second
+            .door
+            .as_ref()
+            .and_then(|d| d.posterior.as_ref())
+            .expect("a posterior after two openings"),
+    );
+    assert_eq!((p1.visits, p2.visits), (1, 2));
+    assert!(
+        p2.radius().unwrap().1 < p1.radius().unwrap().1,
+        "radius sd {:?} after one opening, {:?} after two",
+        p1.radius(),
+        p2.radius()
     );
 }
 

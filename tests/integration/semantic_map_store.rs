@@ -298,3 +298,117 @@ fn yaml_export_import_round_trips() {
         Err(MapError::Yaml(_))
     ));
 }
+
+/// A version-1 database (models stored as the last fit, experiences without their door
+/// geometry) migrates on open: each door gains the posterior of its stored model on its
+/// stored trajectory, each experience the geometry its selection decides, and the schema
+/// version is updated; the next opening then refines the migrated posterior.
+#[test]
+fn a_version_1_database_migrates_to_model_posteriors() {
+    use jamb::learning::ArticulationModel;
+    let dir = scratch("v1_migration");
+    let path = dir.join("v1.sqlite");
+    let hinge = ArticulationModel::Revolute {
+        center: Vector3::new(1.0, 2.0, 0.9),
+        axis: Vector3::z(),
+        radius: 0.7,
+        reference: Vector3::x(),
+    };
+    let obs = Observation {
+        count: 40,
+        sigma: 0.003,
+        outlier_ratio: 0.0,
+        outlier_extent: 0.0,
+    };
+    let trajectory = observe(&hinge, 1.2, &obs, &mut ChaCha8Rng::seed_from_u64(11));
+    let local = opening(
+        Mechanism::Revolute {
+            radius: 0.7,
+            hinge_left: true,
+        },
+        1.2,
+        12,
+    );
+    let selection = learn(&local, &FitParams::default()).unwrap();
+    {
+        let conn = rusqlite::Connection::open(&path).unwrap();
+        conn.execute_batch(
+            "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+             INSERT INTO meta VALUES ('schema_version', '1');
+             CREATE TABLE doors (id TEXT PRIMARY KEY, class TEXT NOT NULL, x REAL NOT NULL, \
+             y REAL NOT NULL, z REAL NOT NULL, orientation TEXT NOT NULL, model TEXT, \
+             parameters TEXT, trajectory TEXT NOT NULL, opening REAL, last_opened_unix INTEGER, \
+             failures INTEGER NOT NULL DEFAULT 0, self_closing INTEGER, opens TEXT);
+             CREATE TABLE experiences (id INTEGER PRIMARY KEY AUTOINCREMENT, class TEXT NOT NULL, \
+             openings INTEGER NOT NULL, points TEXT NOT NULL, selection TEXT NOT NULL, \
+             opening_starts TEXT);",
+        )
+        .unwrap();
+        conn.execute(
+            "INSERT INTO doors (id, class, x, y, z, orientation, model, parameters, trajectory) \
+             VALUES ('hall', 'door', 1.7, 2.0, 0.9, '[0.0,0.0,0.0,1.0]', 'revolute', ?1, ?2)",
+            [
+                serde_json::to_string(&hinge).unwrap(),
+                serde_json::to_string(&trajectory).unwrap(),
+            ],
+        )
+        .unwrap();
+        conn.execute(
+            "INSERT INTO experiences (class, openings, points, selection, opening_starts) \
+             VALUES ('door', 1, ?1, ?2, '[0]')",
+            [
+                serde_json::to_string(&local).unwrap(),
+                serde_json::to_string(&selection).unwrap(),
+            ],
+        )
+        .unwrap();
+    }
+    let mut map = SemanticMap::open(&path).unwrap();
+    assert_eq!(map.meta("schema_version").unwrap().as_deref(), Some("2"));
+    let mut hall = map.door("hall").unwrap().expect("the old door is kept");
+    let posterior = hall
+        .posterior
+        .clone()
+        .expect("a posterior from the stored fit");
+    assert_eq!(posterior.visits, 1);
+    let (r, sd) = posterior.radius().unwrap();
+    assert!((r - 0.7).abs() < 1e-9, "the stored model's radius, {r}");
+    assert!(sd > 0.0 && sd < 0.02, "{sd}");
+    let store = map.experiences().unwrap();
+    assert!(
+        store.experiences[0].geometry.is_some(),
+        "{:?}",
+        store.experiences[0]
+    );
+    // The next visit, grasped 4 cm further out on the lever, refines the same door.
+    let further = ArticulationModel::Revolute {
+        center: Vector3::new(1.0, 2.0, 0.9),
+        axis: Vector3::z(),
+        radius: 0.74,
+        reference: Vector3::x(),
+    };
+    let second = observe(&further, 1.0, &obs, &mut ChaCha8Rng::seed_from_u64(13));
+    let fitted = learn(&second, &FitParams::default()).unwrap();
+    let model = fitted.candidate(ModelKind::Revolute).unwrap().fit.model;
+    assert!(
+        hall.refine_model(Some(model), &second, 0.003),
+        "one door, one model"
+    );
+    map.upsert_door(&hall).unwrap();
+    drop(map);
+    let map = SemanticMap::open(&path).unwrap();
+    let hall = map.door("hall").unwrap().unwrap();
+    let refined = hall.posterior.unwrap();
+    assert_eq!(refined.visits, 2);
+    assert!(
+        refined.sd(0) < posterior.sd(0),
+        "the hinge is known better after two visits"
+    );
+    let Some(ArticulationModel::Revolute { center, .. }) = hall.model else {
+        panic!("{:?}", hall.model)
+    };
+    assert!(
+        (center.xy() - Vector3::new(1.0, 2.0, 0.0).xy()).norm() < 0.01,
+        "{center}"
+    );
+}
