@@ -61,6 +61,10 @@ pub enum BenchWhat {
         /// `go_through` tree, `homes` otherwise.
         #[arg(long, value_enum)]
         doors: Option<DoorSet>,
+        /// What the learner is given: the handle's poses (default) or positions only, to
+        /// compare both on the same episodes.
+        #[arg(long, value_enum)]
+        learn_from: Option<crate::learning::config::LearnFrom>,
     },
     /// ROS 2: PointCloud2 640x480 decode time, discovery time and action round trips over
     /// 127.0.0.1 (two nodes in this process).
@@ -151,6 +155,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             verbose,
             print_world,
             doors,
+            learn_from,
         } => {
             let doors = doors.unwrap_or_else(|| {
                 let stem = tree.file_stem().and_then(|s| s.to_str()).unwrap_or("");
@@ -165,7 +170,10 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 println!("# class: {}, target: {}\n{}", e.class, e.target, e.world);
                 return Ok(ExitCode::SUCCESS);
             }
-            let config = crate::mission::MissionConfig::find(config.as_deref())?;
+            let mut config = crate::mission::MissionConfig::find(config.as_deref())?;
+            if let Some(l) = learn_from {
+                config.learn_from = l;
+            }
             let detector = std::sync::Arc::new(crate::mission::executive::load_detector(&config)?);
             eprintln!("detector: {}", detector.name());
             // The comparison first, so the primary tree's `success:` line ends the output.

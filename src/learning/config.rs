@@ -11,6 +11,18 @@ use super::params::FitParams;
 /// The default settings file, relative to the working directory.
 pub const DEFAULT_CONFIG: &str = "config/learning.yaml";
 
+/// What the mission's learner is given of the handle's motion.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum LearnFrom {
+    /// Handle positions only.
+    Positions,
+    /// Positions and the handle's measured orientation while one grasp holds: a hinged door
+    /// turns the hand, which decides short arcs that positions alone cannot.
+    #[default]
+    Poses,
+}
+
 /// Settings of `config/learning.yaml`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]

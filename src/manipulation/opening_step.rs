@@ -12,13 +12,13 @@
 //! its world, or ignore the fingers' contacts with it
 //! ([`super::ChainCollisionChecker::ignore_world_contacts`]).
 
-use nalgebra::{Isometry3, Vector3, Vector6};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3, Vector6};
 
 use super::base_keep_out::BaseKeepOut;
 use super::error::ManipulationError;
 use super::from_model::regions_from_model;
 use super::stepping::{waypoint_regions, BaseFollow, SteppingError, SteppingPlanner};
-use super::wrench::{held_point as deflected, Tare};
+use super::wrench::{held_point as deflected, held_rotation, Tare};
 use crate::learning::{ArticulationModel, OpenDirection};
 use crate::robot::interface::{
     frames, Compliance, JointTrajectory, MotionGuard, Robot, RobotError, TrajectoryPoint,
@@ -85,6 +85,10 @@ pub struct StepRecord {
     /// constraint force causes. This is the handle trajectory models are learned from; the
     /// palm positions alone follow the plan, not the door.
     pub handle_positions: Vec<Vector3<f64>>,
+    /// The held handle's orientation (odom) at each of `handle_positions`: the measured
+    /// palm's turned by the compliant rotational deflection the wrist's torque shows. A
+    /// hinged door turns it with the door, which tells a short arc from its chord.
+    pub handle_orientations: Vec<UnitQuaternion<f64>>,
     /// Palm-frame forces (relative to the tare) after each executed waypoint.
     pub forces: Vec<Vector3<f64>>,
     /// Largest constraint force seen (N).
@@ -271,10 +275,12 @@ async fn step_along(
         .unwrap_or(pull);
     let compliance = compliance_for(&(hand.rotation.inverse() * first_tangent), params);
     guard.set_compliance(compliance).await?;
-    let f0 = tare.read(robot).await?.force;
+    let w0 = tare.read(robot).await?;
+    let f0 = w0.force;
     let mut record = StepRecord {
         hand_positions: vec![hand.translation.vector],
         handle_positions: vec![deflected(&hand, &f0, &compliance)],
+        handle_orientations: vec![held_rotation(&palm, &w0.torque, &compliance)],
         forces: vec![f0],
         max_constraint_force: 0.0,
         mismatch: false,
@@ -293,7 +299,8 @@ async fn step_along(
             })
             .await?;
         let now = robot.frames.pose_of(frames::HAND_PALM, frames::ODOM)?;
-        let f_palm = tare.read(robot).await?.force;
+        let w = tare.read(robot).await?;
+        let f_palm = w.force;
         let f = now.rotation * f_palm;
         let t = (target - previous).try_normalize(1e-9).unwrap_or(pull);
         let across = (f - t * f.dot(&t)).norm();
@@ -302,6 +309,9 @@ async fn step_along(
         record
             .handle_positions
             .push(deflected(&now, &f_palm, &compliance));
+        record
+            .handle_orientations
+            .push(held_rotation(&now, &w.torque, &compliance));
         record.forces.push(f_palm);
         record.executed += 1;
         previous = *target;

@@ -1,6 +1,6 @@
 //! Wrist wrench readings moved to the palm frame, relative to a tare taken at rest.
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
 use crate::robot::interface::{frames, Compliance, Robot, RobotError, Wrench};
 
@@ -23,6 +23,18 @@ pub async fn palm_wrench(robot: &Robot) -> Result<Wrench, RobotError> {
 /// force `f_palm` (environment on hand, palm axes) causes at stiffness `k`, `p + R (f ⊘ k)`.
 pub fn held_point(palm: &Isometry3<f64>, f_palm: &Vector3<f64>, k: &Compliance) -> Vector3<f64> {
     palm.translation.vector + palm.rotation * f_palm.component_div(&k.linear)
+}
+
+/// The held handle's orientation under impedance control: the palm's, turned by the
+/// rotational deflection the contact torque `τ_palm` (palm axes) causes at stiffness `k`,
+/// `R exp(τ ⊘ k)`. With a firm grip the handle turns the hand with the door; the palm's
+/// forward kinematics alone follow the plan.
+pub fn held_rotation(
+    palm: &Isometry3<f64>,
+    tau_palm: &Vector3<f64>,
+    k: &Compliance,
+) -> UnitQuaternion<f64> {
+    palm.rotation * UnitQuaternion::from_scaled_axis(tau_palm.component_div(&k.angular))
 }
 
 /// A palm wrench relative to a tare (bias and static load removed). It travels between

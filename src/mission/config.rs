@@ -94,6 +94,8 @@ struct ConfigFile {
     #[serde(default)]
     learning: Option<PathBuf>,
     #[serde(default)]
+    learn_from: Option<crate::learning::config::LearnFrom>,
+    #[serde(default)]
     ros2: Option<PathBuf>,
     #[serde(default)]
     http: Option<HttpFile>,
@@ -242,6 +244,8 @@ pub struct MissionConfig {
     pub skills: PathBuf,
     /// Learning settings file, if any.
     pub learning: Option<PathBuf>,
+    /// Whether `UpdateModel` learns from the handle's poses or positions only.
+    pub learn_from: crate::learning::config::LearnFrom,
     /// The ROS 2 backend's names and timeouts (`config/hsr_ros2.yaml`).
     pub ros2: PathBuf,
     /// The HTTP mission API.
@@ -263,6 +267,7 @@ impl MissionConfig {
             trees: vec![root.join("trees")],
             skills: root.join("skills"),
             learning: None,
+            learn_from: Default::default(),
             ros2: root.join("config/hsr_ros2.yaml"),
             http: HttpConfig::default(),
             mqtt: MqttConfig::default(),
@@ -305,6 +310,7 @@ impl MissionConfig {
                 .unwrap_or(d.trees),
             skills: file.skills.map(at).unwrap_or(d.skills),
             learning: file.learning.map(at),
+            learn_from: file.learn_from.unwrap_or(d.learn_from),
             ros2: file.ros2.map(at).unwrap_or(d.ros2),
             http: match file.http {
                 Some(h) => HttpConfig {

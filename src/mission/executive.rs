@@ -136,8 +136,8 @@ impl Executive {
             }
             None => FitParams::default(),
         };
-        let services =
-            Services::new(robot, model, detector, map, fit).map_err(|e| setup(e.to_string()))?;
+        let services = Services::new(robot, model, detector, map, fit, config.learn_from)
+            .map_err(|e| setup(e.to_string()))?;
         let manifests = load_manifests(&config.skills).map_err(|errors| {
             setup(
                 errors

@@ -9,7 +9,7 @@
 //! ([`RawTrajectory`]) and the whole trajectory is followed again with each new model:
 //! points corrected with an early, wrong hypothesis would otherwise bend every later fit.
 
-use nalgebra::{Rotation3, Unit, Vector3};
+use nalgebra::{Rotation3, Unit, UnitQuaternion, Vector3};
 
 use crate::learning::models::unwrap_angle;
 use crate::learning::ArticulationModel;
@@ -93,16 +93,21 @@ pub struct RawTrajectory {
     /// The trajectory last written from these points: another one on the port means the
     /// tree started a new trajectory.
     pub written: Vec<[f64; 3]>,
+    /// The handle's measured orientation at each of `points`, where a step measured it
+    /// (not at the grasp and unlatching points).
+    pub orientations: Vec<Option<UnitQuaternion<f64>>>,
 }
 
 impl RawTrajectory {
     /// A trajectory that starts with `points`, all of grasp `grasp`.
     pub fn starting(points: Vec<Vector3<f64>>, grasp: u32) -> Self {
+        let n = points.len();
         RawTrajectory {
             points,
             regrasps: Vec::new(),
             grasp,
             written: Vec::new(),
+            orientations: vec![None; n],
         }
     }
 
@@ -110,18 +115,49 @@ impl RawTrajectory {
     /// where the last step left the hand: skipped, unless the trajectory is empty. After a
     /// re-grasp it is where the new grasp holds the handle, the offset's measure.
     pub fn extend(&mut self, grasp: u32, step: &[Vector3<f64>]) {
+        self.extend_poses(grasp, step, &[]);
+    }
+
+    /// As [`Self::extend`], with the handle's orientation at each point of the step
+    /// (`orientations` empty, or as long as `step`).
+    pub fn extend_poses(
+        &mut self,
+        grasp: u32,
+        step: &[Vector3<f64>],
+        orientations: &[UnitQuaternion<f64>],
+    ) {
         let Some(first) = step.first() else {
             return;
         };
-        if self.points.is_empty() {
-            self.points.extend_from_slice(step);
+        let orientation = |i: usize| orientations.get(i).copied();
+        let skip = if self.points.is_empty() {
+            0
         } else {
             if grasp != self.grasp {
                 self.regrasps.push((self.points.len(), *first));
             }
-            self.points.extend_from_slice(&step[1..]);
-        }
+            1
+        };
+        self.points.extend_from_slice(&step[skip..]);
+        self.orientations
+            .extend((skip..step.len()).map(orientation));
         self.grasp = grasp;
+    }
+
+    /// The observations that carry the handle's orientation, as (index in `points`,
+    /// orientation), when one grasp holds throughout: a re-grasp holds the handle turned
+    /// another way, so its orientations are not comparable with the first grasp's.
+    pub fn poses(&self) -> Option<Vec<(usize, UnitQuaternion<f64>)>> {
+        if !self.regrasps.is_empty() {
+            return None;
+        }
+        Some(
+            self.orientations
+                .iter()
+                .enumerate()
+                .filter_map(|(i, o)| o.map(|o| (i, o)))
+                .collect(),
+        )
     }
 
     /// The trajectory of the first grasp's point, offsets turned along `model`.

@@ -163,7 +163,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
                 Some(raw) if raw.written == trajectory => raw,
                 _ => RawTrajectory::starting(trajectory_points(&trajectory), grasp),
             };
-            raw.extend(grasp, &record.handle_positions);
+            raw.extend_poses(grasp, &record.handle_positions, &record.handle_orientations);
             raw.written = raw
                 .followed(hypothesis.as_ref())
                 .iter()

@@ -1,6 +1,7 @@
 //! What every skill shares: the robot handle, the robot's kinematic model and solvers, the
 //! door detector, the learner's settings, and the semantic map. Per-run state is in [`super::run_scope`].
 
+use crate::learning::config::LearnFrom;
 use std::sync::{Arc, Mutex};
 
 use crate::learning::FitParams;
@@ -28,6 +29,8 @@ pub struct Services {
     pub detector: Arc<DoorDetector>,
     pub perception: PipelineParams,
     pub fit: FitParams,
+    /// What `UpdateModel` learns from.
+    pub learn_from: LearnFrom,
     /// The semantic map, when a data directory is configured.
     pub map: Option<Mutex<SemanticMap>>,
     pub motion: tokio::sync::Mutex<Motion>,
@@ -51,6 +54,7 @@ impl Services {
         detector: Arc<DoorDetector>,
         map: Option<SemanticMap>,
         fit: FitParams,
+        learn_from: LearnFrom,
     ) -> Result<Arc<Self>, ServicesError> {
         let ik = hsr::whole_body_ik(&model).map_err(|e| ServicesError::Model(e.to_string()))?;
         let chain = KinematicChain::new(&model, frames::ODOM, frames::HAND_PALM)
@@ -75,6 +79,7 @@ impl Services {
             detector,
             perception: PipelineParams::default(),
             fit,
+            learn_from,
             map: map.map(Mutex::new),
             motion: tokio::sync::Mutex::new(Motion { ik, planner }),
         }))

@@ -5,12 +5,16 @@
 
 use std::sync::Arc;
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
 use crate::bt::{Failure, LeafContext, LeafFuture, Value};
+use crate::learning::config::LearnFrom;
 use crate::learning::priors::in_handle_frame;
+use crate::learning::selection::DECIDED_POSTERIOR;
 use crate::learning::Selection;
-use crate::learning::{learn_with_seeds, ArticulationModel, DoorClass, FitParams, ModelKind};
+use crate::learning::{
+    learn_poses, learn_with_seeds, ArticulationModel, DoorClass, FitParams, ModelKind,
+};
 
 use super::failures::fail;
 use super::open_with_tsr::opening_along;
@@ -24,9 +28,6 @@ pub const MIN_OBSERVATIONS: usize = 3;
 /// Smallest hinge-to-handle radius of a household door (m): a tighter circle fitted to a
 /// short arc is noise, and would overstate the opening angle.
 pub const MIN_RADIUS: f64 = 0.15;
-
-/// Below this posterior a door's stored model breaks the tie between hypotheses.
-const AMBIGUOUS_POSTERIOR: f64 = 0.9;
 
 /// A hypothesis this probable is not given up after a mismatch when every other one is
 /// below [`IMPLAUSIBLE_POSTERIOR`]: the evidence says the door moves this way, so the resistance
@@ -56,10 +57,37 @@ pub const DEF: SkillDef = SkillDef {
     run,
 };
 
+/// The fit of `points` (odom): from the handle's poses where `poses` (index in `points`,
+/// measured orientation) carries them, unless the positions merged into a joint fit with a
+/// stored experience (the same door's earlier opening explains them better); with
+/// [`fit_positions`] otherwise.
+fn fit(
+    services: &RunScope,
+    points: &[Vector3<f64>],
+    class: Option<DoorClass>,
+    params: &FitParams,
+    seeds: &[ArticulationModel],
+    anchor: Option<Isometry3<f64>>,
+    poses: Option<&[(usize, UnitQuaternion<f64>)]>,
+) -> Result<(Selection, Option<(usize, f64)>), Failure> {
+    let (selection, merged) = fit_positions(services, points, class, params, seeds, anchor)?;
+    let joint = merged.is_some_and(|(_, gain)| gain > 0.0);
+    match poses.filter(|p| p.len() >= MIN_OBSERVATIONS && !joint) {
+        Some(poses) => {
+            let observed: Vec<Vector3<f64>> = poses.iter().map(|(i, _)| points[*i]).collect();
+            let orientations: Vec<UnitQuaternion<f64>> = poses.iter().map(|(_, o)| *o).collect();
+            let selection = learn_poses(&observed, Some(&orientations), params, seeds)
+                .map_err(|e| fail("NoModel", e.to_string()))?;
+            Ok((selection, merged))
+        }
+        None => Ok((selection, merged)),
+    }
+}
+
 /// The fit of `points` (odom) with the class's experiences when the grasp frame anchors
 /// them: Algorithm 6.2's decision, models brought back to `odom`. Returns the selection
 /// and the experience merged with, if any.
-fn fit(
+fn fit_positions(
     services: &RunScope,
     points: &[Vector3<f64>],
     class: Option<DoorClass>,
@@ -171,7 +199,25 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         seeds.extend(prior.iter().map(|m| m.model));
         seeds.extend(current.iter().map(|m| m.model));
         let class = DoorClass::from_name(&door_class);
-        let (mut selection, mut merged) = fit(&services, &points, class, &params, &seeds, anchor)?;
+        // The handle's measured orientations, while the first grasp holds.
+        let poses = match services.learn_from {
+            LearnFrom::Poses => services
+                .memory()
+                .raw_trajectory
+                .as_ref()
+                .filter(|r| r.written == trajectory && r.points.len() == points.len())
+                .and_then(|r| r.poses()),
+            LearnFrom::Positions => None,
+        };
+        let (mut selection, mut merged) = fit(
+            &services,
+            &points,
+            class,
+            &params,
+            &seeds,
+            anchor,
+            poses.as_deref(),
+        )?;
         // After a re-grasp the followed point depends on the model: follow it again along
         // the motion this fit found, and refit, until the trajectory stays put.
         let raw = services
@@ -198,7 +244,8 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
                     break;
                 }
                 points = refollowed;
-                (selection, merged) = fit(&services, &points, class, &params, &seeds, anchor)?;
+                (selection, merged) =
+                    fit(&services, &points, class, &params, &seeds, anchor, None)?;
             }
         }
 
@@ -209,14 +256,17 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             .collect();
         ranked.sort_by(|a, b| b.posterior.total_cmp(&a.posterior));
         let mut chosen = ranked.first().copied();
-        if let (Some(best), Some(p)) = (chosen, prior.as_ref()) {
-            if best.posterior < AMBIGUOUS_POSTERIOR && allowed(p.kind()) {
-                chosen = ranked
-                    .iter()
-                    .copied()
-                    .find(|c| c.kind() == p.kind())
-                    .or(chosen);
-            }
+        // When the data cannot decide, the safer hypothesis is kept rather than a confident
+        // wrong one: the door's stored model, else the one the steps have been following
+        // without a mismatch (a step along it is known to move the door).
+        let undecided = chosen.is_some_and(|best| best.posterior < DECIDED_POSTERIOR);
+        let safer = prior
+            .as_ref()
+            .or(current.as_ref())
+            .map(|m| m.kind())
+            .filter(|&k| allowed(k));
+        if let (true, Some(kind)) = (undecided, safer) {
+            chosen = ranked.iter().copied().find(|c| c.kind() == kind).or(chosen);
         }
         let rigid_best = selection.best == ModelKind::Rigid;
         {
