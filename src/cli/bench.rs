@@ -69,6 +69,10 @@ pub enum BenchWhat {
         /// `all`.
         #[arg(long, value_name = "KINDS")]
         faults: Option<String>,
+        /// What the learner is given: the handle's poses (default) or positions only, to
+        /// compare both on the same episodes.
+        #[arg(long, value_enum)]
+        learn_from: Option<crate::learning::config::LearnFrom>,
     },
     /// ROS 2: PointCloud2 640x480 decode time, discovery time and action round trips over
     /// 127.0.0.1 (two nodes in this process).
@@ -148,6 +152,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             print_world,
             doors,
             faults,
+            learn_from,
         } => {
             let kinds = match faults.as_deref() {
                 Some(arg) => {
@@ -174,7 +179,10 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 }
                 return Ok(ExitCode::SUCCESS);
             }
-            let config = crate::mission::MissionConfig::find(config.as_deref())?;
+            let mut config = crate::mission::MissionConfig::find(config.as_deref())?;
+            if let Some(l) = learn_from {
+                config.learn_from = l;
+            }
             let detector = std::sync::Arc::new(crate::mission::executive::load_detector(&config)?);
             eprintln!("detector: {}", detector.name());
             // The comparison first, so the primary tree's `success:` line ends the output.
