@@ -15,11 +15,12 @@ pub const DEFAULT_CONFIG: &str = "config/learning.yaml";
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum LearnFrom {
-    /// Handle positions only.
+    /// Handle positions only (the default: in the mission, the orientation read through the
+    /// compliant wrist still misleads the opening steps; see docs/learning.md).
+    #[default]
     Positions,
     /// Positions and the handle's measured orientation while one grasp holds: a hinged door
     /// turns the hand, which decides short arcs that positions alone cannot.
-    #[default]
     Poses,
 }
 

@@ -141,7 +141,7 @@ impl DoorPosterior {
     /// The hinge axis (unit) or slide direction of the mean.
     pub fn axis(&self) -> Vector3<f64> {
         axis_of(
-            [self.mean[0 + self.tilt_at()], self.mean[1 + self.tilt_at()]],
+            [self.mean[self.tilt_at()], self.mean[self.tilt_at() + 1]],
             &self.reference,
             &self.basis(),
         )
@@ -164,7 +164,7 @@ impl DoorPosterior {
         sigma: f64,
         normal: &Vector3<f64>,
     ) -> Option<DoorPosterior> {
-        if !(sigma > 0.0) || !model.is_finite() {
+        if sigma.is_nan() || sigma <= 0.0 || !model.is_finite() {
             return None;
         }
         let inliers: Vec<Vector3<f64>> = points

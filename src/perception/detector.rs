@@ -154,7 +154,7 @@ impl Detector {
             .into_iter()
             .map(|(name, (time, nodes))| (name, time / runs.max(1) as u32, nodes.len()))
             .collect();
-        rows.sort_by(|a, b| b.1.cmp(&a.1));
+        rows.sort_by_key(|row| std::cmp::Reverse(row.1));
         Ok(rows)
     }
 

@@ -256,15 +256,10 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             .collect();
         ranked.sort_by(|a, b| b.posterior.total_cmp(&a.posterior));
         let mut chosen = ranked.first().copied();
-        // When the data cannot decide, the safer hypothesis is kept rather than a confident
-        // wrong one: the door's stored model, else the one the steps have been following
-        // without a mismatch (a step along it is known to move the door).
+        // When the data cannot decide, the door's stored model is kept rather than a
+        // confident wrong one.
         let undecided = chosen.is_some_and(|best| best.posterior < DECIDED_POSTERIOR);
-        let safer = prior
-            .as_ref()
-            .or(current.as_ref())
-            .map(|m| m.kind())
-            .filter(|&k| allowed(k));
+        let safer = prior.as_ref().map(|m| m.kind()).filter(|&k| allowed(k));
         if let (true, Some(kind)) = (undecided, safer) {
             chosen = ranked.iter().copied().find(|c| c.kind() == kind).or(chosen);
         }

@@ -93,6 +93,7 @@ impl Server {
             }
         }
         let _ = child.kill();
+        let _ = child.wait();
         panic!(
             "jamb serve did not announce its address:\n{}",
             seen.join("\n")

@@ -164,7 +164,7 @@ async fn list_missions(State(state): State<AppState>) -> Result<Json<serde_json:
             missions.push(view);
         }
     }
-    missions.sort_by(|a, b| b.started_unix.cmp(&a.started_unix));
+    missions.sort_by_key(|m| std::cmp::Reverse(m.started_unix));
     missions.truncate(LISTED_MISSIONS);
     Ok(Json(serde_json::json!({ "missions": missions })))
 }
@@ -172,7 +172,7 @@ async fn list_missions(State(state): State<AppState>) -> Result<Json<serde_json:
 /// A mission this process ran, or one read back from the database.
 enum Found {
     Live(std::sync::Arc<MissionEntry>),
-    Stored(MissionView),
+    Stored(Box<MissionView>),
 }
 
 async fn find(state: &AppState, id: String) -> Result<Found, ApiError> {
@@ -194,7 +194,7 @@ async fn find(state: &AppState, id: String) -> Result<Found, ApiError> {
     })
     .await?;
     stored
-        .map(Found::Stored)
+        .map(|view| Found::Stored(Box::new(view)))
         .ok_or_else(|| ApiError::not_found(format!("no mission '{}'", id.escape_debug())))
 }
 
@@ -204,7 +204,7 @@ async fn get_mission(
 ) -> Result<Json<MissionView>, ApiError> {
     Ok(Json(match find(&state, id).await? {
         Found::Live(entry) => entry.view(),
-        Found::Stored(view) => view,
+        Found::Stored(view) => *view,
     }))
 }
 

@@ -120,7 +120,7 @@ struct Running {
 }
 
 enum Event {
-    Done(MissionReport),
+    Done(Box<MissionReport>),
     New(ros2_client::ReadResult<ros2_client::action::NewGoalHandle<RunTreeGoal>>),
     Cancel(ros2_client::ReadResult<ros2_client::action::CancelHandle>),
     Feedback,
@@ -281,7 +281,7 @@ pub async fn serve_run_tree(
                 }
             };
             futures::select! {
-                done = work.fuse() => Event::Done(done),
+                done = work.fuse() => Event::Done(Box::new(done)),
                 new = server.receive_new_goal().fuse() => Event::New(new),
                 cancel = server.receive_cancel_request().fuse() => Event::Cancel(cancel),
                 _ = feedback_due => Event::Feedback,
