@@ -15,8 +15,9 @@ src/perception/letterbox.rs produces), normalises inside, and outputs `output0`
 export layout that src/perception/yolo_decode.rs reads. Classes: door, handle, cabinet door,
 refrigerator door.
 
-The backbone is frozen, so its features are computed once per (image, augmentation) and cached;
-only the neck and head train. One CPU thread throughout.
+The backbone is frozen up to --train-from-block (all of it by default), so its features up to
+there are computed once per (image, augmentation) and cached; the blocks after it, the neck and
+the head train. One CPU thread throughout.
 
 Data: the DoorDetect photographs (a deterministic held-out split by file-name hash, written to
 --split-out, never trained on) and simulator frames from render_sim_frames.py.
