@@ -97,6 +97,7 @@ impl Future for WaitUntil {
             .expect("this waiter is registered");
         if first == key {
             if let Some(due) = state.pace.and_then(|p| p.due(self.deadline_us)) {
+                state.paced_waiter = Some(key);
                 drop(state);
                 let pacing = self
                     .pacing
@@ -106,16 +107,26 @@ impl Future for WaitUntil {
                 }
                 self.pacing = None;
                 // Time is due; whoever is first now advances it.
-                let state = lock(&shared);
+                let mut state = lock(&shared);
+                if state.paced_waiter == Some(key) {
+                    state.paced_waiter = None;
+                }
                 wake_first(&state);
                 return Poll::Pending;
             }
             state.waiters.remove(&key);
+            if state.paced_waiter == Some(key) {
+                state.paced_waiter = None;
+            }
             state.advance_to(self.deadline_us);
             wake_first(&state);
             Poll::Ready(())
         } else {
-            wake_first(&state);
+            // The first waiter advances time; it needs a poll unless its own wall-clock
+            // timer will give it one.
+            if state.paced_waiter != Some(first) {
+                wake_first(&state);
+            }
             Poll::Pending
         }
     }
@@ -124,7 +135,11 @@ impl Future for WaitUntil {
 impl Drop for WaitUntil {
     fn drop(&mut self) {
         let mut state = lock(&self.shared);
-        if state.waiters.remove(&(self.deadline_us, self.id)).is_some() {
+        let key = (self.deadline_us, self.id);
+        if state.paced_waiter == Some(key) {
+            state.paced_waiter = None;
+        }
+        if state.waiters.remove(&key).is_some() {
             wake_first(&state);
         }
     }

@@ -139,6 +139,10 @@ pub struct SimState {
     pub waiters: BTreeMap<(u64, u64), Waker>,
     /// Pacing at wall-clock speed, when asked for (`None`: as fast as the code awaits).
     pub pace: Option<super::clock::Pace>,
+    /// The first waiter while it sleeps on the wall clock under pacing: its own timer wakes
+    /// it, so other waiters must not (waking it would wake their shared task at once, and
+    /// the task would spin until the wall clock catches up).
+    pub paced_waiter: Option<(u64, u64)>,
 }
 
 impl SimState {
@@ -207,6 +211,7 @@ impl SimState {
             next_id: 1,
             waiters: BTreeMap::new(),
             pace: None,
+            paced_waiter: None,
         };
         state.update_kinematics();
         Ok(state)
