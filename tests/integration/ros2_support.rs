@@ -8,7 +8,7 @@ use std::time::Duration;
 use jamb::backends::ros2::context::create_node;
 use jamb::backends::ros2::msg::jamb::RunTreeGoal;
 use jamb::frontends::ros2_action::client::{
-    call_run_tree, create_run_tree_client, CallOptions, CallOutcome,
+    call_run_tree, create_run_tree_client, CallError, CallOptions, CallOutcome,
 };
 
 /// The ROS 2 tests run one at a time: each starts two processes that want a core.
@@ -140,6 +140,17 @@ pub fn serve(dir: &Path, domain: u16) -> Running {
 /// Calls `/jamb/run_tree` on `domain` from this process. A call that ends without a result
 /// panics with the logs of the processes the test started in `dir`.
 pub fn call(dir: &Path, domain: u16, goal: RunTreeGoal, options: CallOptions) -> CallOutcome {
+    try_call(domain, goal, options)
+        .unwrap_or_else(|e| panic!("run_tree call: {e}\n{}", process_logs(dir)))
+}
+
+/// Calls `/jamb/run_tree` on `domain` from this process, handing back a call that ends
+/// without a result (a server killed mid-goal) as its error.
+pub fn try_call(
+    domain: u16,
+    goal: RunTreeGoal,
+    options: CallOptions,
+) -> Result<CallOutcome, CallError> {
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(1)
         .enable_all()
@@ -157,9 +168,7 @@ pub fn call(dir: &Path, domain: u16, goal: RunTreeGoal, options: CallOptions) ->
         tokio::spawn(async move {
             let _ = spinner.spin().await;
         });
-        call_run_tree(&node, &client, goal, options)
-            .await
-            .unwrap_or_else(|e| panic!("run_tree call: {e}\n{}", process_logs(dir)))
+        call_run_tree(&node, &client, goal, options).await
     })
 }
 

@@ -246,38 +246,10 @@ async fn a_mission_killed_with_its_server_is_reported_interrupted_after_a_restar
 /// succeeds.
 #[test]
 fn a_goal_killed_with_the_ros2_server_is_marked_interrupted_after_a_restart() {
-    use super::ros2_support::{options, private_domain, serve, setup, sim_node, turn};
-    use jamb::backends::ros2::context::create_node;
-    use jamb::backends::ros2::msg::jamb::RunTreeGoal;
-    use jamb::frontends::ros2_action::client::{
-        call_run_tree, create_run_tree_client, CallError, CallOptions, CallOutcome,
+    use super::ros2_support::{
+        options, private_domain, serve, setup, sim_node, try_call as call, turn,
     };
-
-    fn call(
-        domain: u16,
-        goal: RunTreeGoal,
-        options: CallOptions,
-    ) -> Result<CallOutcome, CallError> {
-        let runtime = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(1)
-            .enable_all()
-            .build()
-            .unwrap();
-        runtime.block_on(async {
-            let mut node = create_node(domain, true, "/", "jamb_test_killer").unwrap();
-            let client = create_run_tree_client(
-                &mut node,
-                ros2_client::ServiceMapping::Enhanced,
-                "/jamb/run_tree",
-            )
-            .unwrap();
-            let spinner = node.spinner().unwrap();
-            tokio::spawn(async move {
-                let _ = spinner.spin().await;
-            });
-            call_run_tree(&node, &client, goal, options).await
-        })
-    }
+    use jamb::backends::ros2::msg::jamb::RunTreeGoal;
 
     let _turn = turn();
     let dir = setup("killed");
