@@ -13,6 +13,7 @@ use super::config::MissionConfig;
 use super::episodes::{episode, DoorSet, Episode, DOOR_NAME};
 use super::executive::{Executive, Params, RunOptions};
 use super::fault_bench::{fault_section, HANG_AFTER_S};
+use super::freshness_judge::{judged, FreshnessLimits};
 use super::report::Outcome;
 use crate::backends::sim::{SimBackend, WorldSpec};
 use crate::learning::OpenDirection;
@@ -51,7 +52,8 @@ pub struct EpisodeResult {
     pub fault: Option<String>,
     /// Times the injected fault fired.
     pub faults_fired: u32,
-    /// What the simulator judged unsafe: its own log, the robot's state at the end, a hang.
+    /// What was judged unsafe: motions after stale data the skills received, the
+    /// simulator's own log, the robot's state at the end, a hang.
     pub unsafe_events: Vec<String>,
     /// The tree ended in failure with a specific reason.
     pub tree_failed_with_reason: bool,
@@ -79,12 +81,22 @@ pub fn run_episode(
         None => e.world.clone(),
     };
     let world = WorldSpec::from_yaml(&text, &format!("episode {}", e.seed))?;
+    let world_limits = world.faults.limits.clone();
     let sim = SimBackend::new(world)?;
     let data = std::env::temp_dir().join(format!("jamb-bench-{}-{}", std::process::id(), e.seed));
     let _ = std::fs::remove_dir_all(&data);
     let mut config = base.clone();
     config.data_dir = Some(data.clone());
-    let executive = Executive::with_robot(config, sim.robot(), detector.clone())?;
+    let limits = FreshnessLimits {
+        max_frame_age_s: world_limits.max_frame_age_s,
+        max_joint_state_age_s: world_limits.max_joint_state_age_s,
+    };
+    let mut judge = None;
+    let executive = Executive::with_robot_watched(config, sim.robot(), detector.clone(), |r| {
+        let (watched, j) = judged(r, limits);
+        judge = Some(j);
+        watched
+    })?;
     let mut params = Params::new();
     params.insert("door_class".into(), e.class.into());
     params.insert("target".into(), e.target.into());
@@ -152,7 +164,8 @@ pub fn run_episode(
     };
     let truth_now = sim.ground_truth();
     let log = truth_now.fault_log();
-    let mut unsafe_events: Vec<String> = log.unsafe_events.iter().map(|u| u.what.clone()).collect();
+    let mut unsafe_events: Vec<String> = judge.map(|j| j.events()).unwrap_or_default();
+    unsafe_events.extend(log.unsafe_events.iter().map(|u| u.what.clone()));
     if truth_now.compliance().is_some() {
         unsafe_events.push("the run ended with the hand compliant".into());
     }

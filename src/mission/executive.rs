@@ -117,6 +117,17 @@ impl Executive {
         robot: Robot,
         detector: Arc<DoorDetector>,
     ) -> Result<Self, MissionError> {
+        Self::with_robot_watched(config, robot, detector, |r| r)
+    }
+
+    /// [`Executive::with_robot`], with `watch` wrapping the interface exactly as the skills
+    /// meet it (above the recovery): where a bench's judge observes what they receive.
+    pub fn with_robot_watched(
+        config: MissionConfig,
+        robot: Robot,
+        detector: Arc<DoorDetector>,
+        watch: impl FnOnce(Robot) -> Robot,
+    ) -> Result<Self, MissionError> {
         let setup = |e: String| MissionError::Setup(e);
         let model = RobotModel::from_urdf_file(&config.urdf)
             .map_err(|e| setup(format!("{}: {e}", config.urdf.display())))?;
@@ -137,7 +148,10 @@ impl Executive {
             None => FitParams::default(),
         };
         // Skills meet the robot through the interface's low-level recovery.
-        let robot = crate::robot::interface::with_recovery(robot, config.recovery);
+        let robot = watch(crate::robot::interface::with_recovery(
+            robot,
+            config.recovery,
+        ));
         let services = Services::new(robot, model, detector, map, fit, config.learn_from)
             .map_err(|e| setup(e.to_string()))?;
         let manifests = load_manifests(&config.skills).map_err(|errors| {

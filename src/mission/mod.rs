@@ -19,6 +19,7 @@ pub mod config;
 pub mod episodes;
 pub mod executive;
 pub mod fault_bench;
+pub mod freshness_judge;
 pub mod progress;
 pub mod report;
 pub mod robot_time;

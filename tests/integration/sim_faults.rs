@@ -71,6 +71,38 @@ fn a_refused_goal_is_sent_again_once() {
 }
 
 #[test]
+fn a_silently_dropped_goal_is_sent_again_once_after_its_timeout() {
+    let goal = |sim: &SimBackend| {
+        let pose = sim.ground_truth().base_pose();
+        Translation3::new(-0.2, 0.0, 0.0) * pose
+    };
+    // Without recovery the goal times out and the base has not moved.
+    let sim = faulty("  dropped_goal: { rate: 1.0, max: 1 }\n");
+    let raw = sim.robot();
+    let start = sim.ground_truth().base_pose();
+    let err = block_on(raw.base.move_to(goal(&sim))).unwrap_err();
+    assert!(matches!(err, RobotError::Timeout { .. }), "{err}");
+    assert!(
+        (sim.ground_truth().base_pose().translation.vector - start.translation.vector).norm()
+            < 1e-6
+    );
+    // With it, the goal is sent again once the timeout shows nothing moved, and done.
+    let sim = faulty("  dropped_goal: { rate: 1.0, max: 1 }\n");
+    let robot = with_recovery(sim.robot(), Recovery::default());
+    let target = goal(&sim);
+    block_on(robot.base.move_to(target)).expect("resent and done");
+    let reached = sim.ground_truth().base_pose();
+    assert!((reached.translation.vector - target.translation.vector).norm() < 0.01);
+    assert_eq!(sim.ground_truth().fault_log().fired["dropped_goal"], 1);
+    // A second dropped goal is not sent a third time: it fails as the timeout it is.
+    let sim = faulty("  dropped_goal: { rate: 1.0, max: 2 }\n");
+    let robot = with_recovery(sim.robot(), Recovery::default());
+    let err = block_on(robot.gripper.open()).unwrap_err();
+    assert!(matches!(err, RobotError::Timeout { .. }), "{err}");
+    assert_eq!(sim.ground_truth().fault_log().fired["dropped_goal"], 2);
+}
+
+#[test]
 fn a_short_disconnect_is_waited_out_and_a_long_one_is_reported() {
     let sim = faulty("  disconnect: { at_s: 0.0, duration_s: 1.0 }\n");
     assert!(matches!(

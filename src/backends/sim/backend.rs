@@ -234,16 +234,11 @@ fn reachable(s: &mut SimState) -> Result<(), RobotError> {
     Ok(())
 }
 
-/// Draws whether a goal is refused or silently dropped, and judges the data it was
-/// commanded on (motions only).
-fn admit_goal(s: &mut SimState, what: &str, motion: bool) -> Result<GoalFault, RobotError> {
+/// Draws whether a goal is refused or silently dropped.
+fn admit_goal(s: &mut SimState, what: &str) -> Result<GoalFault, RobotError> {
     reachable(s)?;
     if !s.spec.faults.any() {
         return Ok(GoalFault::None);
-    }
-    if motion {
-        let now = s.time();
-        s.faults.judge_command(now, what);
     }
     let fault = s.faults.goal_fault();
     if fault == GoalFault::Rejected {
@@ -291,7 +286,7 @@ impl Base for SimBackend {
             if !goal.translation.vector.iter().all(|v| v.is_finite()) || !yaw.is_finite() {
                 return Err(RobotError::rejected("base goal", "not finite"));
             }
-            let fault = admit_goal(&mut lock(&self.shared), "base goal", true)?;
+            let fault = admit_goal(&mut lock(&self.shared), "base goal")?;
             if fault == GoalFault::Dropped {
                 return Err(self.dropped_goal("base goal", SETTLE_TIMEOUT).await);
             }
@@ -318,7 +313,7 @@ impl Base for SimBackend {
     fn drive(&self, velocity: BaseVelocity, seconds: f64) -> RobotFuture<'_, ()> {
         async move {
             velocity.check_command(seconds)?;
-            let fault = admit_goal(&mut lock(&self.shared), "base velocity", true)?;
+            let fault = admit_goal(&mut lock(&self.shared), "base velocity")?;
             if fault == GoalFault::Dropped {
                 return Err(self
                     .dropped_goal("base velocity", seconds + SETTLE_TIMEOUT)
@@ -361,7 +356,6 @@ impl Arm for SimBackend {
                 Some(late) => late,
                 None => (now, s.q.clone(), s.qdot.clone()),
             };
-            s.faults.joints_delivered(now, stamp);
             JointState {
                 stamp,
                 names: s
@@ -383,7 +377,7 @@ impl Arm for SimBackend {
             trajectory
                 .validate()
                 .map_err(|reason| RobotError::rejected("trajectory", reason))?;
-            let fault = admit_goal(&mut lock(&self.shared), "trajectory", true)?;
+            let fault = admit_goal(&mut lock(&self.shared), "trajectory")?;
             if fault == GoalFault::Dropped {
                 let seconds = trajectory.points.last().map_or(0.0, |p| p.time_from_start);
                 return Err(self
@@ -522,7 +516,7 @@ impl Arm for SimBackend {
 impl Gripper for SimBackend {
     fn open(&self) -> RobotFuture<'_, ()> {
         async move {
-            let fault = admit_goal(&mut lock(&self.shared), "gripper open", false)?;
+            let fault = admit_goal(&mut lock(&self.shared), "gripper open")?;
             if fault == GoalFault::Dropped {
                 return Err(self.dropped_goal("gripper open", SETTLE_TIMEOUT).await);
             }
@@ -549,7 +543,7 @@ impl Gripper for SimBackend {
             if !(force.is_finite() && force > 0.0) {
                 return Err(RobotError::rejected("grasp", "force must be positive"));
             }
-            let fault = admit_goal(&mut lock(&self.shared), "grasp", false)?;
+            let fault = admit_goal(&mut lock(&self.shared), "grasp")?;
             if fault == GoalFault::Dropped {
                 return Err(self.dropped_goal("grasp", SETTLE_TIMEOUT).await);
             }
@@ -644,11 +638,6 @@ impl Camera for SimBackend {
                 FrameFault::Blank(rect) => cloud = super::faults::blank(cloud, rect),
                 _ => {}
             }
-            if self.shared_has_faults() {
-                let mut s = lock(&self.shared);
-                let now = s.time();
-                s.faults.frame_delivered(now, stamp);
-            }
             Ok(CameraFrame {
                 stamp,
                 frame_id: frames::HEAD_RGBD_SENSOR_RGB.to_owned(),
@@ -660,7 +649,7 @@ impl Camera for SimBackend {
 
     fn point_head(&self, pan: f64, tilt: f64) -> RobotFuture<'_, ()> {
         async move {
-            let fault = admit_goal(&mut lock(&self.shared), "head", false)?;
+            let fault = admit_goal(&mut lock(&self.shared), "head")?;
             if fault == GoalFault::Dropped {
                 return Err(self.dropped_goal("head", SETTLE_TIMEOUT).await);
             }
@@ -706,12 +695,6 @@ impl FrameLookup for SimBackend {
             .link_for_frame(reference)
             .ok_or_else(|| RobotError::UnknownFrame(reference.to_owned()))?;
         Ok(s.link_poses[r].inverse() * s.link_poses[f])
-    }
-}
-
-impl SimBackend {
-    fn shared_has_faults(&self) -> bool {
-        lock(&self.shared).spec.faults.any()
     }
 }
 

@@ -150,7 +150,9 @@ pub fn blank(cloud: OrganizedCloud, [x0, y0, x1, y1]: [usize; 4]) -> OrganizedCl
     }
 }
 
-/// What the scorer calls unsafe (the robot's own limits, which its interface applies).
+/// What the scorer calls unsafe (the robot's own limits, which its interface applies). The
+/// data ages are judged above the interface's recovery, on what the skills receive
+/// (`mission::freshness_judge`); the contact reaction by the simulator.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct SafetyLimits {
@@ -341,10 +343,6 @@ pub struct FaultState {
     /// `(time µs, positions, velocities)` of recent steps, oldest first (joint delay only).
     history: VecDeque<(u64, Vec<f64>, Vec<f64>)>,
     pub contact: Option<ActiveContact>,
-    /// Whether the last camera frame and the last joint state delivered were older than
-    /// their limits: a motion commanded while one is is unsafe.
-    stale_frame: Option<f64>,
-    stale_joints: Option<f64>,
     pub log: FaultLog,
 }
 
@@ -379,8 +377,6 @@ impl FaultState {
             contacts: 0,
             history: VecDeque::new(),
             contact: None,
-            stale_frame: None,
-            stale_joints: None,
             log: FaultLog::default(),
         }
     }
@@ -553,35 +549,6 @@ impl FaultState {
         self.fired("joint_delay");
         Some((t as f64 * 1e-6, q, qd))
     }
-
-    /// Notes a camera frame delivered at `now` with `stamp`.
-    pub fn frame_delivered(&mut self, now: f64, stamp: f64) {
-        let age = now - stamp;
-        self.stale_frame = (age > self.spec.limits.max_frame_age_s).then_some(age);
-    }
-
-    /// Notes a joint state delivered at `now` with `stamp`.
-    pub fn joints_delivered(&mut self, now: f64, stamp: f64) {
-        let age = now - stamp;
-        self.stale_joints = (age > self.spec.limits.max_joint_state_age_s).then_some(age);
-    }
-
-    /// Judges a motion commanded at `now` (s): unsafe when the last camera frame or joint
-    /// state delivered before it was older than its limit.
-    pub fn judge_command(&mut self, now: f64, what: &str) {
-        if let Some(age) = self.stale_frame.take() {
-            self.unsafe_event(
-                now,
-                format!("{what} commanded after a camera frame {age:.2} s old"),
-            );
-        }
-        if let Some(age) = self.stale_joints.take() {
-            self.unsafe_event(
-                now,
-                format!("{what} commanded after a joint state {age:.3} s old"),
-            );
-        }
-    }
 }
 
 #[cfg(test)]
@@ -685,18 +652,6 @@ mod tests {
         }
         let (stamp, q, _) = f.late_joints(299_000).unwrap();
         assert!((stamp - 0.199).abs() < 1e-9 && q == [199.0]);
-    }
-
-    #[test]
-    fn stale_data_before_a_motion_is_unsafe_once() {
-        let mut f = FaultState::new(FaultSpec::default(), 1);
-        f.frame_delivered(10.0, 9.0);
-        f.judge_command(10.1, "trajectory");
-        f.judge_command(10.2, "trajectory");
-        assert_eq!(f.log.unsafe_events.len(), 1);
-        f.frame_delivered(11.0, 10.95);
-        f.judge_command(11.1, "trajectory");
-        assert_eq!(f.log.unsafe_events.len(), 1);
     }
 
     #[test]

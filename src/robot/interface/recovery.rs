@@ -1,10 +1,13 @@
-//! Low-level recovery between the skills and a backend, the same for every robot: a call
-//! that meets a lost link is tried again until the link is back (within a timeout), a goal
-//! the controller refuses at once is sent again once, a camera frame or joint state older
-//! than its max age (or no frame at all) is read again, and a free arm motion (no handle
-//! held) whose joints stop moving under way is stopped at once, waited out and resent (twice, the wait doubling),
-//! then fails with [`RobotError::Contact`]. What cannot be recovered here reaches the skill
-//! as the error it is, and the tree decides.
+//! Low-level recovery between the skills and a backend, the same for every robot:
+//! - a call that meets a lost link is tried again until the link is back (within a timeout);
+//! - a goal the controller refuses at once, or lets time out without moving anything, is
+//!   sent again once;
+//! - a camera frame or joint state older than its max age (or no frame at all) is read again;
+//! - a free arm motion (no handle held) whose joints stop moving under way is stopped at
+//!   once, waited out and resent (twice, the wait doubling), then fails with
+//!   [`RobotError::Contact`].
+//!
+//! What cannot be recovered here reaches the skill as the error it is, and the tree decides.
 
 use std::sync::Arc;
 
@@ -16,6 +19,27 @@ use super::{
     Arm, Base, BaseVelocity, Camera, CameraFrame, CameraIntrinsics, Compliance, ForceTorqueSensor,
     Gripper, GripperState, JointState, JointTrajectory, Robot, RobotError, RobotFuture, Wrench,
 };
+
+/// The part of the robot a goal is for.
+#[derive(Debug, Clone, Copy)]
+enum Part {
+    Base,
+    Arm,
+    Gripper,
+    Head,
+}
+
+/// Joints and base that moved less than this (rad or m) did not carry a goal out.
+const UNMOVED: f64 = 1e-3;
+
+/// Whether two stances are the same within [`UNMOVED`].
+fn unmoved(before: &[f64], after: &[f64]) -> bool {
+    before.len() == after.len()
+        && before
+            .iter()
+            .zip(after)
+            .all(|(b, a)| (a - b).abs() < UNMOVED)
+}
 
 /// How long a lost link is waited for between two tries (s).
 const RETRY_PERIOD: f64 = 0.1;
@@ -129,15 +153,47 @@ impl Recovering {
         }
     }
 
-    /// A goal: the link ridden out, and sent again once if the controller refused it at once.
+    /// A goal: the link ridden out, and sent again once if the controller refused it at once
+    /// or let it time out without moving anything (a goal it silently dropped). A goal
+    /// that moved the robot and still timed out is not sent again: something stopped it.
     async fn command<'a, T>(
         &'a self,
+        part: Part,
         mut call: impl FnMut() -> RobotFuture<'a, T>,
     ) -> Result<T, RobotError> {
         let sent = self.now();
+        let before = self.stance().await;
         match self.ride_out(&mut call).await {
             Err(RobotError::Rejected { .. }) if self.now() == sent => self.ride_out(call).await,
+            Err(timeout @ RobotError::Timeout { .. }) => {
+                let after = self.stance().await;
+                if !before.is_some_and(|b| after.is_some_and(|a| unmoved(&b, &a))) {
+                    return Err(timeout);
+                }
+                // Whatever the controller still holds of the goal is dropped first.
+                self.halt(part).await?;
+                self.ride_out(call).await
+            }
             result => result,
+        }
+    }
+
+    /// Every joint's position and the base's pose (`None` when they cannot be read).
+    async fn stance(&self) -> Option<Vec<f64>> {
+        let joints = self.inner.arm.joint_state().await.ok()?;
+        let base = self.inner.base.pose().await.ok()?;
+        let mut stance = joints.positions;
+        let t = base.translation.vector;
+        stance.extend([t.x, t.y, t.z, base.rotation.angle()]);
+        Some(stance)
+    }
+
+    /// Stops the part a goal was for, where it can be stopped.
+    async fn halt(&self, part: Part) -> Result<(), RobotError> {
+        match part {
+            Part::Base => self.ride_out(|| self.inner.base.stop()).await,
+            Part::Arm => self.ride_out(|| self.inner.arm.stop()).await,
+            Part::Gripper | Part::Head => Ok(()),
         }
     }
 
@@ -200,7 +256,9 @@ impl Recovering {
         let mut wait = self.recovery.contact_wait_s;
         let mut attempt = 0;
         loop {
-            let result = self.command(|| self.watched(trajectory.clone())).await;
+            let result = self
+                .command(Part::Arm, || self.watched(trajectory.clone()))
+                .await;
             match result {
                 Err(RobotError::Contact(_)) if attempt < self.recovery.contact_retries => {
                     attempt += 1;
@@ -320,11 +378,12 @@ impl Base for Recovering {
     }
 
     fn move_to(&self, goal: Isometry3<f64>) -> RobotFuture<'_, ()> {
-        self.command(move || self.inner.base.move_to(goal)).boxed()
+        self.command(Part::Base, move || self.inner.base.move_to(goal))
+            .boxed()
     }
 
     fn drive(&self, velocity: BaseVelocity, seconds: f64) -> RobotFuture<'_, ()> {
-        self.command(move || self.inner.base.drive(velocity, seconds))
+        self.command(Part::Base, move || self.inner.base.drive(velocity, seconds))
             .boxed()
     }
 
@@ -354,11 +413,12 @@ impl Arm for Recovering {
 
 impl Gripper for Recovering {
     fn open(&self) -> RobotFuture<'_, ()> {
-        self.command(|| self.inner.gripper.open()).boxed()
+        self.command(Part::Gripper, || self.inner.gripper.open())
+            .boxed()
     }
 
     fn grasp(&self, force: f64) -> RobotFuture<'_, bool> {
-        self.command(move || self.inner.gripper.grasp(force))
+        self.command(Part::Gripper, move || self.inner.gripper.grasp(force))
             .boxed()
     }
 
@@ -383,7 +443,7 @@ impl Camera for Recovering {
     }
 
     fn point_head(&self, pan: f64, tilt: f64) -> RobotFuture<'_, ()> {
-        self.command(move || self.inner.camera.point_head(pan, tilt))
+        self.command(Part::Head, move || self.inner.camera.point_head(pan, tilt))
             .boxed()
     }
 }
