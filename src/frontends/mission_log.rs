@@ -1,5 +1,5 @@
-//! The durable record of the missions a server runs (the HTTP API, the ROS 2 action
-//! server), in the semantic map: written as running before a start is acknowledged,
+//! The durable record of the missions a server runs (the HTTP API, the MQTT bridge, the
+//! ROS 2 action server), in the semantic map: written as running before a start is acknowledged,
 //! refreshed with its progress while it runs, replaced by its report when it ends. A server
 //! killed mid-mission leaves the record running; the next server on the same data
 //! directory marks it interrupted as it starts, so the mission is neither forgotten nor
@@ -7,7 +7,7 @@
 
 use std::time::Duration;
 
-use crate::mission::{Executive, Progress};
+use crate::mission::{Executive, Outcome, Progress};
 use crate::semantic_map::{MapError, MissionRecord};
 
 /// How often a running mission's record is refreshed (its last-seen time and progress).
@@ -65,6 +65,50 @@ pub fn finish(executive: &Executive, record: &MissionRecord) -> Result<bool, Map
         .with_map(|m| m.store_mission(record))
         .transpose()
         .map(|stored| stored.is_some())
+}
+
+/// The outcome a finished run's record stores (the HTTP API's status names).
+pub fn outcome_name(outcome: Outcome) -> &'static str {
+    match outcome {
+        Outcome::Success => "success",
+        Outcome::Failure => "failure",
+        Outcome::Cancelled => "cancelled",
+    }
+}
+
+/// The outcome of a run that ended without a report (its runner failed).
+pub const OUTCOME_ERROR: &str = "error";
+
+/// Replaces a mission's running record with how it ended, now. A refusal is only said on
+/// stderr: the server still reports the outcome it has in memory.
+pub fn record_end(
+    executive: &Executive,
+    id: &str,
+    tree: &str,
+    outcome: &str,
+    started_unix: i64,
+    report: serde_json::Value,
+) {
+    let record = MissionRecord {
+        id: id.to_string(),
+        tree: tree.to_string(),
+        outcome: outcome.to_string(),
+        started_unix,
+        finished_unix: unix_now(),
+        report,
+    };
+    if let Err(e) = finish(executive, &record) {
+        eprintln!("mission {id}: report not stored: {e}");
+    }
+}
+
+/// The mission that ended last (interrupted ones included); `Ok(None)` without a map.
+pub fn latest(executive: &Executive) -> Result<Option<MissionRecord>, MapError> {
+    executive
+        .services()
+        .with_map(|m| m.latest_mission())
+        .transpose()
+        .map(Option::flatten)
 }
 
 /// Marks the missions a previous process left running as interrupted and returns them

@@ -17,13 +17,12 @@ use std::time::Duration;
 
 use super::error::ApiError;
 use super::metrics::Metrics;
-use super::state::{unix_now, AppState, MissionEntry, MissionStatus};
+use super::state::{AppState, MissionEntry, MissionStatus};
 use crate::bt::visual::TraceLine;
 use crate::bt::{Observer, Status, TraceEvent};
 use crate::frontends::mission_log;
 use crate::mission::{BusyPolicy, Executive, Mission, MissionError, Outcome, Params, RunOptions};
 use crate::robot::interface::Clock;
-use crate::semantic_map::MissionRecord;
 
 /// How long a preempting request or a cancel waits for the running mission to stop.
 pub const STOP_WAIT: Duration = Duration::from_secs(30);
@@ -76,17 +75,14 @@ fn record_end(
     status: MissionStatus,
     report: serde_json::Value,
 ) {
-    let record = MissionRecord {
-        id: entry.id.clone(),
-        tree: entry.tree.clone(),
-        outcome: status.name().to_string(),
-        started_unix: entry.started_unix,
-        finished_unix: unix_now(),
+    mission_log::record_end(
+        executive,
+        &entry.id,
+        &entry.tree,
+        status.name(),
+        entry.started_unix,
         report,
-    };
-    if let Err(e) = mission_log::finish(executive, &record) {
-        eprintln!("mission {}: report not stored: {e}", entry.id);
-    }
+    );
 }
 
 /// Runs the mission to its end on this (blocking) thread, stores the report, then marks
@@ -270,4 +266,21 @@ pub async fn start(
     state.registry().insert_running(entry.clone());
     launch(state, entry.clone(), mission);
     Ok(entry)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The MQTT bridge records its missions with `mission_log`'s names: they must be these.
+    #[test]
+    fn recorded_outcomes_are_the_status_names() {
+        for outcome in [Outcome::Success, Outcome::Failure, Outcome::Cancelled] {
+            assert_eq!(
+                status_of(outcome).name(),
+                mission_log::outcome_name(outcome)
+            );
+        }
+        assert_eq!(MissionStatus::Error.name(), mission_log::OUTCOME_ERROR);
+    }
 }
