@@ -117,15 +117,18 @@ pub fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
             }
             None => None,
         };
-        let bridge = mqtt.map(|settings| {
-            eprintln!(
-                "Home Assistant over MQTT: broker {}:{}, topics under {}/",
-                settings.host,
-                settings.port,
-                settings.topics.base()
-            );
-            MqttBridge::start(executive.clone(), settings)
-        });
+        let bridge = match mqtt {
+            Some(settings) => {
+                eprintln!(
+                    "Home Assistant over MQTT: broker {}:{}, topics under {}/",
+                    settings.host,
+                    settings.port,
+                    settings.topics.base()
+                );
+                Some(MqttBridge::start(executive.clone(), settings).await)
+            }
+            None => None,
+        };
         eprintln!("serving (Ctrl-C or SIGTERM stops)");
         stop_requested().await?;
         eprintln!("stopping: cancelling any running mission");

@@ -238,7 +238,7 @@ async fn home_assistant_drives_missions_over_a_real_broker() {
     let dir = tempdir("cycle");
     let mut broker = Broker::start(binary, &dir);
     let mut ha = Watcher::connect(broker.port, "home-assistant").await;
-    let bridge = MqttBridge::start(executive(&dir), settings(&broker.url()));
+    let bridge = MqttBridge::start(executive(&dir), settings(&broker.url())).await;
 
     // Discovery: a button per tree, the mission sensor, the cancel button; online.
     let button = ha
@@ -432,7 +432,8 @@ async fn a_broker_with_passwords_admits_jamb_with_its_own_and_not_with_a_wrong_o
                 ..MqttConfig::default()
             },
         ),
-    );
+    )
+    .await;
     tokio::time::sleep(Duration::from_secs(2)).await;
     wrong.shutdown().await;
     while let Ok((topic, payload, _)) = ha.messages.try_recv() {
@@ -452,7 +453,8 @@ async fn a_broker_with_passwords_admits_jamb_with_its_own_and_not_with_a_wrong_o
                 ..MqttConfig::default()
             },
         ),
-    );
+    )
+    .await;
     ha.wait_for("jamb/availability", 30, |_, t| t == "online")
         .await;
     bridge.shutdown().await;
@@ -564,7 +566,8 @@ async fn jamb_connects_over_tls_to_a_broker_it_trusts_and_not_to_one_it_does_not
                 ..MqttConfig::default()
             },
         ),
-    );
+    )
+    .await;
     tokio::time::sleep(Duration::from_secs(2)).await;
     untrusting.shutdown().await;
     while let Ok((topic, payload, _)) = ha.messages.try_recv() {
@@ -582,7 +585,8 @@ async fn jamb_connects_over_tls_to_a_broker_it_trusts_and_not_to_one_it_does_not
                 ..MqttConfig::default()
             },
         ),
-    );
+    )
+    .await;
     ha.wait_for("jamb/availability", 30, |_, t| t == "online")
         .await;
     ha.wait_for("jamb/mission", 10, |v, _| v["state"] == "idle")

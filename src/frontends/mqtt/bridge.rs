@@ -1,6 +1,11 @@
 //! The link itself: one task polls the broker connection (rumqttc reconnects after every
 //! error), republishes discovery, availability and the mission's state on each
 //! connection, and turns start and cancel commands into missions of the executive.
+//!
+//! Each mission is recorded in the semantic map as the HTTP API records its own (see
+//! [`mission_log`]): running before the start is accepted, refreshed while it runs, its
+//! report when it ends. A bridge that starts after a killed one publishes the mission it
+//! left running as `interrupted`, so Home Assistant does not keep showing it running.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -13,8 +18,10 @@ use tokio::task::JoinHandle;
 use super::discovery::configurations;
 use super::messages::{MissionMessage, Response, StartCommand};
 use super::settings::MqttSettings;
+use crate::frontends::mission_log;
 use crate::mission::catalogue::{self, RequestError};
-use crate::mission::{Executive, Mission, MissionReport, RunOptions};
+use crate::mission::{Executive, Mission, MissionHandle, MissionReport, RunOptions};
+use crate::semantic_map::MISSION_INTERRUPTED;
 
 /// How long a retry waits after the connection fails.
 const RECONNECT_WAIT: Duration = Duration::from_secs(1);
@@ -43,14 +50,17 @@ struct Shared {
 }
 
 impl MqttBridge {
-    /// Starts connecting (and reconnecting for as long as the bridge runs).
-    pub fn start(executive: Arc<Executive>, settings: MqttSettings) -> MqttBridge {
+    /// Marks the missions a killed server left running as interrupted (before any command
+    /// can start one), then starts connecting (and reconnecting for as long as the bridge
+    /// runs).
+    pub async fn start(executive: Arc<Executive>, settings: MqttSettings) -> MqttBridge {
+        let first = first_message(&executive).await;
         let (client, events) = AsyncClient::new(settings.options(), 64);
         let shared = Arc::new(Shared {
             executive,
             settings,
             client,
-            last: Mutex::new(MissionMessage::idle()),
+            last: Mutex::new(first),
             stopping: AtomicBool::new(false),
             in_flight: watch::Sender::new(0),
         });
@@ -88,6 +98,33 @@ impl MqttBridge {
         .await;
         let _ = self.stop.send(true);
         let _ = self.task.await;
+    }
+}
+
+/// The mission message published first: the mission that ended last if it was
+/// interrupted (its server was killed while it ran, so the broker may still say
+/// `running`), else `idle`. Marks the missions left running interrupted first; that is
+/// idempotent, so the HTTP API of the same `jamb serve` may have done it already.
+async fn first_message(executive: &Arc<Executive>) -> MissionMessage {
+    let executive = executive.clone();
+    let found = tokio::task::spawn_blocking(move || {
+        mission_log::interrupt_and_log(&executive, "jamb serve")?;
+        mission_log::latest(&executive)
+    })
+    .await;
+    match found {
+        Ok(Ok(Some(record))) if record.outcome == MISSION_INTERRUPTED => {
+            MissionMessage::interrupted(&record)
+        }
+        Ok(Ok(_)) => MissionMessage::idle(),
+        Ok(Err(e)) => {
+            eprintln!("mqtt: the semantic map's mission records: {e}");
+            MissionMessage::idle()
+        }
+        Err(e) => {
+            eprintln!("mqtt: the semantic map's mission records: {e}");
+            MissionMessage::idle()
+        }
     }
 }
 
@@ -252,7 +289,7 @@ async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
     let executive = shared.executive.clone();
     let tree = command.tree.clone();
     let stopping = shared.clone();
-    let started = tokio::task::spawn_blocking(move || -> Result<Mission, Response> {
+    let started = tokio::task::spawn_blocking(move || -> Result<(Mission, i64), Response> {
         let refuse = |e: String, port: Option<String>| Response {
             port,
             ..Response::refused("start", Some(&command.tree), e)
@@ -276,13 +313,25 @@ async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
         if stopping.stopping.load(Ordering::SeqCst) {
             return Err(refuse("jamb is stopping".into(), None));
         }
-        executive
+        let mission = executive
             .start(&command.tree, command.params, options)
-            .map_err(|e| refuse(e.to_string(), None))
+            .map_err(|e| refuse(e.to_string(), None))?;
+        // Durable before the start is accepted, as over HTTP: a server killed from now on
+        // leaves a record the next one reports as interrupted. Refused (the mission
+        // dropped, the robot freed) if it cannot be written, as HTTP refuses it.
+        let started_unix = mission_log::unix_now();
+        if let Err(e) = mission_log::begin(&executive, mission.id(), &command.tree, started_unix) {
+            eprintln!("mqtt: mission {}: not recorded: {e}", mission.id());
+            return Err(refuse(
+                format!("the mission was not started: its record could not be written: {e}"),
+                None,
+            ));
+        }
+        Ok((mission, started_unix))
     })
     .await;
-    let mission = match started {
-        Ok(Ok(mission)) => mission,
+    let (mission, started_unix) = match started {
+        Ok(Ok(started)) => started,
         Ok(Err(refusal)) => return respond(&shared, &refusal).await,
         Err(e) => {
             let refusal = Response::refused("start", Some(&tree), format!("start failed: {e}"));
@@ -297,33 +346,94 @@ async fn start_mission(shared: Arc<Shared>, payload: Vec<u8>) {
         &MissionMessage::running(&id, &tree, &handle.progress()),
     );
     let mut run = tokio::task::spawn_blocking(move || run_to_end(mission));
+    // A zero period would panic the interval; the settings' own checks never give one.
+    let period = shared
+        .settings
+        .progress_period
+        .max(Duration::from_millis(1));
+    let mut progress_due = tokio::time::interval_at(tokio::time::Instant::now() + period, period);
+    let mut seen_due = tokio::time::interval_at(
+        tokio::time::Instant::now() + mission_log::SEEN_EVERY,
+        mission_log::SEEN_EVERY,
+    );
+    for due in [&mut progress_due, &mut seen_due] {
+        due.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    }
     let report = loop {
         tokio::select! {
             ended = &mut run => break ended.ok().flatten(),
-            _ = tokio::time::sleep(shared.settings.progress_period) => {
+            _ = progress_due.tick() => {
                 let message = MissionMessage::running(&id, &tree, &handle.progress());
                 publish_mission(&shared, &message);
             }
+            _ = seen_due.tick() => refresh_record(&shared.executive, &id, &handle).await,
         }
     };
+    let executive = shared.executive.clone();
+    let (record_id, record_tree) = (id.clone(), tree.clone());
     match report {
         Some(report) => {
-            let payload = serde_json::to_string(&report).unwrap_or_default();
+            let json = serde_json::to_value(&report).unwrap_or_else(|e| {
+                serde_json::json!({
+                    "outcome": mission_log::outcome_name(report.outcome),
+                    "error": format!("report not serialisable: {e}"),
+                })
+            });
+            let (outcome, stored) = (mission_log::outcome_name(report.outcome), json.clone());
+            let _ = tokio::task::spawn_blocking(move || {
+                mission_log::record_end(
+                    &executive,
+                    &record_id,
+                    &record_tree,
+                    outcome,
+                    started_unix,
+                    stored,
+                )
+            })
+            .await;
             let sent = shared.client.publish(
                 shared.settings.topics.report(),
                 QoS::AtLeastOnce,
                 true,
-                payload,
+                json.to_string(),
             );
             let _ = tokio::time::timeout(SEND_WAIT, sent).await;
             publish_mission(&shared, &MissionMessage::finished(&id, &tree, &report));
         }
         None => {
+            let why = "the mission runner stopped";
+            let _ = tokio::task::spawn_blocking(move || {
+                mission_log::record_end(
+                    &executive,
+                    &record_id,
+                    &record_tree,
+                    mission_log::OUTCOME_ERROR,
+                    started_unix,
+                    serde_json::json!({ "error": why }),
+                )
+            })
+            .await;
             let mut message = MissionMessage::running(&id, &tree, &handle.progress());
             message.state = "failed";
-            message.failure_message = Some("the mission runner stopped".into());
+            message.failure_message = Some(why.into());
             publish_mission(&shared, &message);
         }
+    }
+}
+
+/// Refreshes a running mission's record with its progress, on a blocking thread (the
+/// tree ticks on its own), so that after a crash it says how far the mission got.
+async fn refresh_record(executive: &Arc<Executive>, id: &str, handle: &MissionHandle) {
+    let (executive, id, progress) = (executive.clone(), id.to_string(), handle.progress());
+    let refreshed = tokio::task::spawn_blocking(move || {
+        mission_log::seen(&executive, &id, &progress)
+            .map_err(|e| format!("mission {id}: progress not stored: {e}"))
+    })
+    .await;
+    match refreshed {
+        Ok(Ok(_)) => {}
+        Ok(Err(e)) => eprintln!("mqtt: {e}"),
+        Err(e) => eprintln!("mqtt: a mission's progress not stored: {e}"),
     }
 }
 

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::mission::{MissionReport, Outcome, Params, Progress};
+use crate::semantic_map::MissionRecord;
 
 /// A start command: the tree by name, its parameters, optionally the tree inside the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -74,7 +75,8 @@ impl Response {
 /// The mission sensor's state and attributes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MissionMessage {
-    /// `idle`, `running`, `succeeded`, `failed` or `cancelled`.
+    /// `idle`, `running`, `succeeded`, `failed`, `cancelled` or `interrupted` (jamb was
+    /// killed while the mission ran; published by the next jamb as it starts).
     pub state: &'static str,
     pub id: Option<String>,
     pub tree: Option<String>,
@@ -118,6 +120,37 @@ impl MissionMessage {
         }
     }
 
+    /// A mission its server stopped (was killed) while it ran, from its record as the next
+    /// server marked it interrupted: its last recorded progress, and why it has no report.
+    pub fn interrupted(record: &MissionRecord) -> Self {
+        let report = &record.report;
+        let text = |key: &str| {
+            report
+                .get(key)
+                .and_then(|v| v.as_str())
+                .filter(|s| !s.is_empty())
+                .map(str::to_string)
+        };
+        let recoveries = report
+            .get("recoveries")
+            .and_then(|v| v.as_u64())
+            .map_or(0, |n| n.min(u64::from(u32::MAX)) as u32);
+        MissionMessage {
+            state: "interrupted",
+            id: Some(record.id.clone()),
+            tree: Some(record.tree.clone()),
+            active_node: text("active_path"),
+            phase: text("phase"),
+            recoveries,
+            robot_time_s: report.get("time_s").and_then(|v| v.as_f64()),
+            failure_reason: None,
+            failure_message: Some(format!(
+                "interrupted: jamb stopped while the mission ran, {} s after its start; it has no report",
+                record.finished_unix - record.started_unix
+            )),
+        }
+    }
+
     /// A mission that has ended with `report`.
     pub fn finished(id: &str, tree: &str, report: &MissionReport) -> Self {
         MissionMessage {
@@ -158,5 +191,44 @@ mod tests {
         ] {
             assert!(StartCommand::parse(bad).is_err(), "{bad:?}");
         }
+    }
+
+    #[test]
+    fn an_interrupted_record_is_published_with_its_last_progress() {
+        let record = MissionRecord {
+            id: "m-7".into(),
+            tree: "open_door".into(),
+            outcome: "interrupted".into(),
+            started_unix: 100,
+            finished_unix: 112,
+            report: serde_json::json!({
+                "active_path": "OpenDoor/Grasp", "last_event": "e", "recoveries": 2,
+                "ticks": 300, "phase": "", "time_s": 41.5
+            }),
+        };
+        let m = MissionMessage::interrupted(&record);
+        assert_eq!(m.state, "interrupted");
+        assert_eq!(
+            (m.id.as_deref(), m.tree.as_deref()),
+            (Some("m-7"), Some("open_door"))
+        );
+        assert_eq!(m.active_node.as_deref(), Some("OpenDoor/Grasp"));
+        assert_eq!(
+            (m.phase, m.recoveries, m.robot_time_s),
+            (None, 2, Some(41.5))
+        );
+        let why = m.failure_message.unwrap();
+        assert!(why.contains("stopped while the mission ran"), "{why}");
+        assert!(why.contains("12 s after its start"), "{why}");
+        // A record with no progress in it (or a foreign one) still makes a message.
+        let bare = MissionRecord {
+            report: serde_json::Value::Null,
+            ..record
+        };
+        let m = MissionMessage::interrupted(&bare);
+        assert_eq!(
+            (m.state, m.recoveries, m.robot_time_s),
+            ("interrupted", 0, None)
+        );
     }
 }
