@@ -1,6 +1,7 @@
 //! Every integration test in one binary: one link of the whole crate instead
 //! of one per file keeps `cargo test` fast on small machines.
 
+mod mqtt_support;
 mod ros2_support;
 mod sim_support;
 
