@@ -1,6 +1,8 @@
 //! `jamb serve --http` killed with SIGKILL mid-mission loses nothing: the restarted server
 //! reports the killed mission as `interrupted` (with how far it got), the semantic map
-//! passes SQLite's integrity check, and a new mission runs to success.
+//! passes SQLite's integrity check, and a new mission runs to success. The same for a
+//! goal of the ROS 2 server, and for a mission started over MQTT (the restarted bridge
+//! publishes it `interrupted` on its retained mission topic).
 //!
 //! The real binary runs on a scratch data directory and a free port, on the built-in
 //! simulator (unpaced, so the missions take little wall time).
@@ -337,4 +339,128 @@ fn a_goal_killed_with_the_ros2_server_is_marked_interrupted_after_a_restart() {
         map.mission(&record.id).unwrap().map(|m| m.outcome),
         Some("interrupted".into())
     );
+}
+
+/// A running `jamb serve --mqtt URL`, killed (SIGKILL) when dropped. Its log goes to
+/// `log`, for the failure messages.
+struct MqttServe(Child);
+
+impl MqttServe {
+    fn start(config: &Path, url: &str, log: &Path) -> MqttServe {
+        let log = std::fs::File::create(log).unwrap();
+        let child = Command::new(env!("CARGO_BIN_EXE_jamb"))
+            .args(["serve", "--mqtt", url, "--config"])
+            .arg(config)
+            .env_remove("JAMB_DATA_DIR")
+            .env_remove("JAMB_CONFIG")
+            .env_remove("JAMB_MQTT_PASSWORD")
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(log)
+            .spawn()
+            .expect("jamb serve starts");
+        MqttServe(child)
+    }
+}
+
+impl Drop for MqttServe {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// Over MQTT: a mission started from Home Assistant, its server killed with SIGKILL while
+/// it runs, is published `interrupted` (same id) by the restarted server on the retained
+/// mission topic, which the broker kept saying `running`; the map holds it interrupted.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_mission_started_over_mqtt_and_killed_is_published_interrupted_after_a_restart() {
+    use super::mqtt_support::{mosquitto, Broker, Watcher};
+
+    let Some(binary) = mosquitto() else {
+        eprintln!("skipped: mosquitto is not installed (apt-get install mosquitto)");
+        return;
+    };
+    let dir = scratch("mqtt");
+    let config = config_in(&dir);
+    let broker = Broker::start(binary, &dir);
+    let log = |n: &str| std::fs::read_to_string(dir.join(n)).unwrap_or_default();
+
+    let mut ha = Watcher::connect(broker.port, "home-assistant").await;
+    let server = MqttServe::start(&config, &broker.url(), &dir.join("first.log"));
+    // Announced (after subscribing to the commands): nothing has run yet.
+    ha.wait_for("jamb/mission", 60, |v, _| v["state"] == "idle")
+        .await;
+    ha.send("jamb/start", br#"{"tree": "keep_moving"}"#).await;
+    let accepted = ha
+        .wait_for("jamb/response", 10, |v, _| v["command"] == "start")
+        .await;
+    assert_eq!(
+        accepted["accepted"],
+        true,
+        "{accepted}\n{}",
+        log("first.log")
+    );
+    let id = accepted["id"].as_str().unwrap().to_string();
+    ha.wait_for("jamb/mission", 10, |v, _| {
+        v["state"] == "running" && v["id"] == id.as_str()
+    })
+    .await;
+    // Recorded as running when accepted, then refreshed with its progress.
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        let record = SemanticMap::open_in(dir.join("data"))
+            .unwrap()
+            .mission(&id)
+            .unwrap();
+        let record = record.unwrap_or_else(|| panic!("mission {id} not recorded"));
+        assert_eq!(record.outcome, "running");
+        assert_eq!(record.tree, "keep_moving");
+        if record.report["ticks"].as_u64() > Some(0) {
+            break;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "never refreshed: {}",
+            record.report
+        );
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    // Dropping the server kills it with SIGKILL.
+    drop(server);
+
+    let mut fresh = Watcher::connect(broker.port, "home-assistant-2").await;
+    let _server = MqttServe::start(&config, &broker.url(), &dir.join("second.log"));
+    let interrupted = fresh
+        .wait_for("jamb/mission", 60, |v, _| v["state"] != "running")
+        .await;
+    assert_eq!(interrupted["state"], "interrupted", "{interrupted}");
+    assert_eq!(interrupted["id"], id.as_str());
+    assert_eq!(interrupted["tree"], "keep_moving");
+    assert!(
+        interrupted["failure_message"]
+            .as_str()
+            .is_some_and(|m| m.contains("stopped while the mission ran")),
+        "{interrupted}"
+    );
+    let map = SemanticMap::open_in(dir.join("data")).unwrap();
+    map.integrity_check().unwrap();
+    let record = map
+        .mission(&id)
+        .unwrap()
+        .expect("the killed mission's record");
+    assert_eq!(record.outcome, "interrupted");
+    assert!(
+        record.report["ticks"].as_u64() > Some(0),
+        "{}",
+        record.report
+    );
+    assert!(
+        log("second.log").contains("was interrupted"),
+        "{}",
+        log("second.log")
+    );
+    drop(map);
+    drop(_server);
+    let _ = std::fs::remove_dir_all(&dir);
 }
