@@ -112,11 +112,17 @@ pub fn latest(executive: &Executive) -> Result<Option<MissionRecord>, MapError> 
 }
 
 /// Marks the missions a previous process left running as interrupted and returns them
-/// (none without a map). Call it once, as a server starts, before it takes missions.
+/// (none without a map). Each server calls it as it starts; a mission this process runs
+/// already is left alone, so `serve --http --mqtt` may call it twice.
 pub fn interrupt_left_running(executive: &Executive) -> Result<Vec<MissionRecord>, MapError> {
     executive
         .services()
-        .with_map(|m| m.interrupt_running_missions())
+        // Under the map's lock: a mission of this process that has taken the robot is
+        // excluded, and one that takes it after this look records its start only after.
+        .with_map(|m| {
+            let current = executive.running().map(|r| r.id().to_string());
+            m.interrupt_running_missions(current.as_deref())
+        })
         .transpose()
         .map(Option::unwrap_or_default)
 }

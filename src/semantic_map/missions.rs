@@ -106,22 +106,26 @@ impl SemanticMap {
     }
 
     /// Marks every mission still [`MISSION_RUNNING`] as [`MISSION_INTERRUPTED`] (their last-seen time
-    /// stays), in one transaction, and returns them. A server calls it as it starts: no
-    /// mission of a previous process can still be running.
-    pub fn interrupt_running_missions(&mut self) -> Result<Vec<MissionRecord>, MapError> {
+    /// stays), in one transaction, and returns them; `except` names the mission this process
+    /// runs now, if any, which is left running. A server calls it as it starts: no mission
+    /// of a previous process can still be running.
+    pub fn interrupt_running_missions(
+        &mut self,
+        except: Option<&str>,
+    ) -> Result<Vec<MissionRecord>, MapError> {
         let tx = self.conn.transaction()?;
         let rows = {
             let mut select = tx.prepare(&format!(
-                "SELECT {COLUMNS} FROM missions WHERE outcome = ?1 ORDER BY started_unix, rowid"
+                "SELECT {COLUMNS} FROM missions WHERE outcome = ?1 AND id IS NOT ?2 ORDER BY started_unix, rowid"
             ))?;
             let rows = select
-                .query_map([MISSION_RUNNING], from_row)?
+                .query_map(params![MISSION_RUNNING, except], from_row)?
                 .collect::<Result<Vec<_>, _>>()?;
             rows
         };
         tx.execute(
-            "UPDATE missions SET outcome = ?1 WHERE outcome = ?2",
-            params![MISSION_INTERRUPTED, MISSION_RUNNING],
+            "UPDATE missions SET outcome = ?1 WHERE outcome = ?2 AND id IS NOT ?3",
+            params![MISSION_INTERRUPTED, MISSION_RUNNING, except],
         )?;
         tx.commit()?;
         rows.into_iter()
@@ -273,7 +277,12 @@ mod tests {
         drop(map);
 
         let mut map = SemanticMap::open_in(&dir).unwrap();
-        let interrupted = map.interrupt_running_missions().unwrap();
+        // The mission this process runs is not taken for one a killed process left.
+        assert!(map
+            .interrupt_running_missions(Some("k"))
+            .unwrap()
+            .is_empty());
+        let interrupted = map.interrupt_running_missions(None).unwrap();
         assert_eq!(interrupted.len(), 1);
         let k = map.mission("k").unwrap().unwrap();
         assert_eq!(interrupted[0], k);
@@ -283,7 +292,7 @@ mod tests {
         // A finished mission is left alone, and an interrupted one is no longer updated.
         assert_eq!(map.mission("done").unwrap(), Some(record("done", 12)));
         assert!(!map.mission_seen("k", 20, &start).unwrap());
-        assert!(map.interrupt_running_missions().unwrap().is_empty());
+        assert!(map.interrupt_running_missions(None).unwrap().is_empty());
         assert_eq!(
             map.latest_mission().unwrap().map(|m| m.id),
             Some("k".into())
