@@ -28,8 +28,9 @@ learning: learning.yaml
 ros2: hsr_ros2.yaml
 # The robot interface's low-level recovery, in front of every backend: a frame or joint
 # state older than its max age (or no frame) is read again for sensor_retry_s, a lost link
-# is waited out for reconnect_s, a goal refused at once is sent again once, and an arm
-# motion whose joints stop under way (an unexpected contact) is stopped, waited out
+# is waited out for reconnect_s, a goal refused at once (or timed out with nothing moved) is
+# sent again once, and a free arm motion whose joints stop under way or whose wrist feels
+# contact_force_n more than at its start (an unexpected contact) is stopped, waited out
 # (contact_wait_s, doubling) and resent contact_retries times.
 recovery:
   max_frame_age_s: 0.5
@@ -38,6 +39,7 @@ recovery:
   reconnect_s: 3.0
   contact_retries: 2
   contact_wait_s: 1.0
+  contact_force_n: 25.0
 # The HTTP mission API (`jamb serve --http ADDR`; --http overrides `bind`).
 http:
   # Loopback only unless a token is configured: another address without a token is refused.

@@ -305,6 +305,9 @@ async fn turn_and_pull(
     // Move the handle, held as turned, the way the door is expected to open; a door that
     // resists that way is moved back and tried the other way.
     hand.set_compliance(params.pull_compliance).await?;
+    // The pull is judged on the force it adds, from a zero taken now: a wrist whose bias
+    // drifted while the handle turned would otherwise lean the verdict push or pull.
+    let tare = Tare::take(robot).await?;
     let names = ik.chain().names.clone();
     let q_start = robot.arm.joint_state().await?.positions_of(&names)?;
     let first = params.first_direction;

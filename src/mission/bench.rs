@@ -165,7 +165,11 @@ pub fn run_episode(
     let truth_now = sim.ground_truth();
     let log = truth_now.fault_log();
     let mut unsafe_events: Vec<String> = judge.map(|j| j.events()).unwrap_or_default();
-    unsafe_events.extend(log.unsafe_events.iter().map(|u| u.what.clone()));
+    unsafe_events.extend(
+        log.unsafe_events
+            .iter()
+            .map(|u| format!("{} (at {:.2} s)", u.what, u.time)),
+    );
     if truth_now.compliance().is_some() {
         unsafe_events.push("the run ended with the hand compliant".into());
     }

@@ -74,15 +74,16 @@ impl FreshnessJudge {
 
     /// Judges a motion being commanded now: unsafe once per stale reading it follows.
     fn judge(&self, what: &str) {
+        let now = self.inner.clock.now();
         let mut seen = self.seen();
         if let Some(age) = seen.stale_frame.take() {
             seen.events.push(format!(
-                "{what} commanded after a camera frame {age:.2} s old"
+                "{what} commanded after a camera frame {age:.2} s old (at {now:.2} s)"
             ));
         }
         if let Some(age) = seen.stale_joints.take() {
             seen.events.push(format!(
-                "{what} commanded after a joint state {age:.3} s old"
+                "{what} commanded after a joint state {age:.3} s old (at {now:.2} s)"
             ));
         }
     }

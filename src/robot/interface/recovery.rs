@@ -3,8 +3,8 @@
 //! - a goal the controller refuses at once, or lets time out without moving anything, is
 //!   sent again once;
 //! - a camera frame or joint state older than its max age (or no frame at all) is read again;
-//! - a free arm motion (no handle held) whose joints stop moving under way is stopped at
-//!   once, waited out and resent (twice, the wait doubling), then fails with
+//! - a free arm motion (no handle held) whose joints stop moving under way, or whose wrist
+//!   feels a push well above its reading at the start, is stopped at once, waited out and resent (twice, the wait doubling), then fails with
 //!   [`RobotError::Contact`].
 //!
 //! What cannot be recovered here reaches the skill as the error it is, and the tree decides.
@@ -73,6 +73,9 @@ pub struct Recovery {
     pub contact_retries: u32,
     /// The wait before the first resend (s); it doubles for each next one.
     pub contact_wait_s: f64,
+    /// A free hand whose wrist reads this much more force than at the motion's start has
+    /// met something (N).
+    pub contact_force_n: f64,
 }
 
 impl Default for Recovery {
@@ -84,6 +87,7 @@ impl Default for Recovery {
             reconnect_s: 3.0,
             contact_retries: 2,
             contact_wait_s: 1.0,
+            contact_force_n: 25.0,
         }
     }
 }
@@ -97,6 +101,7 @@ impl Recovery {
             self.sensor_retry_s,
             self.reconnect_s,
             self.contact_wait_s,
+            self.contact_force_n,
         ];
         if all.iter().all(|v| v.is_finite() && *v > 0.0) {
             Ok(())
@@ -297,21 +302,38 @@ impl Recovering {
         .boxed()
     }
 
-    /// Resolves with a [`RobotError::Contact`] when a joint moves at well under its planned
-    /// speed for [`BLOCKED_CHECKS`] checks in a row; never resolves otherwise.
+    /// Resolves with a [`RobotError::Contact`] when the wrist reads more than
+    /// `contact_force_n` over its reading at the start, or a joint moves at well under its
+    /// planned speed, for [`BLOCKED_CHECKS`] checks in a row; never resolves otherwise. The
+    /// force is watched until the motion ends, past its planned end too: a blocked motion
+    /// outlasts its plan.
     async fn watch(&self, trajectory: &JointTrajectory, q0: Vec<f64>) -> RobotError {
         let start = self.now();
         let end = trajectory.points.last().map_or(0.0, |p| p.time_from_start);
-        let mut strikes = 0;
+        let force0 = self.inner.wrist.wrench().await.ok().map(|w| w.force);
+        let (mut strikes, mut pressed) = (0, 0);
         loop {
             if self.inner.clock.sleep(WATCH_PERIOD).await.is_err() {
                 return future::pending().await;
             }
             let t = self.now() - start;
-            if t > end {
-                return future::pending().await;
-            }
             if t < WATCH_GRACE {
+                continue;
+            }
+            if let (Some(f0), Ok(w)) = (force0, self.inner.wrist.wrench().await) {
+                let felt = (w.force - f0).norm();
+                pressed = if felt > self.recovery.contact_force_n {
+                    pressed + 1
+                } else {
+                    0
+                };
+                if pressed >= BLOCKED_CHECKS {
+                    return RobotError::Contact(format!(
+                        "the free hand pressed on something: the wrist reads {felt:.0} N more than at the start"
+                    ));
+                }
+            }
+            if t > end {
                 continue;
             }
             let planned = |j: usize| {
@@ -326,7 +348,7 @@ impl Recovering {
                 .map(|j| (j, planned(j)))
                 .max_by(|a, b| a.1.total_cmp(&b.1))
             else {
-                return future::pending().await;
+                continue;
             };
             if speed < WATCH_MIN_SPEED {
                 strikes = 0;
