@@ -720,6 +720,146 @@ fn short() {
     println!();
 }
 
+/// The spread between single openings of each parameter of the door's posterior, in the
+/// first opening's chart: what the per-visit repeatability floor
+/// (`VISIT_FLOOR_HINGE_M`, `VISIT_FLOOR_RADIUS_M`, `VISIT_FLOOR_RAD`) is calibrated
+/// against.
+fn print_spread(singles: &[DoorPosterior]) {
+    let Some(first) = singles.first() else {
+        return;
+    };
+    let means: Vec<Vec<f64>> = singles
+        .iter()
+        .filter_map(|s| s.mean_in_chart_of(first))
+        .collect();
+    let names: &[&str] = if first.mean.len() == 6 {
+        &["p₁ (m)", "p₂ (m)", "t₁ (°)", "t₂ (°)", "r (m)", "h (m)"]
+    } else {
+        &["t₁ (°)", "t₂ (°)"]
+    };
+    let angle = |name: &str| name.ends_with("(°)");
+    let cells: Vec<String> = names
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let v: Vec<f64> = means.iter().map(|m| m[i]).collect();
+            let (sd, own) = (
+                std_dev(&v),
+                mean(&singles.iter().map(|s| s.sd(i)).collect::<Vec<_>>()),
+            );
+            if angle(name) {
+                format!(
+                    "{name}: {:.2}° (own sd {:.2}°)",
+                    sd.to_degrees(),
+                    own.to_degrees()
+                )
+            } else {
+                format!("{name}: {:.4} (own sd {:.4})", sd, own)
+            }
+        })
+        .collect();
+    println!(
+        "between-opening sd (population) of each parameter, {} openings: {}",
+        means.len(),
+        cells.join(", ")
+    );
+}
+
+/// The spread of single-opening radii of `dir`'s recordings fitted with `fit` (the
+/// revolute candidate of each): `(mean, sd, min, max)`.
+fn radius_spread(
+    root: &str,
+    dir: &str,
+    fit: impl Fn(&[Vector3<f64>]) -> Option<f64>,
+) -> (f64, f64, f64, f64) {
+    let radii: Vec<f64> = (1..=10)
+        .filter_map(|i| {
+            let path = format!("{root}/{dir}/{i:03}.log");
+            let t = read_trajectory(std::path::Path::new(&path)).ok()?;
+            fit(&t.positions)
+        })
+        .collect();
+    let lo = radii.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = radii.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (mean(&radii), std_dev(&radii), lo, hi)
+}
+
+/// The recording's own noise: the robust scale of the residuals to `model` (a distance
+/// off a curve in 3-D is Rayleigh-distributed, median `σ √(2 ln 2)`).
+fn residual_sigma(model: &ArticulationModel, points: &[Vector3<f64>]) -> f64 {
+    let r = sorted(points.iter().map(|p| model.residual(p)).collect());
+    percentile(&r, 0.5) / (2.0 * std::f64::consts::LN_2).sqrt()
+}
+
+/// Single-opening radius spread of the cabinet's recordings, by fitting method.
+fn radius_fits(root: &str) {
+    if !std::path::Path::new(root).exists() {
+        return;
+    }
+    println!("## single-opening radius spread by fit (cabinet_one, revolute candidate)\n");
+    println!("| fit | mean | sd | range | spread |\n|---|---|---|---|---|");
+    let revolute = |points: &[Vector3<f64>], params: &FitParams| {
+        learn(points, params)
+            .ok()?
+            .candidate(ModelKind::Revolute)
+            .and_then(|c| radius_of(&c.fit.model))
+    };
+    let rows: Vec<(&str, Box<dyn Fn(&[Vector3<f64>]) -> Option<f64>>)> = vec![
+        (
+            "default (σ = 5 mm)",
+            Box::new(|p: &[Vector3<f64>]| revolute(p, &FitParams::default())),
+        ),
+        (
+            "σ = 2 mm",
+            Box::new(|p: &[Vector3<f64>]| {
+                revolute(
+                    p,
+                    &FitParams {
+                        sigma: 0.002,
+                        ..FitParams::default()
+                    },
+                )
+            }),
+        ),
+        (
+            "σ = 10 mm",
+            Box::new(|p: &[Vector3<f64>]| {
+                revolute(
+                    p,
+                    &FitParams {
+                        sigma: 0.01,
+                        ..FitParams::default()
+                    },
+                )
+            }),
+        ),
+        (
+            "σ from the recording's residuals, refitted",
+            Box::new(|p: &[Vector3<f64>]| {
+                let first = learn(p, &FitParams::default()).ok()?;
+                let model = first.candidate(ModelKind::Revolute)?.fit.model;
+                let sigma = residual_sigma(&model, p).clamp(0.001, 0.02);
+                revolute(
+                    p,
+                    &FitParams {
+                        sigma,
+                        ..FitParams::default()
+                    },
+                )
+            }),
+        ),
+    ];
+    for (label, fit) in rows {
+        let (m, sd, lo, hi) = radius_spread(root, "cabinet_one", fit);
+        println!(
+            "| {label} | {m:.4} m | {:.2} cm | {lo:.4}–{hi:.4} m | {:.1} cm |",
+            sd * 100.0,
+            (hi - lo) * 100.0
+        );
+    }
+    println!();
+}
+
 fn visits() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/articulation");
     if !std::path::Path::new(root).exists() {
@@ -736,6 +876,8 @@ fn visits() {
         let mut posterior: Option<DoorPosterior> = None;
         let mut radii = Vec::new();
         let mut axes = Vec::new();
+        let mut singles: Vec<DoorPosterior> = Vec::new();
+        let mut agreed = 0;
         for i in 1..=10 {
             let path = format!("{root}/{dir}/{i:03}.log");
             let t = read_trajectory(std::path::Path::new(&path)).unwrap();
@@ -755,6 +897,13 @@ fn visits() {
                 radii.push(r);
             }
             axes.push(own.axis());
+            singles.push(own.clone());
+            if posterior
+                .as_ref()
+                .is_some_and(|p| p.agrees_with(&own, Geometry::Axis))
+            {
+                agreed += 1;
+            }
             let agrees = posterior.as_ref().map_or("first".to_string(), |p| {
                 format!(
                     "{} (d² {:.1})",
@@ -791,6 +940,12 @@ fn visits() {
             println!("| {i:03} | {single} | {agrees} | {radius} | {hinge} | {tilt} |");
         }
         let p = posterior.expect("at least one opening");
+        println!(
+            "\n{} of {} openings after the first agree with the running posterior (χ² 0.999)",
+            agreed,
+            singles.len().saturating_sub(1)
+        );
+        print_spread(&singles);
         if !radii.is_empty() {
             let (lo, hi) = (
                 radii.iter().copied().fold(f64::INFINITY, f64::min),
@@ -851,5 +1006,9 @@ fn main() {
     }
     if run("visits") {
         visits();
+        radius_fits(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../shared/data/articulation"
+        ));
     }
 }

@@ -19,11 +19,40 @@ use serde::{Deserialize, Serialize};
 
 use super::models::{ArticulationModel, ModelKind};
 
-/// Repeatability of a door between visits that no single fit sees (a grasp that slips, the
-/// robot's localisation): added to each visit's variance, so that many visits do not claim
-/// more than this. Metres for positions, radians for tilts.
-pub const VISIT_FLOOR_M: f64 = 0.003;
-pub const VISIT_FLOOR_RAD: f64 = 0.005;
+/// Repeatability of a door between visits that no single fit sees, added to each visit's
+/// variance: a new opening is compared with the door's posterior at the spread real
+/// openings show, and many visits claim no more than `floor / √visits`.
+///
+/// Calibrated on the real repeated openings of `../shared/data/articulation/` (`cargo
+/// bench --bench learning -- visits` prints each parameter's standard deviation between
+/// openings beside the fits' own): the fits' `σ²(JᵀJ)⁻¹` claim 3 mm and a few tenths of a
+/// degree, the openings of one door differ by far more, in three groups of different
+/// causes. Where the hinge is (its crossing `p₁, p₂`, the grasp's height `h`): sd 4.4, 5.1
+/// and 2.5 cm between the cabinet's ten openings, the door seen from another place each
+/// time (in the mission: the robot's localisation between visits).
+pub const VISIT_FLOOR_HINGE_M: f64 = 0.045;
+/// Where the hand held the lever (the radius `r`): sd 1.2 cm between the cabinet's openings.
+pub const VISIT_FLOOR_RADIUS_M: f64 = 0.012;
+/// The axis' tilts, radians (3°): sd 1.7° and 2.6° for the cabinet's hinge, 2.1° and 0.6° for
+/// the drawer's slide.
+pub const VISIT_FLOOR_RAD: f64 = 0.052;
+
+/// The per-parameter repeatability floor of a posterior of `kind`: metres for the
+/// hinge's crossing, the radius and the grasp height, radians for tilts.
+fn visit_floors(kind: ModelKind) -> Vec<f64> {
+    match kind {
+        ModelKind::Revolute => vec![
+            VISIT_FLOOR_HINGE_M,
+            VISIT_FLOOR_HINGE_M,
+            VISIT_FLOOR_RAD,
+            VISIT_FLOOR_RAD,
+            VISIT_FLOOR_RADIUS_M,
+            VISIT_FLOOR_HINGE_M,
+        ],
+        ModelKind::Prismatic => vec![VISIT_FLOOR_RAD; 2],
+        ModelKind::Rigid => Vec::new(),
+    }
+}
 
 /// `χ²` quantiles at 0.999 for 2, 3 and 4 degrees of freedom: geometry farther than this
 /// (Mahalanobis) is another door.
@@ -201,21 +230,13 @@ impl DoorPosterior {
                         .collect::<Vec<f64>>()
                 };
                 let cov = covariance(&theta, residuals, sigma)?;
-                let floors = [
-                    VISIT_FLOOR_M,
-                    VISIT_FLOOR_M,
-                    VISIT_FLOOR_RAD,
-                    VISIT_FLOOR_RAD,
-                    VISIT_FLOOR_M,
-                    VISIT_FLOOR_M,
-                ];
                 Some(Self::with_floors(
                     ModelKind::Revolute,
                     reference,
                     e.0,
                     &theta,
                     cov,
-                    &floors,
+                    &visit_floors(ModelKind::Revolute),
                 ))
             }
             ArticulationModel::Prismatic { origin, direction } => {
@@ -243,7 +264,7 @@ impl DoorPosterior {
                     e.0,
                     &theta[..2],
                     marginal,
-                    &[VISIT_FLOOR_RAD; 2],
+                    &visit_floors(ModelKind::Prismatic),
                 ))
             }
         }
@@ -373,11 +394,26 @@ impl DoorPosterior {
             .is_some_and(|d2| d2 <= CHI2_999[self.compared(geometry).len()])
     }
 
-    /// True when every compared parameter is known to [`DETERMINED_SD`].
+    /// True when the openings' own data know every compared parameter to
+    /// [`DETERMINED_SD`]. The repeatability floor is taken out first (its share of the
+    /// variance, `floor² / visits`): it is there however long the arc, and it says how
+    /// much a door moves between visits, not whether the data placed the hinge.
     pub fn is_determined(&self, geometry: Geometry) -> bool {
-        self.compared(geometry)
-            .iter()
-            .all(|&i| self.sd(i) <= DETERMINED_SD)
+        let floors = visit_floors(self.kind);
+        self.compared(geometry).iter().all(|&i| {
+            let floor = floors.get(i).copied().unwrap_or(0.0);
+            let own =
+                self.covariance[i * self.dim() + i] - floor * floor / self.visits.max(1) as f64;
+            own.max(0.0).sqrt() <= DETERMINED_SD
+        })
+    }
+
+    /// This posterior's mean in `other`'s chart (its reference and tangent basis): the
+    /// parameters of two openings compared component by component.
+    pub fn mean_in_chart_of(&self, other: &DoorPosterior) -> Option<Vec<f64>> {
+        other
+            .in_chart_of(self)
+            .map(|(mean, _)| mean.as_slice().to_vec())
     }
 
     /// `model` (same kind, same frame) with its geometry replaced by this posterior's
@@ -505,9 +541,10 @@ mod tests {
         assert!(fused.sd(0) < a.sd(0) && fused.sd(4) < a.sd(4), "{fused:?}");
         let (r, _) = fused.radius().unwrap();
         assert!(r > 0.75 && r < 0.79, "{r}");
-        // Another hinge 10 cm away is another door.
+        // Another hinge 40 cm away is another door (closer than a few repeatability
+        // floors, `VISIT_FLOOR_HINGE_M`, one visit cannot tell).
         let elsewhere = ArticulationModel::Revolute {
-            center: Vector3::new(1.1, 2.0, 1.0),
+            center: Vector3::new(1.4, 2.0, 1.0),
             axis: Vector3::z(),
             radius: 0.75,
             reference: Vector3::x(),

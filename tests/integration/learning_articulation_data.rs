@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use jamb::learning::trajectory::read_trajectory;
-use jamb::learning::{learn, ArticulationModel, FitParams, ModelKind};
+use jamb::learning::{learn, ArticulationModel, DoorPosterior, FitParams, Geometry, ModelKind};
 use nalgebra::Vector3;
 
 fn data_dir() -> Option<PathBuf> {
@@ -106,4 +106,43 @@ fn drawer_openings_report() {
     println!("{prismatic}/10 drawer openings classified prismatic");
     // Opening 004 is bowed by 2–3 cm and reads as revolute (docs/learning.md).
     assert!(prismatic >= 9, "the drawer openings must read as prismatic");
+}
+
+/// Repeated openings of one real mechanism refine one posterior: with the per-visit
+/// repeatability floor, a later opening agrees with the posterior of the earlier ones
+/// (χ² 0.999), as `RecordSemanticMap` needs to refine the door instead of starting again,
+/// and the radius' uncertainty shrinks with visits.
+#[test]
+fn repeated_openings_agree_with_the_door_posterior() {
+    let Some(dir) = data_dir() else { return };
+    let params = FitParams::default();
+    for (name, kind) in [
+        ("cabinet_one", ModelKind::Revolute),
+        ("drawer_one", ModelKind::Prismatic),
+    ] {
+        let mut posterior: Option<DoorPosterior> = None;
+        let (mut agreed, mut compared) = (0, 0);
+        for points in openings(&dir, name) {
+            let sel = learn(&points, &params).unwrap();
+            let model = sel.candidate(kind).expect("fitted").fit.model;
+            let own = DoorPosterior::from_fit(&model, &points, params.sigma, &Vector3::x())
+                .expect("determined");
+            posterior = Some(match posterior {
+                Some(p) => {
+                    compared += 1;
+                    agreed += usize::from(p.agrees_with(&own, Geometry::Axis));
+                    p.fused(&own).expect("fused")
+                }
+                None => own,
+            });
+        }
+        println!("{name}: {agreed} of {compared} later openings agree");
+        assert!(
+            agreed * 10 >= compared * 8,
+            "{name}: {agreed} of {compared}"
+        );
+        if let Some((_, sd)) = posterior.unwrap().radius() {
+            assert!(sd < 0.006, "radius sd {sd} after ten openings");
+        }
+    }
 }
