@@ -57,8 +57,10 @@ pub enum BenchWhat {
         #[arg(long, value_name = "SEED")]
         print_world: Option<u64>,
         /// Which doors to draw: `homes` (push doors and closers among them), `thesis` (the
-        /// same episodes, every door pulled and none self-closing) or `doorways` (room doors
-        /// in walls, scored by the arrival beyond them). Default: `doorways` for a
+        /// same episodes, every door pulled and none self-closing), `short` (the homes'
+        /// episodes opened 10°–20° or 5 cm, where positions alone barely tell a hinge from a
+        /// slide) or `doorways` (room doors in walls, scored by the arrival beyond them).
+        /// Default: `doorways` for a
         /// `go_through` tree, `homes` otherwise.
         #[arg(long, value_enum)]
         doors: Option<DoorSet>,

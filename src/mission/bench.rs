@@ -44,6 +44,11 @@ pub struct EpisodeResult {
     pub recoveries: BTreeMap<String, u32>,
     /// The learned model kind matches the door's kind.
     pub model_correct: Option<bool>,
+    /// The learner said its data could not decide (`model.ambiguous` of the report).
+    pub model_ambiguous: bool,
+    /// Observations and robot time (s since the start) from which every fit `UpdateModel`
+    /// recorded chose the door's true kind; `None` when the last one did not.
+    pub right_from: Option<(usize, f64)>,
     /// Contacts with the world no plan asked for (the simulator's truth), as `link on object`.
     pub unplanned_contacts: Vec<String>,
     pub robot_time_s: f64,
@@ -180,10 +185,14 @@ pub fn run_episode(
     }
     let tree_failed_with_reason =
         report.outcome == Outcome::Failure && report.failure_reason.is_some();
-    let model_correct = report
+    let true_kind = if e.revolute { "revolute" } else { "prismatic" };
+    let model_correct = report.model.as_ref().map(|m| m.kind == true_kind);
+    let model_ambiguous = report.model.as_ref().is_some_and(|m| m.ambiguous);
+    let right_from = report
         .model
         .as_ref()
-        .map(|m| m.kind == if e.revolute { "revolute" } else { "prismatic" });
+        .filter(|m| m.kind == true_kind)
+        .and_then(|m| m.right_from(true_kind));
     Ok(EpisodeResult {
         seed: e.seed,
         class: e.class.to_string(),
@@ -197,6 +206,8 @@ pub fn run_episode(
         opening: truth.position,
         recoveries: report.recoveries_by_reason.clone(),
         model_correct,
+        model_ambiguous,
+        right_from,
         unplanned_contacts,
         robot_time_s: report.robot_time_s,
         wall_s: started.elapsed().as_secs_f64(),
@@ -267,6 +278,13 @@ pub struct Summary {
     pub episodes_with_recoveries: usize,
     pub mean_robot_time_s: f64,
     pub model_accuracy: f64,
+    /// Episodes whose learned model was flagged ambiguous.
+    pub ambiguous: usize,
+    /// Episodes that ended with the right kind, and the median observations and robot
+    /// time (s) from which it stayed right.
+    pub converged: usize,
+    pub median_right_from_observations: f64,
+    pub median_right_from_s: f64,
     pub mean_wall_s: f64,
     pub by_class: BTreeMap<String, (usize, usize)>,
     /// Hinged doors with and without a closer: (successes, episodes).
@@ -339,7 +357,20 @@ pub fn summarize(results: &[EpisodeResult]) -> Summary {
             v.sum::<f64>() / n as f64
         }
     };
+    let right: Vec<(usize, f64)> = results.iter().filter_map(|r| r.right_from).collect();
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        match v.len() {
+            0 => f64::NAN,
+            n if n % 2 == 1 => v[n / 2],
+            n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+        }
+    };
     Summary {
+        ambiguous: results.iter().filter(|r| r.model_ambiguous).count(),
+        converged: right.len(),
+        median_right_from_observations: median(right.iter().map(|r| r.0 as f64).collect()),
+        median_right_from_s: median(right.iter().map(|r| r.1).collect()),
         episodes: results.len(),
         successes: ok.len(),
         failures,
@@ -402,6 +433,14 @@ impl Summary {
             s,
             "  model selection accuracy: {:.1}%",
             100.0 * self.model_accuracy
+        );
+        let _ = writeln!(
+            s,
+            "  model ambiguous: {} episodes; right for good in {}: from {:.0} observations, {:.1} s of robot time (median)",
+            self.ambiguous,
+            self.converged,
+            self.median_right_from_observations,
+            self.median_right_from_s
         );
         let _ = writeln!(s, "  wall time per episode: {:.3} s", self.mean_wall_s);
         let pct = percent(self.successes, self.episodes);

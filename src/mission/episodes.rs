@@ -22,7 +22,16 @@ pub enum DoorSet {
     /// Room doors to go through: every door a room door 0.75–0.97 m wide, set in a wall
     /// with a corridor beyond, pushed or pulled, some with a closer.
     Doorways,
+    /// The homes' episodes, seed for seed, opened only a little: hinged doors to
+    /// 10°–20° ([`SHORT_TARGET_RAD`]) and drawers 5 cm ([`SHORT_TARGET_M`]). Short arcs are
+    /// where the hand's positions alone cannot tell a hinge from a slide (a 10° arc bows
+    /// 1–4 mm off its chord), so this set scores model selection where it is hard.
+    Short,
 }
+
+/// The openings asked by [`DoorSet::Short`]: hinged (rad, drawn per episode) and drawers (m).
+pub const SHORT_TARGET_RAD: std::ops::Range<f64> = 0.1745..0.3491;
+pub const SHORT_TARGET_M: f64 = 0.05;
 
 /// Where a doorway episode's far side is, for scoring an arrival: the door faces −x, its
 /// back face (the wall's) in the plane `x = plane_x`, its doorway centred on `y = centre_y`.
@@ -232,10 +241,14 @@ pub fn episode(seed: u64, set: DoorSet) -> Episode {
         class,
         revolute,
         radius,
-        target: match (revolute, doorways) {
-            (true, true) => GO_THROUGH_RAD,
-            (true, false) => TARGET_RAD,
-            (false, _) => TARGET_M,
+        target: match (revolute, doorways, set == DoorSet::Short) {
+            (true, true, _) => GO_THROUGH_RAD,
+            // Drawn from a generator of its own, so the world is the homes' one.
+            (true, false, true) => ChaCha8Rng::seed_from_u64(seed ^ 0x7368_6f72_7420_6172)
+                .random_range(SHORT_TARGET_RAD),
+            (true, false, false) => TARGET_RAD,
+            (false, _, true) => SHORT_TARGET_M,
+            (false, _, false) => TARGET_M,
         },
         self_closing,
         opens,
@@ -277,6 +290,20 @@ mod tests {
             (all / 6..all / 3).contains(&pushed),
             "{pushed} of {all} hinged doors pushed"
         );
+    }
+
+    #[test]
+    fn the_short_set_is_the_homes_episodes_opened_a_little() {
+        for seed in 0..100 {
+            let homes = episode(seed, DoorSet::Homes);
+            let short = episode(seed, DoorSet::Short);
+            assert_eq!(short.world, homes.world, "seed {seed}");
+            if short.revolute {
+                assert!(SHORT_TARGET_RAD.contains(&short.target), "{}", short.target);
+            } else {
+                assert_eq!(short.target, SHORT_TARGET_M);
+            }
+        }
     }
 
     #[test]

@@ -37,6 +37,33 @@ pub struct LearnedModel {
     /// below 0.9): the model reported is the safer hypothesis kept, not a confident one.
     #[serde(default)]
     pub ambiguous: bool,
+    /// The kind `UpdateModel` chose at each fit, in order: how the learner got there.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub history: Vec<ModelStep>,
+}
+
+/// One fit of the opening: the kind chosen after so many observations, at what robot time.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelStep {
+    pub observations: usize,
+    pub kind: String,
+    /// Robot time since the mission started (s).
+    pub robot_time_s: f64,
+}
+
+impl LearnedModel {
+    /// The first fit from which the chosen kind is `kind` at every later fit (and at the
+    /// end): `(observations, robot time)`. `None` when the last fit's kind is another.
+    pub fn right_from(&self, kind: &str) -> Option<(usize, f64)> {
+        let mut at = None;
+        for step in self.history.iter().rev() {
+            if step.kind != kind {
+                break;
+            }
+            at = Some((step.observations, step.robot_time_s));
+        }
+        at
+    }
 }
 
 /// The simulator's truth about one door after the mission: for scoring runs only (the
@@ -274,5 +301,41 @@ impl MissionReport {
             .collect();
         let _ = writeln!(s, "  skills (succeeded/started): {}", skills.join(", "));
         s
+    }
+}
+
+#[cfg(test)]
+mod model_history_tests {
+    use super::*;
+
+    fn step(observations: usize, kind: &str, robot_time_s: f64) -> ModelStep {
+        ModelStep {
+            observations,
+            kind: kind.into(),
+            robot_time_s,
+        }
+    }
+
+    #[test]
+    fn right_from_is_the_first_fit_of_the_last_unbroken_run_of_the_kind() {
+        let model = LearnedModel {
+            kind: "revolute".into(),
+            posterior: 0.99,
+            observations: 30,
+            parameters: serde_json::Value::Null,
+            posteriors: BTreeMap::new(),
+            converged_after: None,
+            merged_with_experience: None,
+            ambiguous: false,
+            history: vec![
+                step(3, "prismatic", 1.0),
+                step(6, "revolute", 2.0),
+                step(9, "prismatic", 3.0),
+                step(12, "revolute", 4.0),
+                step(15, "revolute", 5.0),
+            ],
+        };
+        assert_eq!(model.right_from("revolute"), Some((12, 4.0)));
+        assert_eq!(model.right_from("prismatic"), None);
     }
 }

@@ -15,7 +15,7 @@ use tokio::sync::watch;
 use super::cancel::CancelToken;
 use super::executive::Executive;
 use super::progress::{EventSink, MissionObserver, Progress};
-use super::report::{LearnedModel, MissionReport, Outcome};
+use super::report::{LearnedModel, MissionReport, ModelStep, Outcome};
 use super::robot_time::RobotTime;
 use super::scoring::Scorer;
 use super::slot::SlotClaim;
@@ -284,6 +284,7 @@ impl Mission {
             outcome,
             duration_s,
             robot_time_s,
+            robot_start,
         );
         report.safe_stop_error = safe_stop;
         report.holding_at_end = holding_at_end;
@@ -328,6 +329,7 @@ fn build_report(
     outcome: Outcome,
     duration_s: f64,
     robot_time_s: f64,
+    robot_start: f64,
 ) -> MissionReport {
     let obs = observer.lock().unwrap_or_else(|e| e.into_inner());
     let mut recoveries = obs.faults.clone();
@@ -372,6 +374,15 @@ fn build_report(
         converged_after: memory.converged_after(),
         merged_with_experience: memory.prior_used.map(|(i, _)| i),
         ambiguous: memory.selection.as_ref().is_some_and(|s| s.is_ambiguous()),
+        history: memory
+            .model_history
+            .iter()
+            .map(|(n, kind, t)| ModelStep {
+                observations: *n,
+                kind: kind.name().to_string(),
+                robot_time_s: t - robot_start,
+            })
+            .collect(),
     });
     let door_id = memory.known_door.clone();
     let closer = memory.closer;

@@ -63,8 +63,9 @@ pub struct RunMemory {
     pub selection: Option<Selection>,
     /// Whether the latest fit was merged with a stored experience, and the BIC gain.
     pub prior_used: Option<(usize, f64)>,
-    /// Observations at which the selected model first stayed the same until the end.
-    pub model_history: Vec<(usize, ModelKind)>,
+    /// Every fit's chosen kind: (observations, kind, robot clock time (s)). The report's
+    /// convergence (and the bench's "right from") are read from it.
+    pub model_history: Vec<(usize, ModelKind, f64)>,
     /// Mismatches reported by opening steps.
     pub mismatches: u32,
     /// Slips seen by skills.
@@ -127,7 +128,7 @@ impl RunMemory {
     pub fn converged_after(&self) -> Option<usize> {
         let last = self.model_history.last()?.1;
         let mut at = self.model_history.last()?.0;
-        for (n, kind) in self.model_history.iter().rev() {
+        for (n, kind, _) in self.model_history.iter().rev() {
             if *kind != last {
                 break;
             }

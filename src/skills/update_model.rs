@@ -268,7 +268,9 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
             let mut memory = services.memory();
             memory.prior_used = merged;
             if let Some(c) = chosen.filter(|_| !rigid_best) {
-                memory.model_history.push((points.len(), c.kind()));
+                memory
+                    .model_history
+                    .push((points.len(), c.kind(), services.robot.clock.now()));
             }
             memory.selection = Some(selection.clone());
         }
