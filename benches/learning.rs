@@ -791,6 +791,17 @@ fn residual_sigma(model: &ArticulationModel, points: &[Vector3<f64>]) -> f64 {
     percentile(&r, 0.5) / (2.0 * std::f64::consts::LN_2).sqrt()
 }
 
+/// The radius of `points`' revolute candidate fitted with `params`.
+fn revolute_radius(points: &[Vector3<f64>], params: &FitParams) -> Option<f64> {
+    learn(points, params)
+        .ok()?
+        .candidate(ModelKind::Revolute)
+        .and_then(|c| radius_of(&c.fit.model))
+}
+
+/// A fit of one recording to its revolute candidate's radius.
+type RadiusFit = dyn Fn(&[Vector3<f64>]) -> Option<f64>;
+
 /// Single-opening radius spread of the cabinet's recordings, by fitting method.
 fn radius_fits(root: &str) {
     if !std::path::Path::new(root).exists() {
@@ -798,21 +809,15 @@ fn radius_fits(root: &str) {
     }
     println!("## single-opening radius spread by fit (cabinet_one, revolute candidate)\n");
     println!("| fit | mean | sd | range | spread |\n|---|---|---|---|---|");
-    let revolute = |points: &[Vector3<f64>], params: &FitParams| {
-        learn(points, params)
-            .ok()?
-            .candidate(ModelKind::Revolute)
-            .and_then(|c| radius_of(&c.fit.model))
-    };
-    let rows: Vec<(&str, Box<dyn Fn(&[Vector3<f64>]) -> Option<f64>>)> = vec![
+    let rows: Vec<(&str, Box<RadiusFit>)> = vec![
         (
             "default (σ = 5 mm)",
-            Box::new(|p: &[Vector3<f64>]| revolute(p, &FitParams::default())),
+            Box::new(|p: &[Vector3<f64>]| revolute_radius(p, &FitParams::default())),
         ),
         (
             "σ = 2 mm",
             Box::new(|p: &[Vector3<f64>]| {
-                revolute(
+                revolute_radius(
                     p,
                     &FitParams {
                         sigma: 0.002,
@@ -824,7 +829,7 @@ fn radius_fits(root: &str) {
         (
             "σ = 10 mm",
             Box::new(|p: &[Vector3<f64>]| {
-                revolute(
+                revolute_radius(
                     p,
                     &FitParams {
                         sigma: 0.01,
@@ -839,7 +844,7 @@ fn radius_fits(root: &str) {
                 let first = learn(p, &FitParams::default()).ok()?;
                 let model = first.candidate(ModelKind::Revolute)?.fit.model;
                 let sigma = residual_sigma(&model, p).clamp(0.001, 0.02);
-                revolute(
+                revolute_radius(
                     p,
                     &FitParams {
                         sigma,
