@@ -22,6 +22,14 @@ pub enum LearnFrom {
     /// Positions and the handle's measured orientation while one grasp holds: a hinged door
     /// turns the hand, which decides short arcs that positions alone cannot.
     Poses,
+    /// The poses decide the model's kind only; its parameters come from the positions. The
+    /// orientation tells a turning handle from a sliding one even on a short arc, but it is
+    /// read through the compliant wrist, so any bias in it would move the hinge the steps
+    /// follow; here the positions place the hinge as with `positions`
+    /// (docs/learning.md: fewer recoveries than `poses` on the default doors, worse on short
+    /// openings; not the default).
+    #[serde(rename = "poses-kind")]
+    PosesKind,
 }
 
 /// Settings of `config/learning.yaml`.

@@ -92,6 +92,19 @@ impl Selection {
         self.best_candidate().posterior < DECIDED_POSTERIOR
     }
 
+    /// This selection's fits with `kinds`' posteriors and choice: the kind decided by other
+    /// evidence (the handle's orientation), the parameters by these fits (its positions).
+    /// `None` when this selection has no fit of the kind `kinds` chose.
+    pub fn with_kind_posteriors_of(&self, kinds: &Selection) -> Option<Selection> {
+        self.candidate(kinds.best)?;
+        let mut out = self.clone();
+        for c in &mut out.candidates {
+            c.posterior = kinds.posterior(c.kind());
+        }
+        out.best = kinds.best;
+        Some(out)
+    }
+
     /// The most probable moving candidate other than the selected one, when the selection
     /// is ambiguous: the hypothesis the data could not rule out.
     pub fn runner_up(&self) -> Option<&Candidate> {
@@ -204,6 +217,44 @@ mod tests {
         assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         assert!(p[0] > p[1] && p[1] > p[2]);
         assert!((p[0] / p[1] - 1.0f64.exp()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn kinds_from_one_selection_parameters_from_another() {
+        use crate::learning::synthetic::{observe, Observation};
+        use rand::SeedableRng;
+        let door = ArticulationModel::Revolute {
+            center: Vector3::new(1.0, 0.0, 1.0),
+            axis: Vector3::z(),
+            radius: 0.6,
+            reference: Vector3::x(),
+        };
+        let obs = Observation {
+            count: 40,
+            sigma: 0.002,
+            outlier_ratio: 0.0,
+            outlier_extent: 0.0,
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let pts = observe(&door, 1.0, &obs, &mut rng);
+        let params = FitParams::default();
+        let positions = learn(&pts, &params).unwrap();
+        let mut kinds = positions.clone();
+        kinds.best = ModelKind::Prismatic;
+        for c in &mut kinds.candidates {
+            c.posterior = if c.kind() == ModelKind::Prismatic {
+                0.8
+            } else {
+                0.1
+            };
+        }
+        let mixed = positions.with_kind_posteriors_of(&kinds).unwrap();
+        assert_eq!(mixed.best, ModelKind::Prismatic);
+        assert_eq!(mixed.posterior(ModelKind::Prismatic), 0.8);
+        assert_eq!(
+            mixed.candidate(ModelKind::Revolute).unwrap().fit.model,
+            positions.candidate(ModelKind::Revolute).unwrap().fit.model
+        );
     }
 
     #[test]

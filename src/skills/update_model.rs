@@ -76,9 +76,14 @@ fn fit(
         Some(poses) => {
             let observed: Vec<Vector3<f64>> = poses.iter().map(|(i, _)| points[*i]).collect();
             let orientations: Vec<UnitQuaternion<f64>> = poses.iter().map(|(_, o)| *o).collect();
-            let selection = learn_poses(&observed, Some(&orientations), params, seeds)
+            let from_poses = learn_poses(&observed, Some(&orientations), params, seeds)
                 .map_err(|e| fail("NoModel", e.to_string()))?;
-            Ok((selection, merged))
+            if services.learn_from == LearnFrom::PosesKind {
+                if let Some(mixed) = selection.with_kind_posteriors_of(&from_poses) {
+                    return Ok((mixed, merged));
+                }
+            }
+            Ok((from_poses, merged))
         }
         None => Ok((selection, merged)),
     }
@@ -201,7 +206,7 @@ fn run(services: Arc<RunScope>, ctx: LeafContext) -> LeafFuture {
         let class = DoorClass::from_name(&door_class);
         // The handle's measured orientations, while the first grasp holds.
         let poses = match services.learn_from {
-            LearnFrom::Poses => services
+            LearnFrom::Poses | LearnFrom::PosesKind => services
                 .memory()
                 .raw_trajectory
                 .as_ref()
