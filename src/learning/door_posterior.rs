@@ -381,8 +381,27 @@ impl DoorPosterior {
             (Geometry::Kind, ModelKind::Revolute, 0) => KIND_FLOOR_M * KIND_FLOOR_M,
             (Geometry::Kind, _, _) => KIND_FLOOR_RAD * KIND_FLOOR_RAD,
         };
+        // The visit floors are how far one door moves between visits in the map (the
+        // robot's localisation among them); doors of one kind compared in their own handle
+        // frames have `KIND_FLOOR_*` instead, so each side's visit floor (`floor² / visits`)
+        // is taken out, down to a tenth of its variance at most.
+        let visit = visit_floors(self.kind);
+        let without_visits = |var: f64, visits: usize, i: usize| match geometry {
+            Geometry::Axis => var,
+            Geometry::Kind => {
+                let f = visit.get(i).copied().unwrap_or(0.0);
+                (var - f * f / visits.max(1) as f64).max(0.1 * var)
+            }
+        };
         let s = DMatrix::from_fn(k, k, |a, b| {
-            c1[(idx[a], idx[b])] + c2[(idx[a], idx[b])] + if a == b { floor(idx[a]) } else { 0.0 }
+            let (i, j) = (idx[a], idx[b]);
+            if a == b {
+                without_visits(c1[(i, i)], self.visits, i)
+                    + without_visits(c2[(i, i)], other.visits, i)
+                    + floor(i)
+            } else {
+                c1[(i, j)] + c2[(i, j)]
+            }
         });
         let d2 = (diff.transpose() * s.try_inverse()? * &diff)[(0, 0)];
         d2.is_finite().then_some(d2)
