@@ -143,7 +143,15 @@ fn an_arm_blocked_for_long_ends_stopped_stiff_and_with_a_contact_error() {
     let mut mover = HandMover::new();
     let err = block_on(mover.move_hand(&robot, &target, 1.5)).unwrap_err();
     assert!(matches!(err, RobotError::Contact(_)), "{err}");
-    assert!(err.to_string().contains("wrist reads 60 N"), "{err}");
+    // The message says what the wrist felt: the 60 N contact, give or take the hand's weight.
+    let text = err.to_string();
+    let felt: f64 = text
+        .split("wrist reads ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no wrist reading in: {text}"));
+    assert!((55.0..=65.0).contains(&felt), "{text}");
     let truth = sim.ground_truth();
     assert!(!truth.motion_commanded(), "the arm is stopped");
     assert_eq!(truth.compliance(), None);

@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 use futures::future::{self, Either};
 use futures::FutureExt;
-use nalgebra::Isometry3;
+use nalgebra::{Isometry3, Vector3};
 
 use super::{
     Arm, Base, BaseVelocity, Camera, CameraFrame, CameraIntrinsics, Compliance, ForceTorqueSensor,
@@ -50,8 +50,9 @@ const WATCH_GRACE: f64 = 0.15;
 /// A joint's speed is compared with the trajectory's now and this long ago, so a change of
 /// segment (which the joints follow with a lag) is not taken for a block (s).
 const WATCH_LAG: f64 = 0.1;
-/// Planned speeds below this are not judged (rad/s or m/s).
-const WATCH_MIN_SPEED: f64 = 0.05;
+/// Planned speeds below this are not judged (rad/s or m/s): a slow approach is still
+/// judged, a joint that barely moves is not.
+const WATCH_MIN_SPEED: f64 = 0.01;
 /// A joint moving at less than this fraction of its planned speed is blocked.
 const BLOCKED_FRACTION: f64 = 0.1;
 /// Checks in a row that must find the joint blocked.
@@ -260,9 +261,12 @@ impl Recovering {
     async fn guarded(&self, trajectory: JointTrajectory) -> Result<(), RobotError> {
         let mut wait = self.recovery.contact_wait_s;
         let mut attempt = 0;
+        // The free hand's force before the first try: a resend starts while the contact
+        // may still press, and its own start would hide it.
+        let force0 = self.inner.wrist.wrench().await.ok().map(|w| w.force);
         loop {
             let result = self
-                .command(Part::Arm, || self.watched(trajectory.clone()))
+                .command(Part::Arm, || self.watched(trajectory.clone(), force0))
                 .await;
             match result {
                 Err(RobotError::Contact(_)) if attempt < self.recovery.contact_retries => {
@@ -278,7 +282,11 @@ impl Recovering {
     /// One try of a trajectory with its joints watched. A motion that holds a handle is
     /// not watched: the door it moves is in contact by design, and the compliant motions
     /// watch their own forces.
-    fn watched(&self, trajectory: JointTrajectory) -> RobotFuture<'_, ()> {
+    fn watched(
+        &self,
+        trajectory: JointTrajectory,
+        force0: Option<Vector3<f64>>,
+    ) -> RobotFuture<'_, ()> {
         async move {
             if self.ride_out(|| self.inner.gripper.state()).await?.holding {
                 return self.inner.arm.follow_trajectory(trajectory).await;
@@ -287,7 +295,7 @@ impl Recovering {
             let start = self.fresh_joints().await?;
             let q0 = start.positions_of(&trajectory.joint_names)?;
             let motion = self.inner.arm.follow_trajectory(trajectory.clone());
-            let watch = self.watch(&trajectory, q0);
+            let watch = self.watch(&trajectory, q0, force0);
             futures::pin_mut!(watch);
             match future::select(motion, watch).await {
                 Either::Left((result, _)) => result,
@@ -303,14 +311,19 @@ impl Recovering {
     }
 
     /// Resolves with a [`RobotError::Contact`] when the wrist reads more than
-    /// `contact_force_n` over its reading at the start, or a joint moves at well under its
+    /// `contact_force_n` over `force0` (its reading before the motion's first try), or a
+    /// joint moves at well under its
     /// planned speed, for [`BLOCKED_CHECKS`] checks in a row; never resolves otherwise. The
     /// force is watched until the motion ends, past its planned end too: a blocked motion
     /// outlasts its plan.
-    async fn watch(&self, trajectory: &JointTrajectory, q0: Vec<f64>) -> RobotError {
+    async fn watch(
+        &self,
+        trajectory: &JointTrajectory,
+        q0: Vec<f64>,
+        force0: Option<Vector3<f64>>,
+    ) -> RobotError {
         let start = self.now();
         let end = trajectory.points.last().map_or(0.0, |p| p.time_from_start);
-        let force0 = self.inner.wrist.wrench().await.ok().map(|w| w.force);
         let (mut strikes, mut pressed) = (0, 0);
         loop {
             if self.inner.clock.sleep(WATCH_PERIOD).await.is_err() {
@@ -329,7 +342,7 @@ impl Recovering {
                 };
                 if pressed >= BLOCKED_CHECKS {
                     return RobotError::Contact(format!(
-                        "the free hand pressed on something: the wrist reads {felt:.0} N more than at the start"
+                        "the free hand pressed on something: the wrist reads {felt:.0} N more than before the motion"
                     ));
                 }
             }
