@@ -3,7 +3,8 @@
 
 use std::process::Command;
 
-/// Runs the door tree on the default home with a slippery gripper (the tree recovers).
+/// Runs the door tree on the default home with a gripper slippery enough (3 slips a metre
+/// held, the opening about a metre) that it slips whatever the run draws; the tree recovers.
 fn run(extra: &[&str]) -> (String, String) {
     let dir = std::env::temp_dir().join(format!(
         "jamb-run-progress-{}-{}",
@@ -16,7 +17,7 @@ fn run(extra: &[&str]) -> (String, String) {
     let world = dir.join("slippery.yaml");
     std::fs::write(
         &world,
-        format!("{home}\ngripper:\n  slip_rate_per_metre: 0.8\n"),
+        format!("{home}\ngripper:\n  slip_rate_per_metre: 3.0\n"),
     )
     .unwrap();
     let output = Command::new(env!("CARGO_BIN_EXE_jamb"))
@@ -50,13 +51,15 @@ fn off_a_terminal_only_phases_and_recoveries_are_printed() {
     for step in ["GraspHandle", "recover_slips", "RecordSemanticMap"] {
         assert!(phases.contains(&step), "{phases:?}");
     }
-    let fault = lines
-        .iter()
-        .find(|l| l.contains("] fault 1: "))
-        .expect("a slip is printed");
     assert!(
-        fault.contains("OpenWithTSR failed with GripperSlipped"),
-        "{fault}"
+        lines.iter().any(|l| l.contains("] fault 1: ")),
+        "the first recovery is numbered 1: {stderr}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("] fault ") && l.contains("OpenWithTSR failed with GripperSlipped")),
+        "a slip while opening is printed: {stderr}"
     );
     assert!(lines.len() < 30, "{} lines: {stderr}", lines.len());
     assert!(stdout.contains("mission OpenDoor: success"), "{stdout}");
