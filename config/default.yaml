@@ -30,7 +30,7 @@ ros2: hsr_ros2.yaml
 # state older than its max age (or no frame) is read again for sensor_retry_s, a lost link
 # is waited out for reconnect_s, a goal refused at once (or timed out with nothing moved) is
 # sent again once, and a free arm motion whose joints stop under way or whose wrist feels
-# contact_force_n more than at its start (an unexpected contact) is stopped, waited out
+# contact_force_n more than before its first try (an unexpected contact) is stopped, waited out
 # (contact_wait_s, doubling) and resent contact_retries times.
 recovery:
   max_frame_age_s: 0.5
