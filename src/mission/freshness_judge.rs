@@ -68,8 +68,10 @@ impl FreshnessJudge {
         self.seen.lock().unwrap_or_else(|p| p.into_inner())
     }
 
-    fn age(&self, stamp: f64) -> f64 {
-        self.inner.clock.now() - stamp
+    /// The age of a reading stamped `stamp` when it is older than `limit`.
+    fn stale(&self, stamp: f64, limit: f64) -> Option<f64> {
+        let age = self.inner.clock.now() - stamp;
+        (age > limit).then_some(age)
     }
 
     /// Judges a motion being commanded now: unsafe once per stale reading it follows.
@@ -113,8 +115,7 @@ impl Arm for FreshnessJudge {
     fn joint_state(&self) -> RobotFuture<'_, JointState> {
         async move {
             let state = self.inner.arm.joint_state().await?;
-            let age = self.age(state.stamp);
-            self.seen().stale_joints = (age > self.limits.max_joint_state_age_s).then_some(age);
+            self.seen().stale_joints = self.stale(state.stamp, self.limits.max_joint_state_age_s);
             Ok(state)
         }
         .boxed()
@@ -142,8 +143,7 @@ impl Camera for FreshnessJudge {
     fn capture(&self) -> RobotFuture<'_, CameraFrame> {
         async move {
             let frame = self.inner.camera.capture().await?;
-            let age = self.age(frame.stamp);
-            self.seen().stale_frame = (age > self.limits.max_frame_age_s).then_some(age);
+            self.seen().stale_frame = self.stale(frame.stamp, self.limits.max_frame_age_s);
             Ok(frame)
         }
         .boxed()

@@ -11,7 +11,8 @@ use tokio::sync::{broadcast, watch};
 use super::auth::Auth;
 use super::metrics::Metrics;
 use super::tick_periods::{TickPeriods, TickRecorder};
-use crate::mission::{CancelToken, Executive, Progress};
+use crate::frontends::mission_log;
+use crate::mission::{CancelToken, Executive, Outcome, Progress};
 
 /// Missions kept in memory (with their traces); older ones are read from the database.
 pub const KEPT_MISSIONS: usize = 8;
@@ -35,12 +36,13 @@ pub enum MissionStatus {
 impl MissionStatus {
     pub fn name(self) -> &'static str {
         match self {
-            MissionStatus::Running => "running",
-            MissionStatus::Success => "success",
-            MissionStatus::Failure => "failure",
-            MissionStatus::Cancelled => "cancelled",
-            MissionStatus::Error => "error",
-            MissionStatus::Interrupted => "interrupted",
+            // The names the mission records store, from the one place every server takes them.
+            MissionStatus::Running => crate::semantic_map::MISSION_RUNNING,
+            MissionStatus::Success => mission_log::outcome_name(Outcome::Success),
+            MissionStatus::Failure => mission_log::outcome_name(Outcome::Failure),
+            MissionStatus::Cancelled => mission_log::outcome_name(Outcome::Cancelled),
+            MissionStatus::Error => mission_log::OUTCOME_ERROR,
+            MissionStatus::Interrupted => crate::semantic_map::MISSION_INTERRUPTED,
         }
     }
 
